@@ -1,0 +1,13 @@
+# The method: no MuJoCo, no renderer. One library target, `gift`.
+add_library(gift STATIC
+  core/error.cc
+  core/dual_quaternion.cc
+  core/screw.cc
+  core/pose_text.cc
+  motion/pose_trajectory.cc
+  motion/path_rebuild.cc
+  motion/time_scaling.cc
+  motion/blend.cc
+)
+target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gift PUBLIC Eigen3::Eigen)

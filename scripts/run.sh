@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Sets up (packages + build) and runs the main job, headless.
+# For now that is a demonstration of the motion module on the bundled
+# demonstration path; it grows into the paper's tables as the bench does.
+#   scripts/run.sh
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$root/scripts/setup.sh" "$root/build"
+gift="$root/build/bin/gift"
+out="$root/build/run"
+mkdir -p "$out"
+
+demo="$root/scenarios/motion/wipe_demo_path.txt"
+goal="0.55 -0.15 0.12 0 0.9238795325 0.3826834324 0"
+start="0.35 0.25 0.45 0 1 0 0"
+echo "== motion: rebuild the demonstrated wiping path at a new goal, blend in from a new start"
+"$gift" path rebuild --demo "$demo" --goal "$goal" --start "$start" --blend-s 1.5 \
+  --max-linear-speed 0.25 --max-angular-speed 1.0 > "$out/wipe_rebuilt_path.txt"
+echo "demo:    $(grep -cv '^\s*#' "$demo") poses, $(tail -n1 "$demo" | awk '{print $1}') s"
+echo "rebuilt: $(wc -l < "$out/wipe_rebuilt_path.txt") poses, $(tail -n1 "$out/wipe_rebuilt_path.txt" | awk '{print $1}') s -> $out/wipe_rebuilt_path.txt"
+echo "last pose: $(tail -n1 "$out/wipe_rebuilt_path.txt" | cut -d' ' -f2-)"
+echo "goal:      $goal"
+
+echo "== motion: ScLERP between two poses (5 steps)"
+"$gift" sclerp --from "0.4 0 0.3 0 1 0 0" --to "0.6 0.2 0.1 0 0.7071067812 0.7071067812 0" --steps 5
+
+echo "== motion benchmark"
+"$gift" bench motion --json "$out/bench_motion.json"

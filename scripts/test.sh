@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Sets up (packages + build) and runs the whole test suite, then the fast
+# tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+#   scripts/test.sh
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+jobs="$(nproc)"
+
+echo "== build (Release) and full test suite"
+"$root/scripts/setup.sh" "$root/build"
+ctest --test-dir "$root/build" --output-on-failure -j "$jobs"
+
+echo "== fast tests under ASan + UBSan"
+"$root/scripts/setup.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGIFT_SANITIZE=ON
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir "$root/build-asan" --output-on-failure -j "$jobs" -L fast

@@ -1,0 +1,13 @@
+// Every subcommand of `gift` is added by one function, defined in its own
+// file under sim/apps/commands/.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace gift_cli {
+
+void add_sclerp_command(CLI::App& root);        // gift sclerp
+void add_path_command(CLI::App& root);          // gift path rebuild
+void add_bench_motion_command(CLI::App& bench);  // gift bench motion
+
+}  // namespace gift_cli
