@@ -7,7 +7,8 @@
 int main(int argc, char** argv) {
   CLI::App app{
       "gift: Geometry-Induced Functional Transfer bench.\n"
-      "Poses are \"x y z qw qx qy qz\" (metres, unit quaternion, Hamilton, world frame).\n"
+      "Poses are \"x y z qw qx qy qz\" (metres, unit quaternion, Hamilton, world frame);\n"
+      "a quaternion whose norm is off 1 by more than 1e-4 is rejected, never normalised.\n"
       "Exit codes: 0 ok, 1 failure, 2 bad input."};
   app.set_version_flag("--version", "gift 0.1.0");
   app.require_subcommand(1);
