@@ -11,6 +11,7 @@ echo "== build (Release) and full test suite"
 ctest --test-dir "$root/build" --output-on-failure -j "$jobs"
 
 echo "== fast tests under ASan + UBSan"
-"$root/scripts/setup.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGIFT_SANITIZE=ON
+"$root/scripts/setup.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGIFT_SANITIZE=ON \
+  -DGIFT_ONLY_FAST_TESTS=ON
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$root/build-asan" --output-on-failure -j "$jobs" -L fast

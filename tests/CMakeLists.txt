@@ -3,9 +3,14 @@ include(GoogleTest)
 
 # gift_test(<source> [LABELS l...] [LIBS lib...]): one test program per source
 # file, named after it (tests/gift/core/screw_test.cc -> gift_core_screw_test).
-# Label `fast` marks tests cheap enough to run under the sanitizers in CI.
+# Label `fast` marks tests cheap enough to run under the sanitizers in CI;
+# GIFT_ONLY_FAST_TESTS=ON (the sanitizer build of scripts/test.sh) builds only those.
+option(GIFT_ONLY_FAST_TESTS "Build only the tests labelled fast" OFF)
 function(gift_test source)
   cmake_parse_arguments(T "" "" "LABELS;LIBS" ${ARGN})
+  if(GIFT_ONLY_FAST_TESTS AND NOT "fast" IN_LIST T_LABELS)
+    return()
+  endif()
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${source})
   string(REGEX REPLACE "\\.cc$" "" name ${rel})
   string(REPLACE "/" "_" name ${name})
@@ -15,6 +20,7 @@ function(gift_test source)
   # Where the tests find the sources (models, scenes) and the `gift` program.
   target_compile_definitions(${name} PRIVATE
     GIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GIFT_BIN="$<TARGET_FILE:gift_cli>")
+  add_dependencies(${name} gift_cli)  # CLI tests run the program
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -31,4 +37,3 @@ gift_test(gift/motion/time_scaling_test.cc LABELS fast)
 gift_test(gift/motion/blend_test.cc LABELS fast)
 gift_test(sim/world/mjcf_model_test.cc LABELS fast LIBS sim)
 gift_test(sim/apps/cli_test.cc LABELS fast)
-add_dependencies(sim_apps_cli_test gift_cli)
