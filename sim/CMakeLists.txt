@@ -1,9 +1,19 @@
 # The bench: MuJoCo world, backends, and the `gift` command line.
 add_library(sim STATIC
   world/mjcf_model.cc
+  camera/gl_context.cc
+  camera/depth_camera.cc
+  camera/depth_noise.cc
+  camera/point_cloud.cc
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC gift mujoco::mujoco)
+# Off-screen rendering (sim/camera): OSMesa for a headless GL context, OpenCV for PNGs.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+target_link_libraries(sim PRIVATE PkgConfig::OSMESA ${OpenCV_LIBS})
+target_include_directories(sim PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 add_executable(gift_cli
   apps/main.cc
@@ -11,6 +21,7 @@ add_executable(gift_cli
   apps/commands/sclerp_command.cc
   apps/commands/path_command.cc
   apps/commands/bench_command.cc
+  apps/commands/sim_render_command.cc
 )
 set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)
 target_link_libraries(gift_cli PRIVATE sim gift CLI11::CLI11 nlohmann_json::nlohmann_json)

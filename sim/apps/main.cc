@@ -19,5 +19,9 @@ int main(int argc, char** argv) {
   bench->require_subcommand(1);
   gift_cli::add_bench_motion_command(*bench);
 
+  CLI::App* sim_cmd = app.add_subcommand("sim", "The MuJoCo bench: render, bench, teach, replay");
+  sim_cmd->require_subcommand(1);
+  gift_cli::add_sim_render_command(*sim_cmd);
+
   return gift_cli::run(app, argc, argv);
 }

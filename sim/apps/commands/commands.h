@@ -9,5 +9,6 @@ namespace gift_cli {
 void add_sclerp_command(CLI::App& root);        // gift sclerp
 void add_path_command(CLI::App& root);          // gift path rebuild
 void add_bench_motion_command(CLI::App& bench);  // gift bench motion
+void add_sim_render_command(CLI::App& sim);       // gift sim render
 
 }  // namespace gift_cli
