@@ -8,6 +8,8 @@ add_library(gift STATIC
   motion/path_rebuild.cc
   motion/time_scaling.cc
   motion/blend.cc
+  robot/status.cc
+  robot/move_to.cc
   robot/urdf_kinematics.cc
 )
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,6 +1,8 @@
 # The bench: MuJoCo world, backends, and the `gift` command line.
 add_library(sim STATIC
   world/mjcf_model.cc
+  backend/diff_ik.cc
+  backend/mujoco_robot.cc
   camera/gl_context.cc
   camera/depth_camera.cc
   camera/depth_noise.cc

@@ -1,0 +1,306 @@
+#include "sim/backend/mujoco_robot.h"
+
+#include <cmath>
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "gift/core/error.h"
+#include "gift/robot/move_to.h"
+#include "sim/world/mjcf_model.h"
+#include "tests/sim/backend/test_arm.h"
+
+namespace sim {
+namespace {
+
+using gift::StatusCode;
+
+ModelPtr arm_model(bool with_block = true) {
+  static ModelPtr with = load_mjcf_string(testing::test_arm_mjcf(true), "test_arm.xml");
+  static ModelPtr without = load_mjcf_string(testing::test_arm_mjcf(false), "test_arm_noblock.xml");
+  return with_block ? with : without;
+}
+
+gift::DualQuaternion shifted(const gift::DualQuaternion& X, const Eigen::Vector3d& dp_W,
+                             const Eigen::Vector3d& rotvec_W) {
+  const double a = rotvec_W.norm();
+  const Eigen::Quaterniond dq =
+      a > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(a, rotvec_W / a)) : Eigen::Quaterniond::Identity();
+  return gift::DualQuaternion::from_position_quaternion(X.translation() + dp_W,
+                                                        (dq * X.rotation()).normalized());
+}
+
+TEST(MujocoRobot, NotStartedIsNotReady) {
+  MujocoRobot robot(arm_model(false));
+  gift::RobotState s;
+  EXPECT_EQ(robot.read_state(s).code, StatusCode::kNotReady);
+  EXPECT_EQ(robot.wait(0.1).code, StatusCode::kNotReady);
+}
+
+TEST(MujocoRobot, HoldsHomeStill) {
+  MujocoRobot robot(arm_model(false));
+  ASSERT_TRUE(robot.start().ok());
+  const gift::DualQuaternion X0 = robot.tcp_pose();
+  const gift::Status s = robot.wait(1.0);
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_LT(gift::translation_distance(X0, robot.tcp_pose()), 1e-4);
+}
+
+TEST(MujocoRobot, TrackingConvergesToReachablePoses) {
+  MujocoRobot robot(arm_model(false));
+  ASSERT_TRUE(robot.start().ok());
+  const gift::DualQuaternion X0 = robot.tcp_pose();
+  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> moves = {
+      {{0.1, 0.1, 0.1}, {0.0, 0.0, 0.5}},
+      {{-0.1, -0.15, 0.05}, {0.3, 0.0, 0.0}},
+      {{0.05, 0.2, -0.05}, {0.0, -0.3, 0.2}},
+  };
+  for (const auto& [dp, dr] : moves) {
+    const gift::DualQuaternion goal = shifted(X0, dp, dr);
+    gift::TrackingReport report;
+    const gift::Status s = gift::move_to_pose(robot, goal, 2.0, &report);
+    ASSERT_TRUE(s.ok()) << s.message();
+    EXPECT_LT(gift::translation_distance(robot.tcp_pose(), goal), 0.002);
+    EXPECT_LT(gift::rotation_angle_between(robot.tcp_pose(), goal), 0.5 * M_PI / 180.0);
+    EXPECT_LT(report.final_position_error_m, 0.001);
+    std::printf("max err %.2f mm %.3f deg, mean %.2f mm, duration %.2f s\n",
+                1e3 * report.max_position_error_m, report.max_rotation_error_rad * 180 / M_PI,
+                1e3 * report.mean_position_error_m, report.duration_s);
+  }
+}
+
+TEST(MujocoRobot, UnreachableGoalReturnsStatusNotHang) {
+  MujocoRobot robot(arm_model(false));
+  ASSERT_TRUE(robot.start().ok());
+  const gift::DualQuaternion X0 = robot.tcp_pose();
+  const gift::DualQuaternion goal = gift::DualQuaternion::from_position_quaternion(
+      Eigen::Vector3d(1.6, 0.0, 0.4), X0.rotation());
+  const double t0 = robot.time_s();
+  const gift::Status s = gift::move_to_pose(robot, goal, 2.0);
+  EXPECT_EQ(s.code, StatusCode::kUnreachable) << s.message();
+  EXPECT_NE(s.reason.find("mm"), std::string::npos) << s.reason;
+  EXPECT_LT(robot.time_s() - t0, 2.0 + 2.1);  // trajectory + settle timeout
+  // Still healthy: it can come back.
+  EXPECT_TRUE(gift::move_to_pose(robot, X0, 3.0).ok());
+}
+
+TEST(MujocoRobot, JointLimitsRespectedWhileTracking) {
+  MujocoRobot robot(arm_model(false));
+  ASSERT_TRUE(robot.start().ok());
+  const Eigen::VectorXd lo = robot.lower_limits(), hi = robot.upper_limits();
+  double worst_violation = 0.0;
+  robot.set_observer([&](const mjModel*, mjData* d) {
+    for (int i = 0; i < 7; ++i) {
+      worst_violation = std::max({worst_violation, lo[i] - d->qpos[i], d->qpos[i] - hi[i]});
+    }
+  });
+  // Rolling the tool about its own axis by 3 x 110 deg needs joint 7 past +-175 deg.
+  gift::Status s;
+  for (int k = 0; k < 3 && s.ok(); ++k) {
+    const gift::DualQuaternion X = robot.tcp_pose();
+    const Eigen::Vector3d z_W = X.rotation() * Eigen::Vector3d::UnitZ();
+    s = gift::move_to_pose(robot, shifted(X, Eigen::Vector3d::Zero(), 1.92 * z_W), 2.0);
+  }
+  EXPECT_EQ(s.code, StatusCode::kJointLimit) << s.message();
+  EXPECT_NE(s.reason.find("joint"), std::string::npos) << s.reason;
+  EXPECT_LE(worst_violation, 0.0) << "a joint left its range";
+}
+
+TEST(MujocoRobot, JointTrajectoryBeyondLimitIsRejected) {
+  MujocoRobot robot(arm_model(false));
+  ASSERT_TRUE(robot.start().ok());
+  gift::RobotState st;
+  ASSERT_TRUE(robot.read_state(st).ok());
+  gift::JointTrajectory traj = {{0.0, st.joints.q}, {1.0, st.joints.q}};
+  traj[1].q[3] = 2.5;  // beyond +-120 deg
+  const gift::Status s = robot.follow_joint_trajectory(traj);
+  EXPECT_EQ(s.code, StatusCode::kJointLimit) << s.message();
+  EXPECT_NE(s.reason.find("joint 4"), std::string::npos) << s.reason;
+
+  traj[1].q = st.joints.q;
+  traj[1].q[0] += 0.5;
+  traj[1].q[5] -= 0.3;
+  const gift::Status ok = robot.follow_joint_trajectory(traj);
+  ASSERT_TRUE(ok.ok()) << ok.message();
+  ASSERT_TRUE(robot.read_state(st).ok());
+  EXPECT_LT((st.joints.q - traj[1].q).cwiseAbs().maxCoeff(), 1e-3);
+}
+
+TEST(MujocoRobot, NanInCommandsIsAStatusWithReason) {
+  MujocoRobot robot(arm_model(false));
+  ASSERT_TRUE(robot.start().ok());
+  const gift::DualQuaternion X0 = robot.tcp_pose();
+  gift::PoseTrajectory traj = gift::screw_motion(X0, X0, 1.0, 10.0);
+  traj[5].X_WG = gift::DualQuaternion(Eigen::Quaterniond(NAN, 0, 0, 0), Eigen::Quaterniond(0, 0, 0, 0));
+  gift::Status s = robot.follow_pose_trajectory(traj);
+  EXPECT_EQ(s.code, StatusCode::kInvalidArgument);
+  EXPECT_NE(s.reason.find("pose 5"), std::string::npos) << s.reason;
+  EXPECT_NE(s.reason.find("not finite"), std::string::npos) << s.reason;
+
+  gift::RobotState st;
+  ASSERT_TRUE(robot.read_state(st).ok());
+  gift::JointTrajectory jt = {{0.0, st.joints.q}, {1.0, st.joints.q}};
+  jt[1].q[2] = NAN;
+  s = robot.follow_joint_trajectory(jt);
+  EXPECT_EQ(s.code, StatusCode::kInvalidArgument);
+  EXPECT_NE(s.reason.find("not finite"), std::string::npos) << s.reason;
+  EXPECT_EQ(robot.move_gripper(NAN).code, StatusCode::kInvalidArgument);
+  EXPECT_EQ(robot.grasp(NAN).code, StatusCode::kInvalidArgument);
+  // Times that do not increase, a start far from the TCP.
+  gift::PoseTrajectory back = gift::screw_motion(X0, X0, 1.0, 10.0);
+  back[3].t_s = back[2].t_s;
+  EXPECT_EQ(robot.follow_pose_trajectory(back).code, StatusCode::kInvalidArgument);
+  const gift::DualQuaternion far = shifted(X0, Eigen::Vector3d(0.2, 0, 0), Eigen::Vector3d::Zero());
+  s = robot.follow_pose_trajectory(gift::screw_motion(far, far, 1.0));
+  EXPECT_EQ(s.code, StatusCode::kInvalidArgument);
+  EXPECT_NE(s.reason.find("blend"), std::string::npos) << s.reason;
+  // Nothing of that moved the robot.
+  EXPECT_LT(gift::translation_distance(robot.tcp_pose(), X0), 1e-6);
+}
+
+// Puts the block between the open pads and holds it there (zero velocity)
+// until `pinned` turns false.
+void pin_block_in_gripper(MujocoRobot& robot, const bool& pinned) {
+  const mjModel* m = robot.model();
+  const int j = mj_name2id(m, mjOBJ_JOINT, "block_free");
+  const int qa = m->jnt_qposadr[j], va = m->jnt_dofadr[j];
+  const int site = robot.tcp_site_id();
+  robot.set_pre_step([=, &pinned](const mjModel*, mjData* d) {
+    if (!pinned) return;
+    Eigen::Matrix3d R;
+    const mjtNum* x = d->site_xmat + 9 * site;
+    R << x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8];
+    const Eigen::Quaterniond q(R);
+    for (int k = 0; k < 3; ++k) d->qpos[qa + k] = d->site_xpos[3 * site + k];
+    d->qpos[qa + 3] = q.w(), d->qpos[qa + 4] = q.x(), d->qpos[qa + 5] = q.y(), d->qpos[qa + 6] = q.z();
+    for (int k = 0; k < 6; ++k) d->qvel[va + k] = 0.0;
+  });
+}
+
+TEST(MujocoRobot, GripperClosesOnBlockAndReportsHeld) {
+  MujocoRobot robot(arm_model(true));
+  ASSERT_TRUE(robot.start().ok());
+  EXPECT_FALSE(robot.object_held());
+  ASSERT_TRUE(robot.move_gripper(0.06).ok());
+  EXPECT_NEAR(robot.gripper_width_m(), 0.06, 0.001);
+  bool pinned = true;
+  pin_block_in_gripper(robot, pinned);
+  ASSERT_TRUE(robot.wait(0.05).ok());
+  const gift::Status g = robot.grasp(40.0);
+  ASSERT_TRUE(g.ok()) << g.message();
+  pinned = false;
+  gift::RobotState st;
+  ASSERT_TRUE(robot.read_state(st).ok());
+  EXPECT_TRUE(st.object_held);
+  EXPECT_NEAR(st.gripper_width_m, 0.04, 0.002);  // the 40 mm block
+  // Lift: the block comes along.
+  const int block = mj_name2id(robot.model(), mjOBJ_BODY, "block");
+  const double z0 = robot.data()->xpos[3 * block + 2];
+  const gift::DualQuaternion X = robot.tcp_pose();
+  ASSERT_TRUE(gift::move_to_pose(robot, shifted(X, Eigen::Vector3d(0, 0, 0.1), Eigen::Vector3d::Zero()), 1.0)
+                  .ok());
+  mj_kinematics(robot.model(), robot.data());
+  EXPECT_NEAR(robot.data()->xpos[3 * block + 2] - z0, 0.1, 0.005);
+  EXPECT_TRUE(robot.object_held());
+  // Opening releases it.
+  ASSERT_TRUE(robot.move_gripper(0.07).ok());
+  ASSERT_TRUE(robot.wait(0.2).ok());
+  EXPECT_FALSE(robot.object_held());
+}
+
+TEST(MujocoRobot, GraspOnNothingFails) {
+  MujocoRobot robot(arm_model(false));
+  ASSERT_TRUE(robot.start().ok());
+  const gift::Status s = robot.grasp(30.0);
+  EXPECT_EQ(s.code, StatusCode::kGraspFailed) << s.message();
+  EXPECT_LT(robot.gripper_width_m(), 0.002);
+}
+
+// Everything MuJoCo integrates, compared bit for bit.
+bool same_state(const mjModel* m, const mjData* a, const mjData* b) {
+  return a->time == b->time && std::memcmp(a->qpos, b->qpos, sizeof(mjtNum) * m->nq) == 0 &&
+         std::memcmp(a->qvel, b->qvel, sizeof(mjtNum) * m->nv) == 0 &&
+         std::memcmp(a->act, b->act, sizeof(mjtNum) * m->na) == 0 &&
+         std::memcmp(a->ctrl, b->ctrl, sizeof(mjtNum) * m->nu) == 0 &&
+         std::memcmp(a->qacc_warmstart, b->qacc_warmstart, sizeof(mjtNum) * m->nv) == 0;
+}
+
+void scripted_run(MujocoRobot& robot, unsigned seed) {
+  ASSERT_TRUE(robot.start(seed, 0.05).ok());
+  ASSERT_TRUE(robot.move_gripper(0.06).ok());
+  bool pinned = true;
+  pin_block_in_gripper(robot, pinned);
+  ASSERT_TRUE(robot.grasp(40.0).ok());
+  pinned = false;
+  const gift::DualQuaternion X = robot.tcp_pose();
+  ASSERT_TRUE(gift::move_to_pose(robot, shifted(X, Eigen::Vector3d(0.1, -0.1, 0.1), Eigen::Vector3d(0, 0, 0.4)), 1.0)
+                  .ok());
+  robot.set_pre_step({});
+}
+
+TEST(MujocoRobot, DeterministicBitwise) {
+  const ModelPtr m = arm_model(true);
+  MujocoRobot a(m), b(m);
+  scripted_run(a, 3);
+  scripted_run(b, 3);
+  EXPECT_TRUE(same_state(m.get(), a.data(), b.data()));
+  // A reset trial on a used robot equals a fresh one.
+  scripted_run(a, 3);
+  EXPECT_TRUE(same_state(m.get(), a.data(), b.data()));
+  // Another seed: another start, so another state (the test can fail).
+  scripted_run(b, 4);
+  EXPECT_FALSE(same_state(m.get(), a.data(), b.data()));
+}
+
+TEST(MujocoRobot, DivergenceEndsTheRunWithReason) {
+  // A blow-up injected into the state (what an unstable controller or a
+  // bad contact produces): MuJoCo flags it, the run ends with the reason.
+  MujocoRobot robot(arm_model(false));
+  ASSERT_TRUE(robot.start().ok());
+  robot.set_pre_step([](const mjModel*, mjData* d) {
+    if (d->time > 0.1) d->qvel[2] = NAN;
+  });
+  const gift::DualQuaternion X = robot.tcp_pose();
+  const gift::Status s =
+      gift::move_to_pose(robot, shifted(X, Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d::Zero()), 0.5);
+  EXPECT_EQ(s.code, StatusCode::kDiverged) << s.message();
+  EXPECT_NE(s.reason.find("MuJoCo warning"), std::string::npos) << s.reason;
+  gift::RobotState st;
+  EXPECT_EQ(robot.read_state(st).code, StatusCode::kNotReady);  // stopped until start()
+  robot.set_pre_step({});
+  EXPECT_TRUE(robot.start().ok());
+}
+
+TEST(MujocoRobot, RunawayJointSpeedIsDivergence) {
+  MujocoRobot robot(arm_model(false));
+  ASSERT_TRUE(robot.start().ok());
+  robot.set_pre_step([](const mjModel*, mjData* d) {
+    if (d->time > 0.1) d->qvel[6] = 50.0;  // rad/s, far beyond any iiwa joint
+  });
+  const gift::Status s = robot.wait(0.5);
+  EXPECT_EQ(s.code, StatusCode::kDiverged) << s.message();
+  EXPECT_NE(s.reason.find("speed"), std::string::npos) << s.reason;
+}
+
+TEST(MujocoRobot, MissingNamesAreInputErrors) {
+  MujocoRobotOptions o;
+  o.tcp_site = "no_such_site";
+  try {
+    MujocoRobot robot(arm_model(false), o);
+    FAIL() << "accepted a missing site";
+  } catch (const gift::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_site"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MujocoRobot, DepthWithoutRendererIsNotReady) {
+  MujocoRobot robot(arm_model(false));
+  ASSERT_TRUE(robot.start().ok());
+  gift::DepthImage image;
+  const gift::Status s = robot.capture_depth(image);
+  EXPECT_EQ(s.code, StatusCode::kNotReady);
+  EXPECT_TRUE(image.depth_m.empty());
+}
+
+}  // namespace
+}  // namespace sim
