@@ -34,3 +34,13 @@ gift_test(sim/world/mjcf_model_test.cc LABELS fast LIBS sim)
 gift_test(sim/backend/mujoco_robot_test.cc LABELS fast LIBS sim)
 gift_test(sim/apps/cli_test.cc LABELS fast)
 add_dependencies(sim_apps_cli_test gift_cli)
+# Models, scenes and the camera (sim/camera renders with OSMesa: not `fast`,
+# Mesa's JIT is slow and leak-noisy under the sanitizers).
+gift_test(gift/robot/urdf_kinematics_test.cc LABELS fast)
+gift_test(models/fk_agreement_test.cc LABELS fast LIBS sim)
+gift_test(models/scenes_test.cc LABELS fast LIBS sim)
+gift_test(sim/camera/depth_noise_test.cc LABELS fast LIBS sim)
+gift_test(sim/camera/point_cloud_test.cc LABELS fast LIBS sim)
+gift_test(sim/camera/depth_camera_test.cc LIBS sim)
+gift_test(sim/apps/commands/sim_render_command_test.cc LIBS sim)
+add_dependencies(sim_apps_commands_sim_render_command_test gift_cli)

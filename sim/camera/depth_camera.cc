@@ -95,6 +95,8 @@ Eigen::Isometry3d DepthCamera::X_WC(const mjData& d) const {
 
 void DepthCamera::render(const mjData& d, gift::DepthImage* depth, RgbImage* rgb) {
   OffscreenGlContext::instance().make_current();
+  // Every camera has its own framebuffer object in the one GL context: bind ours.
+  mjr_setBuffer(mjFB_OFFSCREEN, context_.get());
   const mjModel* m = model_.get();
   const int W = options_.width, H = options_.height;
   mjvCamera cam;
