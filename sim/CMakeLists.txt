@@ -3,6 +3,11 @@ add_library(sim STATIC
   world/mjcf_model.cc
   backend/diff_ik.cc
   backend/mujoco_robot.cc
+  world/mjcf_compose.cc
+  demo/waypoints.cc
+  demo/demonstration.cc
+  demo/kinesthetic_teacher.cc
+  demo/replay.cc
   camera/gl_context.cc
   camera/depth_camera.cc
   camera/depth_noise.cc

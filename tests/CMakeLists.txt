@@ -32,6 +32,7 @@ gift_test(gift/motion/blend_test.cc LABELS fast)
 gift_test(gift/robot/move_to_test.cc LABELS fast)
 gift_test(sim/world/mjcf_model_test.cc LABELS fast LIBS sim)
 gift_test(sim/backend/mujoco_robot_test.cc LABELS fast LIBS sim)
+gift_test(sim/demo/teach_replay_test.cc LABELS fast LIBS sim)
 gift_test(sim/apps/cli_test.cc LABELS fast)
 add_dependencies(sim_apps_cli_test gift_cli)
 # Models, scenes and the camera (sim/camera renders with OSMesa: not `fast`,

@@ -704,17 +704,36 @@ Status MujocoRobot::grasp(double force_n) {
   return run_gripper_until_stopped(0.0, true);
 }
 
+void MujocoRobot::command_gripper_width(double width_m) {
+  gripper_mode_ = GripperMode::kWidth;
+  gripper_target_width_m_ = width_m;
+}
+
+void MujocoRobot::command_gripper_force(double force_n) {
+  gripper_mode_ = GripperMode::kForce;
+  gripper_force_n_ = force_n;
+}
+
 Status MujocoRobot::capture_depth(gift::DepthImage& image) {
   if (!started_) return Status::Error(StatusCode::kNotReady, "robot not started");
-  if (!depth_renderer_) {
-    return Status::Error(StatusCode::kNotReady,
-                         "no depth renderer attached to the MuJoCo robot (sim/camera)");
-  }
   const mjModel* m = model_.get();
   mj_kinematics(m, data_);
   mj_comPos(m, data_);
   mj_camlight(m, data_);
-  return depth_renderer_(m, data_, image);
+  if (depth_renderer_) return depth_renderer_(m, data_, image);
+  if (camera_ < 0) {
+    return Status::Error(StatusCode::kNotReady, "the model has no camera '" + options_.camera + "'");
+  }
+  try {
+    if (!depth_sensor_) {
+      depth_sensor_ = std::make_unique<DepthSensor>(model_, options_.camera, options_.camera_options,
+                                                    options_.depth_noise);
+    }
+    image = depth_sensor_->capture(*data_);
+  } catch (const std::exception& e) {
+    return Status::Error(StatusCode::kFailed, std::string("depth capture: ") + e.what());
+  }
+  return Status::Ok();
 }
 
 }  // namespace sim

@@ -34,6 +34,7 @@
 
 #include "gift/robot/robot_interface.h"
 #include "sim/backend/diff_ik.h"
+#include "sim/camera/depth_camera.h"
 #include "sim/world/mjcf_model.h"
 
 namespace sim {
@@ -53,12 +54,14 @@ struct MujocoRobotOptions {
   double finger_width_offset_m = 0.0;
   double finger_width_per_m = 1.0;
   std::string camera = "wrist_camera";
+  CameraOptions camera_options;        // 640 x 480, the MJCF camera's fovy
+  DepthNoiseOptions depth_noise;       // sim/camera/depth_noise.h
   std::string home_keyframe = "home";
   std::vector<double> home_q;  // 7, rad; used when the model has no home keyframe
 
   // Joint impedance (N m/rad, N m s/rad), per arm joint.
-  std::vector<double> kp = {1200, 1200, 800, 800, 300, 200, 100};
-  std::vector<double> kd = {80, 80, 50, 50, 20, 12, 6};
+  std::vector<double> kp = {4000, 4000, 2500, 2500, 1000, 600, 300};
+  std::vector<double> kd = {150, 150, 90, 90, 35, 20, 10};
   // Joint speed limits (rad/s): iiwa 14 R820 85, 85, 100, 75, 130, 135, 135 deg/s (NOTES.md),
   // times velocity_limit_fraction.
   std::vector<double> qd_max = {1.4835, 1.4835, 1.7453, 1.3090, 2.2689, 2.3562, 2.3562};
@@ -129,7 +132,13 @@ class MujocoRobot : public gift::RobotInterface {
   using StepHook = std::function<void(const mjModel*, mjData*)>;
   void set_pre_step(StepHook hook) { pre_step_ = std::move(hook); }
   void set_observer(StepHook hook) { observer_ = std::move(hook); }
-  // Depth capture: until a renderer is attached capture_depth() returns kNotReady.
+  // Non-blocking gripper commands (the physics runs on in the caller's
+  // loop, e.g. while a teaching hand keeps moving).
+  void command_gripper_width(double width_m);
+  void command_gripper_force(double force_n);
+  // Depth capture: by default a sim::DepthSensor on options.camera (created
+  // on the first capture: the GL context costs tens of ms). A renderer set
+  // here replaces it (tests, other sensors).
   using DepthRenderer = std::function<gift::Status(const mjModel*, mjData*, gift::DepthImage&)>;
   void set_depth_renderer(DepthRenderer renderer) { depth_renderer_ = std::move(renderer); }
 
@@ -192,6 +201,7 @@ class MujocoRobot : public gift::RobotInterface {
   double last_position_error_m_ = 0.0;   // of the last task-space control step
   double last_rotation_error_rad_ = 0.0;
   DepthRenderer depth_renderer_;
+  std::unique_ptr<DepthSensor> depth_sensor_;
 };
 
 }  // namespace sim

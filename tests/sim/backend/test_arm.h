@@ -50,7 +50,7 @@ inline std::string test_arm_mjcf(bool with_block = true) {
                     <geom type="cylinder" size="0.04 0.02" pos="0 0 0.025" mass="0.3"/>
                     <body name="palm" pos="0 0 0.045">
                       <geom type="box" size="0.04 0.05 0.045" pos="0 0 0.045" mass="0.9"/>
-                      <camera name="wrist_camera" pos="0.06 0 0.04" xyaxes="0 -1 0 1 0 0" fovy="45"/>
+                      <camera name="wrist_camera" pos="0.06 0 0.04" xyaxes="0 1 0 1 0 0" fovy="45"/>
                       <site name="tcp" pos="0 0 0.14"/>
                       <body name="finger_left" pos="0 0 0.09">
                         <joint name="pg70_finger_left" type="slide" axis="0 1 0" range="0 0.035" damping="5" armature="0.01"/>
