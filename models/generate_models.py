@@ -256,6 +256,10 @@ def urdf_link(name, m, com, inertia, shape, shape_pos):
       <mass value="{fmt(m)}"/>
       <inertia ixx="{fmt(ix)}" ixy="0" ixz="0" iyy="{fmt(iy)}" iyz="0" izz="{fmt(iz)}"/>
     </inertial>
+    <visual>
+      <origin xyz="{fmt(*shape_pos)}" rpy="0 0 0"/>
+      <geometry>{shape}</geometry>
+    </visual>
     <collision>
       <origin xyz="{fmt(*shape_pos)}" rpy="0 0 0"/>
       <geometry>{shape}</geometry>

@@ -7,6 +7,10 @@
       <mass value="5"/>
       <inertia ixx="0.0204609375" ixy="0" ixz="0" iyy="0.0204609375" iyz="0" izz="0.02025"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.07875" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.09" length="0.1575"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0 0 0.07875" rpy="0 0 0"/>
       <geometry><cylinder radius="0.09" length="0.1575"/></geometry>
@@ -18,6 +22,10 @@
       <mass value="5.8"/>
       <inertia ixx="0.0269246875" ixy="0" ixz="0" iyy="0.0269246875" iyz="0" izz="0.01421"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.10125" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.07" length="0.2025"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0 0 0.10125" rpy="0 0 0"/>
       <geometry><cylinder radius="0.07" length="0.2025"/></geometry>
@@ -37,6 +45,10 @@
       <mass value="6.4"/>
       <inertia ixx="0.03014413333" ixy="0" ixz="0" iyy="0.03014413333" iyz="0" izz="0.01568"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.10225" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.07" length="0.2045"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0 0 0.10225" rpy="0 0 0"/>
       <geometry><cylinder radius="0.07" length="0.2045"/></geometry>
@@ -56,6 +68,10 @@
       <mass value="3.5"/>
       <inertia ixx="0.01724194792" ixy="0" ixz="0" iyy="0.01724194792" iyz="0" izz="0.00739375"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.10775" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.065" length="0.2155"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0 0 0.10775" rpy="0 0 0"/>
       <geometry><cylinder radius="0.065" length="0.2155"/></geometry>
@@ -75,6 +91,10 @@
       <mass value="3.5"/>
       <inertia ixx="0.01362528125" ixy="0" ixz="0" iyy="0.01362528125" iyz="0" izz="0.00739375"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.09225" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.065" length="0.1845"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0 0 0.09225" rpy="0 0 0"/>
       <geometry><cylinder radius="0.065" length="0.1845"/></geometry>
@@ -94,6 +114,10 @@
       <mass value="3.5"/>
       <inertia ixx="0.01669507292" ixy="0" ixz="0" iyy="0.01669507292" iyz="0" izz="0.0063"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.10775" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.2155"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0 0 0.10775" rpy="0 0 0"/>
       <geometry><cylinder radius="0.06" length="0.2155"/></geometry>
@@ -113,6 +137,10 @@
       <mass value="1.8"/>
       <inertia ixx="0.00260415" ixy="0" ixz="0" iyy="0.00260415" iyz="0" izz="0.00324"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.0405" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.081"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0 0 0.0405" rpy="0 0 0"/>
       <geometry><cylinder radius="0.06" length="0.081"/></geometry>
@@ -132,6 +160,10 @@
       <mass value="1.2"/>
       <inertia ixx="0.00081" ixy="0" ixz="0" iyy="0.00081" iyz="0" izz="0.001215"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.045"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0 0 0.0225" rpy="0 0 0"/>
       <geometry><cylinder radius="0.045" length="0.045"/></geometry>
@@ -157,6 +189,10 @@
       <mass value="1"/>
       <inertia ixx="0.001206666667" ixy="0" ixz="0" iyy="0.0009666666667" iyz="0" izz="0.001093333333"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.045" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.1 0.09"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0 0 0.045" rpy="0 0 0"/>
       <geometry><box size="0.08 0.1 0.09"/></geometry>

@@ -163,6 +163,44 @@ TEST(DepthCamera, SensorIsDeterministicPerSeed) {
   EXPECT_EQ(exact.capture(*w.data).depth_m, cam.render_depth(*w.data).depth_m);
 }
 
+TEST(DepthCamera, RenderedGroundDropsOutAtGrazingAngles) {
+  // The tilted camera sees the ground from about 20 to 80 deg off its normal.
+  // With noise on, ground pixels seen more than 60 deg off the normal vanish
+  // and those under 55 deg survive.
+  World w;
+  DepthCamera cam(w.model, "tilted", {320, 240});
+  const gift::DepthImage exact = cam.render_depth(*w.data);
+  gift::DepthImage noisy = exact;
+  DepthNoiseOptions noise;
+  noise.max_range_m = 10.0;
+  apply_depth_noise(noisy, noise);
+  const Eigen::Isometry3d X_WC = exact.X_WC.isometry();
+  const gift::CameraIntrinsics& K = exact.intrinsics;
+  int steep_kept = 0, steep = 0, shallow_kept = 0, shallow = 0;
+  for (int v = 3; v < K.height - 3; ++v)
+    for (int u = 3; u < K.width - 3; ++u) {
+      const double z = exact.at(u, v);
+      if (z <= 0) continue;
+      const Eigen::Vector3d p_W = X_WC * Eigen::Vector3d((u - K.cx) / K.fx * z, (v - K.cy) / K.fy * z, z);
+      if (std::abs(p_W.z()) > 1e-3 || (std::abs(p_W.x() - 0.15) < 0.08 && std::abs(p_W.y() - 0.05) < 0.08))
+        continue;  // ground pixels away from the cube only
+      const Eigen::Vector3d ray = (p_W - X_WC.translation()).normalized();
+      const double angle_deg = std::acos(std::abs(ray.z())) * 180 / M_PI;
+      const bool kept = noisy.at(u, v) > 0;
+      if (angle_deg > 61) {
+        ++steep;
+        steep_kept += kept;
+      } else if (angle_deg < 55) {
+        ++shallow;
+        shallow_kept += kept;
+      }
+    }
+  ASSERT_GT(steep, 1000);
+  ASSERT_GT(shallow, 1000);
+  EXPECT_EQ(steep_kept, 0);
+  EXPECT_GT(shallow_kept, 0.99 * shallow);
+}
+
 TEST(DepthCamera, UnknownCameraNamesItAndListsTheOthers) {
   World w;
   try {
