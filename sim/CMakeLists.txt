@@ -3,6 +3,7 @@ add_library(sim STATIC
   world/mjcf_model.cc
   backend/diff_ik.cc
   backend/mujoco_robot.cc
+  backend/backend_bench.cc
   world/mjcf_compose.cc
   demo/waypoints.cc
   demo/demonstration.cc
@@ -29,6 +30,11 @@ add_executable(gift_cli
   apps/commands/path_command.cc
   apps/commands/bench_command.cc
   apps/commands/sim_render_command.cc
+  apps/commands/sim_bench_command.cc
+  apps/commands/sim_teach_command.cc
+  apps/commands/sim_replay_command.cc
 )
 set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)
 target_link_libraries(gift_cli PRIVATE sim gift CLI11::CLI11 nlohmann_json::nlohmann_json)
+# `gift sim bench` finds its default scene in the source tree.
+target_compile_definitions(gift_cli PRIVATE GIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
   CLI::App* sim_cmd = app.add_subcommand("sim", "The MuJoCo bench: render, bench, teach, replay");
   sim_cmd->require_subcommand(1);
   gift_cli::add_sim_render_command(*sim_cmd);
+  gift_cli::add_sim_bench_command(*sim_cmd);
+  gift_cli::add_sim_teach_command(*sim_cmd);
+  gift_cli::add_sim_replay_command(*sim_cmd);
 
   return gift_cli::run(app, argc, argv);
 }

@@ -10,5 +10,8 @@ void add_sclerp_command(CLI::App& root);        // gift sclerp
 void add_path_command(CLI::App& root);          // gift path rebuild
 void add_bench_motion_command(CLI::App& bench);  // gift bench motion
 void add_sim_render_command(CLI::App& sim);       // gift sim render
+void add_sim_bench_command(CLI::App& sim);        // gift sim bench
+void add_sim_teach_command(CLI::App& sim);        // gift sim teach
+void add_sim_replay_command(CLI::App& sim);       // gift sim replay
 
 }  // namespace gift_cli
