@@ -68,6 +68,25 @@ TEST(TeachReplay, PickAndPlaceRoundTrip) {
   EXPECT_NEAR(p[1], -0.15, 0.01);
 }
 
+TEST(TeachReplay, TeachingIsDeterministic) {
+  std::istringstream in(
+      "1.0 0.5 0.05 0.3 0 -0.70711 0.70711 0\n"
+      "1.5 0.5 0.05 0.3 0 -0.70711 0.70711 0 gripper close\n"
+      "2.0 0.45 0.0 0.35 0 1 0 0 gripper open\n");
+  const std::vector<Waypoint> wps = read_waypoints(in, "wp");
+  const TeachResult a = teach(kScene, wps);
+  const TeachResult b = teach(kScene, wps);
+  ASSERT_TRUE(a.status.ok() && b.status.ok()) << a.status.message() << b.status.message();
+  ASSERT_EQ(a.demo.poses.size(), b.demo.poses.size());
+  for (size_t i = 0; i < a.demo.poses.size(); ++i) {
+    ASSERT_EQ(a.demo.poses[i].X_WG.coeffs(), b.demo.poses[i].X_WG.coeffs()) << i;
+  }
+  EXPECT_EQ(a.demo.gripper_width_m, b.demo.gripper_width_m);
+  // The hand moved the arm: the last pose is where the last waypoint is.
+  EXPECT_LT(gift::translation_distance(a.demo.poses.back().X_WG, wps.back().X_WG), 0.005);
+  EXPECT_LT(gift::rotation_angle_between(a.demo.poses.back().X_WG, wps.back().X_WG), 0.02);
+}
+
 TEST(Waypoints, RejectsMalformedLines) {
   const char* bad[] = {
       "1 0 0 0 1 0 0\n",                        // 7 numbers
