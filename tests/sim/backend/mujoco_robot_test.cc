@@ -7,6 +7,7 @@
 
 #include "gift/core/error.h"
 #include "gift/robot/move_to.h"
+#include "sim/world/mjcf_compose.h"
 #include "sim/world/mjcf_model.h"
 #include "tests/sim/backend/test_arm.h"
 
@@ -82,6 +83,27 @@ TEST(MujocoRobot, UnreachableGoalReturnsStatusNotHang) {
   EXPECT_LT(robot.time_s() - t0, 2.0 + 2.1);  // trajectory + settle timeout
   // Still healthy: it can come back.
   EXPECT_TRUE(gift::move_to_pose(robot, X0, 3.0).ok());
+}
+
+TEST(MujocoRobot, ArmHittingAnObstacleIsACollision) {
+  // A post next to the elbow; swinging the arm sideways drives link 4 into it.
+  const ModelPtr m = load_mjcf_string(
+      insert_into_mjcf(testing::test_arm_mjcf(false),
+                       "<worldbody><geom name='post' type='box' pos='0.15 0.2 0.7' size='0.03 0.03 0.3'/>"
+                       "</worldbody>",
+                       "post"),
+      "test_arm_post.xml");
+  MujocoRobot robot(m);
+  ASSERT_TRUE(robot.start().ok());
+  const gift::DualQuaternion X0 = robot.tcp_pose();
+  const gift::Status s =
+      gift::move_to_pose(robot, shifted(X0, Eigen::Vector3d(-0.1, 0.45, 0.0), Eigen::Vector3d::Zero()), 2.0);
+  EXPECT_EQ(s.code, StatusCode::kCollision) << s.message();
+  EXPECT_NE(s.reason.find("link"), std::string::npos) << s.reason;
+  // It stops there and holds (after bouncing off the post a little).
+  const gift::DualQuaternion X_stop = robot.tcp_pose();
+  ASSERT_TRUE(robot.wait(0.5).ok());
+  EXPECT_LT(gift::translation_distance(X_stop, robot.tcp_pose()), 0.03);
 }
 
 TEST(MujocoRobot, JointLimitsRespectedWhileTracking) {
