@@ -1,7 +1,6 @@
 #include "sim/camera/depth_noise.h"
 
 #include <cmath>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -11,6 +10,55 @@
 
 namespace sim {
 namespace {
+
+// splitmix64: seeds the state and mixes (seed, stream) into independent streams.
+std::uint64_t splitmix64(std::uint64_t& x) {
+  std::uint64_t z = (x += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+// Standard normal samples: xoshiro256** uniform bits, Box-Muller pairs.
+class NormalStream {
+ public:
+  NormalStream(std::uint64_t seed, std::uint64_t stream) {
+    std::uint64_t x = seed;
+    const std::uint64_t mixed = splitmix64(x) ^ (stream * 0xD1B54A32D192ED03ULL);
+    x = mixed;
+    for (auto& w : s_) w = splitmix64(x);
+  }
+  double next() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    // u1 in (0, 1], u2 in [0, 1): 53-bit uniforms.
+    const double u1 = ((bits() >> 11) + 1) * 0x1.0p-53;
+    const double u2 = (bits() >> 11) * 0x1.0p-53;
+    const double rho = std::sqrt(-2.0 * std::log(u1));
+    spare_ = rho * std::sin(2.0 * M_PI * u2);
+    has_spare_ = true;
+    return rho * std::cos(2.0 * M_PI * u2);
+  }
+
+ private:
+  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  std::uint64_t bits() {
+    const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
+    const std::uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = rotl(s_[3], 45);
+    return result;
+  }
+  std::uint64_t s_[4];
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
 
 void check_options(const DepthNoiseOptions& o) {
   auto bad = [](const std::string& what, const std::string& why) {
@@ -47,9 +95,13 @@ void apply_depth_noise(gift::DepthImage& image, const DepthNoiseOptions& o, std:
   }
   const std::vector<float>& z = image.depth_m;  // exact input (copied below before writing)
   auto at = [&](int u, int v) { return z[size_t(v) * W + u]; };
+  // Back-projection factors: p_C(u, v) = z (xr[u], yr[v], 1).
+  std::vector<double> xr(static_cast<size_t>(W)), yr(static_cast<size_t>(H));
+  for (int u = 0; u < W; ++u) xr[size_t(u)] = (u - K.cx) / K.fx;
+  for (int v = 0; v < H; ++v) yr[size_t(v)] = (v - K.cy) / K.fy;
   auto point = [&](int u, int v) {
     const double d = at(u, v);
-    return Eigen::Vector3d((u - K.cx) / K.fx * d, (v - K.cy) / K.fy * d, d);
+    return Eigen::Vector3d(xr[size_t(u)] * d, yr[size_t(v)] * d, d);
   };
 
   std::vector<char> drop(z.size(), 0);
@@ -78,25 +130,24 @@ void apply_depth_noise(gift::DepthImage& image, const DepthNoiseOptions& o, std:
       // Grazing: normal from central (or one-sided at the border) differences.
       const int u0 = u > 0 ? u - 1 : u, u1 = u < W - 1 ? u + 1 : u;
       const int v0 = v > 0 ? v - 1 : v, v1 = v < H - 1 ? v + 1 : v;
-      if (at(u0, v) <= 0 || at(u1, v) <= 0 || at(u, v0) <= 0 || at(u, v1) <= 0) continue;
       const Eigen::Vector3d n = (point(u1, v) - point(u0, v)).cross(point(u, v1) - point(u, v0));
-      const Eigen::Vector3d ray = point(u, v);
-      const double nn = n.norm();
-      if (nn <= 0) continue;
-      if (std::fabs(n.dot(ray)) / (nn * ray.norm()) < cos_max) drop[size_t(v) * W + u] = 1;
+      const Eigen::Vector3d ray(xr[size_t(u)], yr[size_t(v)], 1.0);
+      const double nn2 = n.squaredNorm();
+      if (nn2 <= 0) continue;
+      // |cos| < cos_max  <=>  (n . ray)^2 < cos_max^2 |n|^2 |ray|^2
+      const double c = n.dot(ray);
+      if (c * c < cos_max * cos_max * nn2 * ray.squaredNorm()) drop[size_t(v) * W + u] = 1;
     }
   }
 
-  // One random stream per (seed, stream): SplitMix-style mixing of the two.
-  std::uint64_t s = o.seed * 0x9E3779B97F4A7C15ULL ^ (stream + 0xD1B54A32D192ED03ULL);
-  s ^= s >> 31;
-  std::mt19937_64 rng(s);
-  std::normal_distribution<double> normal(0.0, 1.0);
+  // One random stream per (seed, stream). Our own generator and Box-Muller
+  // transform, so images are identical across standard libraries.
+  NormalStream normal(o.seed, stream);
   std::vector<float> out(z.size(), 0.0f);
   for (size_t i = 0; i < z.size(); ++i) {
     const double d = z[i];
     if (d <= 0 || drop[i] || d < o.min_range_m || d > o.max_range_m) continue;
-    double noisy = d + depth_sigma_m(o, d) * normal(rng);
+    double noisy = d + depth_sigma_m(o, d) * normal.next();
     if (o.quantum_m > 0) noisy = std::round(noisy / o.quantum_m) * o.quantum_m;
     if (noisy < o.min_range_m || noisy > o.max_range_m) continue;
     out[i] = float(noisy);

@@ -1,10 +1,13 @@
 // gift sim render SCENE [--camera NAME] --depth OUT.png [--cloud OUT.ply] [--rgb OUT.png]
 //                 [--noise on|off] [--seed N] [--width W --height H] [--fovy DEG]
 //                 [--keyframe NAME] [--json OUT] [--bench [--repeats N]]
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -76,11 +79,27 @@ void run_sim_render(const SimRenderArgs& args) {
               p_WC.z(), q_WC.w(), q_WC.x(), q_WC.y(), q_WC.z());
   std::printf("valid pixels %ld of %d  noise %s\n", long(points_W.cols()), K.width * K.height,
               args.noise.c_str());
-  double render_ms = -1.0;
+  double render_ms = -1.0, noise_ms = -1.0;
   if (args.bench) {
     render_ms = sim::median_depth_render_ms(camera, *data, args.repeats);
     std::printf("render_depth_ms %.2f  (median of %d depth renders, %d x %d)\n", render_ms,
                 args.repeats, K.width, K.height);
+    // The noise model's own cost on the exact image (enabled regardless of --noise).
+    const gift::DepthImage exact = camera.render_depth(*data);
+    sim::DepthNoiseOptions timed = noise;
+    timed.enabled = true;
+    std::vector<double> ms;
+    for (int i = 0; i < args.repeats; ++i) {
+      gift::DepthImage copy = exact;
+      const auto t0 = std::chrono::steady_clock::now();
+      sim::apply_depth_noise(copy, timed, std::uint64_t(i));
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                       .count());
+    }
+    std::sort(ms.begin(), ms.end());
+    noise_ms = ms[ms.size() / 2];
+    std::printf("depth_noise_ms %.2f  (median of %d applications of the noise model)\n", noise_ms,
+                args.repeats);
   }
   if (!args.json_path.empty()) {
     nlohmann::json j = {
@@ -93,7 +112,10 @@ void run_sim_render(const SimRenderArgs& args) {
         {"valid_pixels", points_W.cols()},
         {"noise", noise.enabled},
         {"seed", args.seed}};
-    if (args.bench) j["render_depth_ms"] = render_ms;
+    if (args.bench) {
+      j["render_depth_ms"] = render_ms;
+      j["depth_noise_ms"] = noise_ms;
+    }
     std::ofstream out(args.json_path);
     if (!out) throw gift::InputError("--json '" + args.json_path + "'", "cannot be written");
     out << j.dump(2) << '\n';
