@@ -53,6 +53,11 @@ TEST_P(SceneTest, LoadsHasNamesAndStepsCleanly) {
     mj_step(m, d.get());
   }
   for (int w = 0; w < mjNWARNING; ++w) EXPECT_EQ(d->warning[w].number, 0) << GetParam() << " warning " << w;
+  // Held by PD + gravity compensation the TCP stays put (well-conditioned arm dynamics).
+  const int tcp = mj_name2id(m, mjOBJ_SITE, "tcp");
+  EXPECT_NEAR(d->site_xpos[3 * tcp + 0], 0.55, 1e-3) << GetParam();
+  EXPECT_NEAR(d->site_xpos[3 * tcp + 1], 0.0, 1e-3) << GetParam();
+  EXPECT_NEAR(d->site_xpos[3 * tcp + 2], 0.45, 1e-3) << GetParam();
   for (int i = 0; i < m->nq; ++i) ASSERT_TRUE(std::isfinite(d->qpos[i])) << GetParam();
   // Nothing fell through the table or flew off.
   for (int b = 1; b < m->nbody; ++b) {
@@ -70,6 +75,23 @@ TEST(Scenes, StandaloneModelsLoad) {
     const sim::ModelPtr m = sim::load_mjcf_file(source(f));
     EXPECT_TRUE(m) << f;
   }
+}
+
+TEST(Scenes, MassesAreThePublishedOnes) {
+  const sim::ModelPtr model = sim::load_mjcf_file(source("models/iiwa14_pg70.xml"));
+  const mjModel* m = model.get();
+  const double link_kg[7] = {5.8, 6.4, 3.5, 3.5, 3.5, 1.8, 1.2};
+  for (int i = 0; i < 7; ++i) {
+    const std::string name = "iiwa_link" + std::to_string(i + 1);
+    const int b = mj_name2id(m, mjOBJ_BODY, name.c_str());
+    ASSERT_GE(b, 0) << name;
+    EXPECT_NEAR(m->body_mass[b], link_kg[i], 1e-9) << name;
+  }
+  // The PG70 is about 1 kg: palm + two fingers.
+  double gripper = 0;
+  for (const char* b : {"pg70_palm", "pg70_finger_left", "pg70_finger_right"})
+    gripper += m->body_mass[mj_name2id(m, mjOBJ_BODY, b)];
+  EXPECT_NEAR(gripper, 1.0, 1e-9);
 }
 
 TEST(Scenes, ClutterHasFourOrMoreFreeObjects) {
