@@ -607,6 +607,19 @@ Status MujocoRobot::follow_joint_trajectory(const gift::JointTrajectory& traject
     return Status::Error(StatusCode::kInvalidArgument,
                          "trajectory times must be finite and strictly increasing");
   }
+  // Joint speeds implied by the points, against the (fractional) speed limits.
+  for (size_t k = 1; k < trajectory.size(); ++k) {
+    const double h = trajectory[k].t_s - trajectory[k - 1].t_s;
+    for (int i = 0; i < n; ++i) {
+      const double v = std::abs(trajectory[k].q[i] - trajectory[k - 1].q[i]) / h;
+      if (v > qd_max_[i] + 1e-9) {
+        return Status::Error(StatusCode::kInvalidArgument,
+                             "joint trajectory point " + std::to_string(k) + ": joint " + std::to_string(i + 1) +
+                                 fmt(" would move at %.2f rad/s, above its limit %.2f rad/s", v, qd_max_[i]) +
+                                 "; slow the trajectory down");
+      }
+    }
+  }
   const double dev = (trajectory[0].q - arm_q()).cwiseAbs().maxCoeff();
   if (dev > 0.05) {
     return Status::Error(StatusCode::kInvalidArgument,

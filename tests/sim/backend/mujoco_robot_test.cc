@@ -140,6 +140,12 @@ TEST(MujocoRobot, JointTrajectoryBeyondLimitIsRejected) {
   EXPECT_NE(s.reason.find("joint 4"), std::string::npos) << s.reason;
 
   traj[1].q = st.joints.q;
+  traj[1].q[6] += 2.5;  // 2.5 rad in 1 s: above joint 7 135 deg/s x 0.9 = 2.12 rad/s
+  const gift::Status fast = robot.follow_joint_trajectory(traj);
+  EXPECT_EQ(fast.code, StatusCode::kInvalidArgument) << fast.message();
+  EXPECT_NE(fast.reason.find("joint 7"), std::string::npos) << fast.reason;
+
+  traj[1].q = st.joints.q;
   traj[1].q[0] += 0.5;
   traj[1].q[5] -= 0.3;
   const gift::Status ok = robot.follow_joint_trajectory(traj);
