@@ -83,6 +83,13 @@ class DepthSensor {
   DepthSensor(ModelPtr model, const std::string& camera_name, const CameraOptions& camera = {},
               const DepthNoiseOptions& noise = {});
   gift::DepthImage capture(const mjData& d);
+  // Starts the random stream again at frame 0 (a new trial), optionally with a new seed.
+  void reset(std::uint64_t seed) {
+    noise_.seed = seed;
+    frame_ = 0;
+  }
+  void reset() { frame_ = 0; }
+  std::uint64_t frames_captured() const { return frame_; }
   DepthCamera& camera() { return camera_; }
   const DepthNoiseOptions& noise() const { return noise_; }
 

@@ -157,6 +157,10 @@ TEST(DepthCamera, SensorIsDeterministicPerSeed) {
   EXPECT_EQ(a0.depth_m, b0.depth_m);
   EXPECT_EQ(a1.depth_m, b1.depth_m);
   EXPECT_NE(a0.depth_m, a1.depth_m);  // successive frames draw new noise
+  a.reset();
+  EXPECT_EQ(a.capture(*w.data).depth_m, a0.depth_m);  // a new trial repeats frame 0
+  a.reset(10);
+  EXPECT_NE(a.capture(*w.data).depth_m, a0.depth_m);
   noise.enabled = false;
   DepthSensor exact(w.model, "tilted", {160, 120}, noise);
   DepthCamera cam(w.model, "tilted", {160, 120});

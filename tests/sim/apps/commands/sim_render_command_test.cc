@@ -40,6 +40,23 @@ TEST(SimRenderCommand, WritesDepthPngAndCloud) {
   EXPECT_NE(r.out.find("fx 579.411"), std::string::npos) << r.out;
 }
 
+TEST(SimRenderCommand, SameSeedSameImage) {
+  const std::string dir = ::testing::TempDir();
+  const std::string scene = "'" + source("scenes/clutter.xml") + "'";
+  for (const char* run : {"a", "b"}) {
+    const auto r = run_gift("sim render " + scene + " --width 320 --height 240 --seed 5 --depth " +
+                            dir + "/seed5" + run + ".png");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const auto r = run_gift("sim render " + scene + " --width 320 --height 240 --seed 6 --depth " +
+                          dir + "/seed6.png");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  int w, h;
+  const std::vector<float> a = sim::read_depth_png_m(dir + "/seed5a.png", &w, &h);
+  EXPECT_EQ(a, sim::read_depth_png_m(dir + "/seed5b.png", &w, &h));
+  EXPECT_NE(a, sim::read_depth_png_m(dir + "/seed6.png", &w, &h));
+}
+
 TEST(SimRenderCommand, BadInputExitsTwoAndNamesIt) {
   const std::string dir = ::testing::TempDir();
   auto r = run_gift("sim render '" + source("scenes/table.xml") + "' --camera nope --depth " + dir +
