@@ -24,6 +24,8 @@
   <worldbody>
     <light name="sun" directional="true" pos="0 0 3" dir="-0.3 0.2 -1" diffuse="0.7 0.7 0.7"/>
     <light name="fill" pos="1.5 -1.0 1.5" dir="-1 0.7 -1" diffuse="0.3 0.3 0.3" castshadow="false"/>
+    <!-- A fixed view of the bench from the front-left (videos, debugging). -->
+    <camera name="overview" pos="1.9 -1.3 1.1" xyaxes="0.6 0.8 0 -0.3 0.225 0.927" fovy="45"/>
     <geom name="floor" type="plane" pos="0 0 -0.75" size="3 3 0.1" material="floor"/>
     <body name="table">
       <geom name="table_top" type="box" pos="0.375 0 -0.02" size="0.625 0.6 0.02" material="table_wood"/>

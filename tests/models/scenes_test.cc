@@ -26,6 +26,7 @@ TEST_P(SceneTest, LoadsHasNamesAndStepsCleanly) {
   for (const char* s : {"tcp", "iiwa_flange", "wrist_camera_optical"})
     EXPECT_GE(mj_name2id(m, mjOBJ_SITE, s), 0) << s;
   EXPECT_GE(mj_name2id(m, mjOBJ_CAMERA, "wrist_camera"), 0);
+  EXPECT_GE(mj_name2id(m, mjOBJ_CAMERA, "overview"), 0);
   const int key = mj_name2id(m, mjOBJ_KEY, "home");
   ASSERT_GE(key, 0);
 
