@@ -284,13 +284,45 @@ def gen_urdf():
     out = ['<?xml version="1.0"?>', HEADER, '<robot name="iiwa14_pg70">']
     urdf_arm(out)
     px, py, pz = PALM
-    out.append(urdf_link("pg70_palm", PALM_MASS + 2 * FINGER_MASS, (0, 0, pz / 2),
+    out.append(urdf_link("pg70_palm", PALM_MASS, (0, 0, pz / 2),
                          (PALM_MASS * (py**2 + pz**2) / 12, PALM_MASS * (px**2 + pz**2) / 12,
                           PALM_MASS * (px**2 + py**2) / 12),
                          f'<box size="{fmt(px, py, pz)}"/>', (0, 0, pz / 2)))
     out.append(urdf_fixed("pg70_mount", "iiwa_flange", "pg70_palm", (0, 0, 0), (0, 0, 0)))
     out.append('  <link name="pg70_tcp"/>')
     out.append(urdf_fixed("pg70_tcp_joint", "pg70_palm", "pg70_tcp", (0, 0, TCP_Z), (0, 0, 0)))
+    # Jaws: frames as the MJCF finger bodies (origin at the flange frame at q = 0, sliding
+    # along +y_F (left) / -y_F (right)); geometry = finger plate + pad.
+    finger_t = 0.01
+    for side, sign in (("left", 1), ("right", -1)):
+        yf = sign * (PAD[1] + finger_t / 2)
+        ix = FINGER_MASS * (finger_t**2 + FINGER_LEN**2) / 12
+        out.append(f"""  <link name="pg70_finger_{side}">
+    <inertial>
+      <origin xyz="0 {fmt(yf)} {fmt(pz + FINGER_LEN / 2)}" rpy="0 0 0"/>
+      <mass value="{fmt(FINGER_MASS)}"/>
+      <inertia ixx="{fmt(ix)}" ixy="0" ixz="0" iyy="{fmt(ix)}" iyz="0" izz="{fmt(FINGER_MASS * (PAD[0]**2 + finger_t**2) / 12)}"/>
+    </inertial>
+    <visual>
+      <origin xyz="0 {fmt(yf)} {fmt(pz + FINGER_LEN / 2)}" rpy="0 0 0"/>
+      <geometry><box size="{fmt(PAD[0], finger_t, FINGER_LEN)}"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 {fmt(yf)} {fmt(pz + FINGER_LEN / 2)}" rpy="0 0 0"/>
+      <geometry><box size="{fmt(PAD[0], finger_t, FINGER_LEN)}"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 {fmt(sign * PAD[1] / 2)} {fmt(TCP_Z)}" rpy="0 0 0"/>
+      <geometry><box size="{fmt(*PAD)}"/></geometry>
+    </collision>
+  </link>
+  <joint name="pg70_finger_{side}" type="prismatic">
+    <parent link="pg70_palm"/>
+    <child link="pg70_finger_{side}"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 {sign} 0"/>
+    <limit lower="0" upper="{fmt(STROKE)}" velocity="0.1" effort="{fmt(JAW_FORCE)}"/>
+  </joint>""")
     # Optical frame: x_C = y_F, y_C = -x_F, z_C = z_F  ==  rotation about z_F by +90 deg.
     out.append('  <link name="wrist_camera_optical"/>')
     out.append(urdf_fixed("wrist_camera_joint", "pg70_palm", "wrist_camera_optical", CAM_POS,

@@ -186,7 +186,7 @@
   <link name="pg70_palm">
     <inertial>
       <origin xyz="0 0 0.045" rpy="0 0 0"/>
-      <mass value="1"/>
+      <mass value="0.8"/>
       <inertia ixx="0.001206666667" ixy="0" ixz="0" iyy="0.0009666666667" iyz="0" izz="0.001093333333"/>
     </inertial>
     <visual>
@@ -208,6 +208,58 @@
     <parent link="pg70_palm"/>
     <child link="pg70_tcp"/>
     <origin xyz="0 0 0.13" rpy="0 0 0"/>
+  </joint>
+  <link name="pg70_finger_left">
+    <inertial>
+      <origin xyz="0 0.011 0.12" rpy="0 0 0"/>
+      <mass value="0.1"/>
+      <inertia ixx="3.083333333e-05" ixy="0" ixz="0" iyy="3.083333333e-05" iyz="0" izz="8.333333333e-06"/>
+    </inertial>
+    <visual>
+      <origin xyz="0 0.011 0.12" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.01 0.06"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0.011 0.12" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.01 0.06"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.003 0.13" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.006 0.04"/></geometry>
+    </collision>
+  </link>
+  <joint name="pg70_finger_left" type="prismatic">
+    <parent link="pg70_palm"/>
+    <child link="pg70_finger_left"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="0" upper="0.035" velocity="0.1" effort="100"/>
+  </joint>
+  <link name="pg70_finger_right">
+    <inertial>
+      <origin xyz="0 -0.011 0.12" rpy="0 0 0"/>
+      <mass value="0.1"/>
+      <inertia ixx="3.083333333e-05" ixy="0" ixz="0" iyy="3.083333333e-05" iyz="0" izz="8.333333333e-06"/>
+    </inertial>
+    <visual>
+      <origin xyz="0 -0.011 0.12" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.01 0.06"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 -0.011 0.12" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.01 0.06"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.003 0.13" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.006 0.04"/></geometry>
+    </collision>
+  </link>
+  <joint name="pg70_finger_right" type="prismatic">
+    <parent link="pg70_palm"/>
+    <child link="pg70_finger_right"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 -1 0"/>
+    <limit lower="0" upper="0.035" velocity="0.1" effort="100"/>
   </joint>
   <link name="wrist_camera_optical"/>
   <joint name="wrist_camera_joint" type="fixed">

@@ -82,6 +82,48 @@ TEST(FkAgreement, CombinedRobotFlangeTcpAndCamera) {
   }
 }
 
+TEST(FkAgreement, JawFramesAgree) {
+  // Chains to the finger links: 7 arm joints + the jaw's prismatic joint; compared with
+  // the MJCF finger bodies' frames, over random arm and jaw positions.
+  const sim::ModelPtr model = sim::load_mjcf_file(source("models/iiwa14_pg70.xml"));
+  const mjModel* m = model.get();
+  std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
+  std::mt19937 rng(13);
+  for (const char* finger : {"pg70_finger_left", "pg70_finger_right"}) {
+    const gift::UrdfKinematics k =
+        gift::UrdfKinematics::from_file(source("models/iiwa14_pg70.urdf"), "iiwa_link0", finger);
+    ASSERT_EQ(k.dof(), 8);
+    EXPECT_EQ(k.joints()[7].name, finger);
+    EXPECT_EQ(k.joints()[7].type, gift::UrdfJointInfo::Type::kPrismatic);
+    const int body = mj_name2id(m, mjOBJ_BODY, finger);
+    ASSERT_GE(body, 0);
+    double worst_m = 0, worst_rad = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+      Eigen::VectorXd q(8);
+      for (int i = 0; i < 8; ++i) {
+        std::uniform_real_distribution<double> U(k.lower_limits()[i], k.upper_limits()[i]);
+        q[i] = U(rng);
+        const int jid = mj_name2id(m, mjOBJ_JOINT, k.joints()[i].name.c_str());
+        ASSERT_GE(jid, 0);
+        d->qpos[m->jnt_qposadr[jid]] = q[i];
+      }
+      mj_kinematics(m, d.get());
+      const Eigen::Isometry3d X = k.forward(q);
+      Eigen::Matrix3d R;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) R(r, c) = d->xmat[9 * body + 3 * r + c];
+      worst_m = std::max(worst_m, (X.translation() - Eigen::Vector3d(d->xpos + 3 * body)).norm());
+      worst_rad = std::max(worst_rad, angle_between(X.linear(), R));
+    }
+    EXPECT_LT(worst_m, 1e-6) << finger;
+    EXPECT_LT(worst_rad, 1e-6) << finger;
+    // Jaw limits agree.
+    const int jid = mj_name2id(m, mjOBJ_JOINT, finger);
+    EXPECT_NEAR(m->jnt_range[2 * jid], k.lower_limits()[7], 1e-12);
+    EXPECT_NEAR(m->jnt_range[2 * jid + 1], k.upper_limits()[7], 1e-12);
+  }
+}
+
 TEST(FkAgreement, LimitsAndTorquesAgree) {
   const gift::UrdfKinematics k = gift::UrdfKinematics::from_file(
       source("models/iiwa14/iiwa14.urdf"), "iiwa_link0", "iiwa_flange");
