@@ -66,7 +66,9 @@ TEST(ScrewMotion, EndsAtTheGoalAtRestAlongOneScrew) {
     const DualQuaternion rel = a.conjugate() * b;
     const ScrewParameters sp = screw_parameters(shortest(rel));
     const ScrewParameters si = screw_parameters(shortest(a.conjugate() * p[30].X_WG));
-    if (sp.angle_rad > 1e-3) EXPECT_NEAR(std::abs(si.axis.dot(sp.axis)), 1.0, 1e-6);
+    if (sp.angle_rad > 1e-3) {
+      EXPECT_NEAR(std::abs(si.axis.dot(sp.axis)), 1.0, 1e-6);
+    }
   }
 }
 

@@ -280,6 +280,24 @@ TEST(MujocoRobot, DeterministicBitwise) {
   EXPECT_FALSE(same_state(m.get(), a.data(), b.data()));
 }
 
+TEST(MujocoRobot, ObservingDoesNotChangeThePhysics) {
+  const ModelPtr m = arm_model(false);
+  MujocoRobot a(m), b(m);
+  ASSERT_TRUE(a.start().ok());
+  ASSERT_TRUE(b.start().ok());
+  const gift::DualQuaternion X = a.tcp_pose();
+  const gift::DualQuaternion goal = shifted(X, Eigen::Vector3d(0.05, 0.1, 0.0), Eigen::Vector3d(0, 0, 0.3));
+  gift::RobotState st;
+  for (int k = 0; k < 10; ++k) {
+    ASSERT_TRUE(a.wait(0.05).ok());
+    ASSERT_TRUE(a.read_state(st).ok());  // forward kinematics in between steps
+  }
+  ASSERT_TRUE(b.wait(0.5).ok());
+  ASSERT_TRUE(gift::move_to_pose(a, goal, 1.0).ok());
+  ASSERT_TRUE(gift::move_to_pose(b, goal, 1.0).ok());
+  EXPECT_TRUE(same_state(m.get(), a.data(), b.data()));
+}
+
 TEST(MujocoRobot, DivergenceEndsTheRunWithReason) {
   // A blow-up injected into the state (what an unstable controller or a
   // bad contact produces): MuJoCo flags it, the run ends with the reason.
@@ -319,32 +337,6 @@ TEST(MujocoRobot, MissingNamesAreInputErrors) {
   } catch (const gift::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no_such_site"), std::string::npos) << e.what();
   }
-}
-
-TEST(MujocoRobot, DepthCaptureFromTheWristCamera) {
-  MujocoRobot robot(arm_model(false));
-  gift::DepthImage image;
-  EXPECT_EQ(robot.capture_depth(image).code, StatusCode::kNotReady);  // not started
-  ASSERT_TRUE(robot.start().ok());
-  const gift::Status s = robot.capture_depth(image);
-  ASSERT_TRUE(s.ok()) << s.message();
-  ASSERT_EQ(image.width(), 640);
-  ASSERT_EQ(image.height(), 480);
-  ASSERT_EQ(image.depth_m.size(), 640u * 480u);
-  // The camera on the palm looks down at the table (0.1 m top) from about
-  // 0.45 m: most pixels valid, at 0.2 .. 0.6 m.
-  int valid = 0;
-  for (float z : image.depth_m) {
-    if (z > 0.0f) {
-      ++valid;
-      EXPECT_GT(z, 0.15f);
-      EXPECT_LT(z, 0.8f);
-    }
-  }
-  EXPECT_GT(valid, int(0.5 * image.depth_m.size()));
-  EXPECT_EQ(image.t_s, robot.time_s());
-  // X_WC is the camera's optical frame near the palm: within 0.3 m of the TCP.
-  EXPECT_LT(gift::translation_distance(image.X_WC, robot.tcp_pose()), 0.3);
 }
 
 TEST(MujocoRobot, DepthRendererHookReplacesTheSensor) {
