@@ -87,13 +87,26 @@ gift::Status run_contact_workload(const ModelPtr& model, const std::string& obje
   bool pinned = true;
   const int site = robot->tcp_site_id();
   const Eigen::Quaterniond q_GO(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+  // The block's far end 5 mm short of the palm (which is 0.04 m above the
+  // TCP in the PG70 model): its centre half its length minus that beyond the TCP.
+  double half_length_m = 0.0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] == body) half_length_m = std::max(half_length_m, m->geom_rbound[g]);
+  }
+  const int geom = m->body_geomadr[body];
+  if (geom >= 0 && m->geom_type[geom] == mjGEOM_BOX) half_length_m = m->geom_size[3 * geom + 2];
+  const double offset_m = std::max(0.0, half_length_m - 0.035);
   robot->set_pre_step([&](const mjModel*, mjData* d) {
     if (!pinned) return;
     const mjtNum* R = d->site_xmat + 9 * site;
     Eigen::Matrix3d Rm;
     Rm << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
     const Eigen::Quaterniond q = (Eigen::Quaterniond(Rm) * q_GO).normalized();
-    for (int k = 0; k < 3; ++k) d->qpos[qa + k] = d->site_xpos[3 * site + k];
+    // Centre on the tool axis, offset_m beyond the TCP: clear of the palm.
+    const Eigen::Vector3d p = Eigen::Vector3d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1],
+                                              d->site_xpos[3 * site + 2]) +
+                              Rm.col(2) * offset_m;
+    for (int k = 0; k < 3; ++k) d->qpos[qa + k] = p[k];
     d->qpos[qa + 3] = q.w(), d->qpos[qa + 4] = q.x(), d->qpos[qa + 5] = q.y(), d->qpos[qa + 6] = q.z();
     for (int k = 0; k < 6; ++k) d->qvel[va + k] = 0.0;
   });

@@ -7,7 +7,8 @@
 //              0.3 Hz, tool yaw +-0.4 rad at 0.15 Hz), no contact.
 //              rtf_free = simulated s / wall s (and per thread-CPU s).
 //  - contact:  the block is put between the open jaws (its 4 cm side across
-//              them, pinned until the jaws touch), grasped with 40 N per
+//              them, its long axis along the tool, its top 5 mm short of the
+//              palm; pinned until the jaws touch), grasped with 40 N per
 //              finger, then shaken for 5 s: TCP offsets 0.05 m along x, y, z
 //              at 1.5, 1.1, 1.3 Hz and +-0.25 rad about the tool axis at
 //              1 Hz (peak accelerations ~4 m/s^2), ramped in over 0.5 s.
