@@ -245,9 +245,10 @@ int MujocoRobot::held_body() const {
     if (con.dist > 0.0) continue;
     const int b1 = m->geom_bodyid[con.geom1];
     const int b2 = m->geom_bodyid[con.geom2];
+    // Static bodies (welded to the world: the table) cannot be held.
     for (int f = 0; f < 2; ++f) {
-      if (finger_subtree_[f][b1] && !robot_body_[b2] && b2 > 0) touched[f].push_back(b2);
-      if (finger_subtree_[f][b2] && !robot_body_[b1] && b1 > 0) touched[f].push_back(b1);
+      if (finger_subtree_[f][b1] && !robot_body_[b2] && m->body_weldid[b2] != 0) touched[f].push_back(b2);
+      if (finger_subtree_[f][b2] && !robot_body_[b1] && m->body_weldid[b1] != 0) touched[f].push_back(b1);
     }
   }
   for (int b : touched[0]) {

@@ -151,7 +151,8 @@ class MujocoRobot : public gift::RobotInterface {
   int tcp_site_id() const { return site_; }
   double gripper_width_m() const;
   bool object_held() const;
-  // Body held by both fingers (-1 if none).
+  // Body touched by both fingers' geoms (-1 if none); never the robot or a
+  // static body (one welded to the world, like the table).
   int held_body() const;
   // True when body `b` belongs to the robot (arm or gripper).
   bool is_robot_body(int b) const { return robot_body_[size_t(b)] != 0; }

@@ -1,6 +1,7 @@
 #include "sim/backend/mujoco_robot.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include <gtest/gtest.h>
@@ -233,6 +234,26 @@ TEST(MujocoRobot, GripperClosesOnBlockAndReportsHeld) {
   // Opening releases it.
   ASSERT_TRUE(robot.move_gripper(0.07).ok());
   ASSERT_TRUE(robot.wait(0.2).ok());
+  EXPECT_FALSE(robot.object_held());
+}
+
+TEST(MujocoRobot, SqueezingAStaticBodyIsNotHolding) {
+  // A fixed plate (a body without joints, welded to the world) between the pads.
+  MujocoRobot probe(arm_model(false));
+  ASSERT_TRUE(probe.start().ok());
+  const Eigen::Vector3d p = probe.tcp_pose().translation();
+  char plate[256];
+  std::snprintf(plate, sizeof plate,
+                "<worldbody><body name='plate' pos='%.6f %.6f %.6f'><geom type='box' size='0.01 0.01 0.01'/>"
+                "</body></worldbody>",
+                p.x(), p.y(), p.z());
+  const ModelPtr m = load_mjcf_string(insert_into_mjcf(testing::test_arm_mjcf(false), plate, "plate"),
+                                      "test_arm_plate.xml");
+  MujocoRobot robot(m);
+  ASSERT_TRUE(robot.start().ok());
+  const gift::Status s = robot.grasp(30.0);
+  EXPECT_EQ(s.code, StatusCode::kGraspFailed) << s.message();
+  EXPECT_NEAR(robot.gripper_width_m(), 0.02, 0.002);  // stopped on the 20 mm plate
   EXPECT_FALSE(robot.object_held());
 }
 
