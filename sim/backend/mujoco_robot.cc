@@ -195,6 +195,8 @@ Status MujocoRobot::start(unsigned seed, double home_noise_rad) {
   arm_mode_ = ArmMode::kPoseHold;
   gripper_mode_ = GripperMode::kWidth;
   gripper_target_width_m_ = gripper_width_m();
+  // A new trial: the depth noise stream restarts from its seed (same seed, same images).
+  if (depth_sensor_) depth_sensor_->reset();
   started_ = true;
   return check_health();
 }

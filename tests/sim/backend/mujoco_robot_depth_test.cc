@@ -42,5 +42,23 @@ TEST(MujocoRobot, DepthCaptureFromTheWristCamera) {
   EXPECT_LT(gift::translation_distance(image.X_WC, robot.tcp_pose()), 0.3);
 }
 
+TEST(MujocoRobot, ARestartedTrialCapturesTheSameNoisyImages) {
+  MujocoRobot robot(arm_model(false));
+  std::vector<std::vector<float>> first;
+  for (int trial = 0; trial < 2; ++trial) {
+    ASSERT_TRUE(robot.start().ok());
+    for (int k = 0; k < 2; ++k) {
+      gift::DepthImage image;
+      ASSERT_TRUE(robot.capture_depth(image).ok());
+      if (trial == 0) {
+        first.push_back(image.depth_m);
+      } else {
+        EXPECT_EQ(image.depth_m, first[size_t(k)]) << "frame " << k;
+      }
+    }
+  }
+  EXPECT_NE(first[0], first[1]);  // noise differs from frame to frame
+}
+
 }  // namespace
 }  // namespace sim
