@@ -8,6 +8,9 @@ add_library(gift STATIC
   motion/path_rebuild.cc
   motion/time_scaling.cc
   motion/blend.cc
+  mesh/mesh_generators.cc
+  mesh/mesh_topology.cc
+  mesh/mesh_geometry.cc
 )
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gift PUBLIC Eigen3::Eigen)
