@@ -29,6 +29,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(mujoco REQUIRED)
+find_package(assimp REQUIRED)  # mesh import (gift/mesh/mesh_io_assimp.cc only)
+find_package(CGAL REQUIRED)    # mesh repair/remeshing (gift/mesh/mesh_repair.cc only)
 
 add_subdirectory(gift)
 add_subdirectory(sim)

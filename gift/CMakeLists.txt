@@ -11,6 +11,10 @@ add_library(gift STATIC
   mesh/mesh_generators.cc
   mesh/mesh_topology.cc
   mesh/mesh_geometry.cc
+  mesh/colormap.cc
+  mesh/mesh_io.cc
+  mesh/mesh_io_assimp.cc
 )
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gift PUBLIC Eigen3::Eigen)
+target_link_libraries(gift PRIVATE assimp::assimp CGAL::CGAL)  # mesh I/O, repair
