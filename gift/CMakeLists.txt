@@ -14,6 +14,7 @@ add_library(gift STATIC
   mesh/colormap.cc
   mesh/mesh_io.cc
   mesh/mesh_io_assimp.cc
+  mesh/mesh_validation.cc
 )
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gift PUBLIC Eigen3::Eigen)
