@@ -8,6 +8,16 @@ add_library(gift STATIC
   motion/path_rebuild.cc
   motion/time_scaling.cc
   motion/blend.cc
+  spectral/laplacian.cc
+  spectral/eigenbasis.cc
+  spectral/descriptors.cc
+  spectral/basis_io.cc
+  fmap/point_map.cc
+  fmap/functional_map.cc
+  fmap/zoomout.cc
+  fmap/transfer.cc
+  fmap/selection_score.cc
+  fmap/map_pipeline.cc
   mesh/mesh_generators.cc
   mesh/mesh_topology.cc
   mesh/mesh_geometry.cc
@@ -19,3 +29,16 @@ add_library(gift STATIC
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gift PUBLIC Eigen3::Eigen)
 target_link_libraries(gift PRIVATE assimp::assimp CGAL::CGAL)  # mesh I/O, repair
+
+# Spectral / functional maps: Spectra (header-only), SuiteSparse CHOLMOD (no
+# CMake config in Debian 12: found by hand), nanoflann (header-only).
+find_path(GIFT_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(GIFT_CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(GIFT_SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+find_path(GIFT_SPECTRA_INCLUDE_DIR Spectra/SymEigsShiftSolver.h REQUIRED)
+find_path(GIFT_NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+target_include_directories(gift PRIVATE ${GIFT_CHOLMOD_INCLUDE_DIR} ${GIFT_SPECTRA_INCLUDE_DIR}
+                                        ${GIFT_NANOFLANN_INCLUDE_DIR})
+target_link_libraries(gift PRIVATE ${GIFT_CHOLMOD_LIBRARY} ${GIFT_SUITESPARSECONFIG_LIBRARY})
+find_package(Threads REQUIRED)
+target_link_libraries(gift PUBLIC Threads::Threads)

@@ -1,0 +1,242 @@
+#include "gift/fmap/functional_map.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+
+#include "gift/core/error.h"
+
+namespace gift {
+namespace {
+
+// Descriptor columns scaled to unit M-norm (so every descriptor weighs alike).
+Eigen::MatrixXd normalise_descriptors(const Eigen::MatrixXd& D, const Eigen::VectorXd& mass) {
+  Eigen::MatrixXd out = D;
+  for (int c = 0; c < D.cols(); ++c) {
+    const double norm = std::sqrt((mass.array() * D.col(c).array().square()).sum());
+    if (norm > 0) out.col(c) /= norm;
+  }
+  return out;
+}
+
+// Stacked multiplicative operators [X_0 | X_1 | ...], k x (k * count).
+Eigen::MatrixXd multiplicative_operators(const LaplaceBasis& b, const Eigen::MatrixXd& D, int k,
+                                         const std::vector<int>& which) {
+  const Eigen::MatrixXd phi = b.eigenvectors.leftCols(k);
+  Eigen::MatrixXd out(k, k * int(which.size()));
+  for (size_t i = 0; i < which.size(); ++i) {
+    const Eigen::VectorXd w = b.mass.cwiseProduct(D.col(which[i]));
+    out.middleCols(int(i) * k, k) = phi.transpose() * (w.asDiagonal() * phi);
+  }
+  return out;
+}
+
+struct Quadratic {
+  Eigen::MatrixXd AAt;      // k1 x k1, w_d A Aᵀ
+  Eigen::MatrixXd lap;      // k2 x k1, w_l (μ2_i - μ1_j)² / Z
+  Eigen::MatrixXd ops1;     // k1 x k1*m, sqrt(w) X1 stacked (commutativity + orientation)
+  Eigen::MatrixXd ops2;     // k2 x k2*m, matching sqrt(w) X2
+  std::vector<bool> symmetric;  // per operator: X symmetric (multiplicative) or not
+  int k1 = 0, k2 = 0;
+
+  int count() const { return k1 ? int(ops1.cols() / k1) : 0; }
+
+  // H(C) = C AAt + lap ∘ C + Σ_d [R X1ᵀ - X2ᵀ R],  R = C X1 - X2 C.
+  Eigen::MatrixXd apply(const Eigen::MatrixXd& C) const {
+    Eigen::MatrixXd out = C * AAt + lap.cwiseProduct(C);
+    const int m = count();
+    if (m == 0) return out;
+    const Eigen::MatrixXd CX1 = C * ops1;  // k2 x k1*m
+    Eigen::MatrixXd R(k2, k1 * m);
+    for (int d = 0; d < m; ++d)
+      R.middleCols(d * k1, k1) = CX1.middleCols(d * k1, k1) - ops2.middleCols(d * k2, k2) * C;
+    for (int d = 0; d < m; ++d) {
+      const auto X1 = ops1.middleCols(d * k1, k1);
+      const auto X2 = ops2.middleCols(d * k2, k2);
+      const auto Rd = R.middleCols(d * k1, k1);
+      out.noalias() += Rd * X1.transpose();
+      out.noalias() -= X2.transpose() * Rd;
+    }
+    return out;
+  }
+
+  Eigen::MatrixXd diagonal() const {
+    Eigen::MatrixXd diag = lap;
+    diag.rowwise() += AAt.diagonal().transpose();
+    for (int d = 0; d < count(); ++d) {
+      const auto X1 = ops1.middleCols(d * k1, k1);
+      const auto X2 = ops2.middleCols(d * k2, k2);
+      // |E_ij X1 - X2 E_ij|² = |X1 row j|² + |X2 col i|² - 2 X1_jj X2_ii
+      const Eigen::VectorXd r1 = X1.rowwise().squaredNorm();
+      const Eigen::VectorXd c2 = X2.colwise().squaredNorm().transpose();
+      diag.rowwise() += r1.transpose();
+      diag.colwise() += c2;
+      diag -= 2.0 * X2.diagonal() * X1.diagonal().transpose();
+    }
+    return diag;
+  }
+};
+
+std::string pair_label(const LaplaceBasis& src, const LaplaceBasis& dst) {
+  return "meshes '" + src.name + "' -> '" + dst.name + "'";
+}
+
+}  // namespace
+
+Eigen::MatrixXd orientation_operator(const TriangleMesh& mesh, const LaplaceBasis& basis,
+                                     const Eigen::VectorXd& d, int k) {
+  const int n = mesh.num_vertices();
+  if (basis.num_vertices() != n || d.size() != n)
+    throw InputError("mesh '" + mesh.name + "'", "does not match its basis or descriptor",
+                     "recompute the basis for this mesh");
+  // Per face f: unit normal n_f, gradient of the linear interpolant of d, and
+  // the vector field v_f = n_f × ∇d. Then (v_f · ∇g) for every basis
+  // function g, averaged to vertices with the face areas, projected.
+  const int nf = mesh.num_faces();
+  Eigen::MatrixXd face_rows = Eigen::MatrixXd::Zero(nf, 3);  // coefficients of g at the 3 corners
+  Eigen::VectorXd area(nf);
+  for (int f = 0; f < nf; ++f) {
+    const int i0 = mesh.F(f, 0), i1 = mesh.F(f, 1), i2 = mesh.F(f, 2);
+    const Eigen::Vector3d p0 = mesh.V.row(i0), p1 = mesh.V.row(i1), p2 = mesh.V.row(i2);
+    const Eigen::Vector3d nrm = (p1 - p0).cross(p2 - p0);
+    const double a2 = nrm.norm();  // twice the area
+    area[f] = 0.5 * a2;
+    const Eigen::Vector3d nu = nrm / a2;
+    // ∇(hat function of corner c) = nu × (opposite edge) / (2 A)
+    const Eigen::Vector3d g0 = nu.cross(p2 - p1) / a2, g1 = nu.cross(p0 - p2) / a2,
+                          g2 = nu.cross(p1 - p0) / a2;
+    const Eigen::Vector3d grad_d = d[i0] * g0 + d[i1] * g1 + d[i2] * g2;
+    const Eigen::Vector3d v = nu.cross(grad_d);
+    face_rows(f, 0) = v.dot(g0);
+    face_rows(f, 1) = v.dot(g1);
+    face_rows(f, 2) = v.dot(g2);
+  }
+  const Eigen::MatrixXd phi = basis.eigenvectors.leftCols(k);
+  // Vertex values of the operator applied to each basis function, weighted by
+  // the (unit-area) vertex mass implicitly: Φᵀ M (avg) = Φᵀ (Σ_f area_f/3 ...)/area_total.
+  Eigen::MatrixXd weighted = Eigen::MatrixXd::Zero(n, k);  // M · O(φ)
+  const double inv_total = 1.0 / basis.area;
+  for (int f = 0; f < nf; ++f) {
+    const int i0 = mesh.F(f, 0), i1 = mesh.F(f, 1), i2 = mesh.F(f, 2);
+    const Eigen::RowVectorXd value =
+        face_rows(f, 0) * phi.row(i0) + face_rows(f, 1) * phi.row(i1) + face_rows(f, 2) * phi.row(i2);
+    const double w = area[f] / 3.0 * inv_total;
+    weighted.row(i0) += w * value;
+    weighted.row(i1) += w * value;
+    weighted.row(i2) += w * value;
+  }
+  // Gradients scale like 1/length: express them on the unit-area mesh.
+  return basis.area * (phi.transpose() * weighted);
+}
+
+Eigen::MatrixXd fit_functional_map(const LaplaceBasis& src, const LaplaceBasis& dst,
+                                   const Eigen::MatrixXd& desc_src, const Eigen::MatrixXd& desc_dst,
+                                   int k1, int k2, const FitOptions& o, FitReport* report,
+                                   const TriangleMesh* mesh_src, const TriangleMesh* mesh_dst) {
+  const std::string label = pair_label(src, dst);
+  if (k1 < 2 || k1 > src.size() || k2 < 2 || k2 > dst.size())
+    throw InputError(label,
+                     "k1 = " + std::to_string(k1) + ", k2 = " + std::to_string(k2) +
+                         " do not fit the bases (" + std::to_string(src.size()) + ", " +
+                         std::to_string(dst.size()) + " eigenpairs)",
+                     "compute larger bases or use a smaller k");
+  if (desc_src.rows() != src.num_vertices() || desc_dst.rows() != dst.num_vertices())
+    throw InputError(label, "descriptors do not have one row per vertex of their mesh",
+                     "compute the descriptors from these bases");
+  if (desc_src.cols() != desc_dst.cols() || desc_src.cols() < 1)
+    throw InputError(label,
+                     "descriptor counts differ (" + std::to_string(desc_src.cols()) + " vs " +
+                         std::to_string(desc_dst.cols()) + ")",
+                     "use the same descriptor options on both meshes");
+  if (!desc_src.allFinite() || !desc_dst.allFinite())
+    throw InputError(label, "descriptors contain NaN/Inf", "check the meshes and bases");
+  if (o.w_orientation > 0 && (!mesh_src || !mesh_dst))
+    throw InputError("fit option 'w_orientation'", "needs the meshes", "pass both meshes");
+  if (o.w_descriptor < 0 || o.w_laplacian < 0 || o.w_commutativity < 0 || o.w_orientation < 0 ||
+      o.commutativity_step < 1)
+    throw InputError("fit options", "weights must be >= 0 and commutativity_step >= 1");
+
+  const Eigen::MatrixXd D1 = normalise_descriptors(desc_src, src.mass);
+  const Eigen::MatrixXd D2 = normalise_descriptors(desc_dst, dst.mass);
+  const Eigen::MatrixXd A = src.project(D1, k1);  // k1 x p
+  const Eigen::MatrixXd B = dst.project(D2, k2);  // k2 x p
+
+  Quadratic q;
+  q.k1 = k1;
+  q.k2 = k2;
+  q.AAt = o.w_descriptor * A * A.transpose();
+  Eigen::MatrixXd sq(k2, k1);
+  for (int i = 0; i < k2; ++i)
+    for (int j = 0; j < k1; ++j) sq(i, j) = std::pow(dst.eigenvalues[i] - src.eigenvalues[j], 2);
+  const double z = sq.norm();
+  q.lap = z > 0 ? Eigen::MatrixXd(o.w_laplacian / z * sq) : Eigen::MatrixXd::Zero(k2, k1);
+
+  std::vector<int> which;
+  for (int d = 0; d < desc_src.cols(); d += o.commutativity_step) which.push_back(d);
+  const int m_comm = o.w_commutativity > 0 ? int(which.size()) : 0;
+  const int m_orient = o.w_orientation > 0 ? int(which.size()) : 0;
+  q.ops1.resize(k1, k1 * (m_comm + m_orient));
+  q.ops2.resize(k2, k2 * (m_comm + m_orient));
+  if (m_comm) {
+    q.ops1.leftCols(k1 * m_comm) = std::sqrt(o.w_commutativity) * multiplicative_operators(src, D1, k1, which);
+    q.ops2.leftCols(k2 * m_comm) = std::sqrt(o.w_commutativity) * multiplicative_operators(dst, D2, k2, which);
+  }
+  for (int i = 0; i < m_orient; ++i) {
+    const int d = which[i];
+    Eigen::MatrixXd O1 = orientation_operator(*mesh_src, src, D1.col(d), k1);
+    Eigen::MatrixXd O2 = orientation_operator(*mesh_dst, dst, D2.col(d), k2);
+    q.ops1.middleCols(k1 * (m_comm + i), k1) = std::sqrt(o.w_orientation) * O1;
+    q.ops2.middleCols(k2 * (m_comm + i), k2) = std::sqrt(o.w_orientation) * O2;
+  }
+
+  const Eigen::MatrixXd rhs = o.w_descriptor * B * A.transpose();  // k2 x k1
+  // Warm start: rows of C decouple without the operator terms:
+  //   c_i (AAt + diag(lap_i)) = rhs_i.
+  Eigen::MatrixXd C(k2, k1);
+  for (int i = 0; i < k2; ++i) {
+    Eigen::MatrixXd H = q.AAt;
+    H.diagonal() += q.lap.row(i).transpose();
+    H.diagonal().array() += 1e-12 * (1.0 + H.diagonal().cwiseAbs().maxCoeff());
+    C.row(i) = H.ldlt().solve(rhs.row(i).transpose()).transpose();
+  }
+
+  // Preconditioned CG on H(C) = rhs.
+  FitReport rep;
+  const double rhs_norm = rhs.norm();
+  if (q.count() > 0 && rhs_norm > 0) {
+    const Eigen::MatrixXd inv_diag = q.diagonal().cwiseMax(1e-300).cwiseInverse();
+    Eigen::MatrixXd r = rhs - q.apply(C);
+    Eigen::MatrixXd zr = inv_diag.cwiseProduct(r);
+    Eigen::MatrixXd p = zr;
+    double rz = (r.array() * zr.array()).sum();
+    for (rep.iterations = 0; rep.iterations < o.max_iterations; ++rep.iterations) {
+      if (r.norm() <= o.tolerance * rhs_norm) break;
+      const Eigen::MatrixXd Hp = q.apply(p);
+      const double pHp = (p.array() * Hp.array()).sum();
+      if (!(pHp > 0)) break;
+      const double alpha = rz / pHp;
+      C += alpha * p;
+      r -= alpha * Hp;
+      zr = inv_diag.cwiseProduct(r);
+      const double rz_new = (r.array() * zr.array()).sum();
+      p = zr + (rz_new / rz) * p;
+      rz = rz_new;
+    }
+    rep.relative_residual = r.norm() / rhs_norm;
+  }
+  if (!C.allFinite()) throw InputError(label, "functional map fit produced NaN/Inf",
+                                       "check the descriptors and the fit weights");
+  if (report) {
+    const Eigen::MatrixXd HC = q.apply(C);
+    // E = ½ cᵀHc - cᵀ rhs + ½ w_d |B|²
+    rep.energy = 0.5 * (C.array() * HC.array()).sum() - (C.array() * rhs.array()).sum() +
+                 0.5 * o.w_descriptor * B.squaredNorm();
+    *report = rep;
+  }
+  return C;
+}
+
+}  // namespace gift

@@ -1,0 +1,47 @@
+// Point-to-point maps from a functional map, by nearest neighbours in the
+// spectral embedding.
+//
+// Convention throughout gift/fmap: C (k2 x k1) maps functions on mesh 1 (SRC)
+// to functions on mesh 2 (DST) in the reduced bases: Φ2 C ≈ Π Φ1, where Π
+// (n2 x n1) is the pull-back of the point map p: DST -> SRC (Π[i, p(i)] = 1).
+// So row i of Φ2 C should equal row p(i) of Φ1; both point maps below solve
+// that least squares model for one side.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gift/spectral/eigenbasis.h"
+
+namespace gift {
+
+// For each row of `queries` (m x d), the index of the nearest row of `data`
+// (n x d), exact Euclidean nearest neighbour (kd-tree, nanoflann), ties to
+// the lowest index. Uses up to `threads` threads (0 = hardware concurrency).
+std::vector<int> nearest_rows(const Eigen::MatrixXd& data, const Eigen::MatrixXd& queries,
+                              int threads = 0);
+
+// DST -> SRC: for every vertex i of mesh 2, the vertex j of mesh 1 minimising
+// |Φ2[i] - (Φ1 Cᵀ)[j]| (equivalently ZoomOut's rule). C is k2 x k1; the first
+// k1 / k2 eigenvectors of the bases are used. n2 entries in [0, n1).
+std::vector<int> point_map_dst_to_src(const Eigen::MatrixXd& C, const LaplaceBasis& src,
+                                      const LaplaceBasis& dst, int threads = 0);
+
+// SRC -> DST: for every vertex j of mesh 1, the vertex i of mesh 2 minimising
+// |(Φ2 C)[i] - Φ1[j]|. n1 entries in [0, n2).
+std::vector<int> point_map_src_to_dst(const Eigen::MatrixXd& C, const LaplaceBasis& src,
+                                      const LaplaceBasis& dst, int threads = 0);
+
+// The functional map of a point map p: DST -> SRC in the first k1/k2
+// eigenvectors: C = Φ2ᵀ M2 Φ1[p] (k2 x k1), the M2-least-squares solution of
+// Φ2 C = Π Φ1.
+Eigen::MatrixXd functional_map_from_point_map(const std::vector<int>& dst_to_src,
+                                              const LaplaceBasis& src, const LaplaceBasis& dst,
+                                              int k1, int k2);
+
+// Throws InputError unless C's shape fits the two bases and p (if given) is a
+// valid DST -> SRC map.
+void check_map_shapes(const Eigen::MatrixXd& C, const LaplaceBasis& src, const LaplaceBasis& dst);
+
+}  // namespace gift
