@@ -25,6 +25,8 @@ add_library(gift STATIC
   mesh/mesh_io.cc
   mesh/mesh_io_assimp.cc
   mesh/mesh_validation.cc
+  mesh/mesh_normalization.cc
+  mesh/mesh_repair.cc
 )
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gift PUBLIC Eigen3::Eigen)

@@ -1,0 +1,74 @@
+// Repair and remeshing (CGAL Polygon Mesh Processing behind this header; the
+// only CGAL user is mesh_repair.cc).
+//
+// Both return a NEW mesh: its vertex indices are its own, not the input's.
+// Use them to prepare meshes (scans, Poisson reconstructions) once, save the
+// result, and give that file to fmap/transfer, which use meshes as given.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gift/mesh/triangle_mesh.h"
+
+namespace gift {
+
+struct RepairOptions {
+  // Vertices closer than this fraction of the bounding-box diagonal are
+  // merged (0 = only bit-identical positions).
+  double merge_tolerance_rel = 1e-10;
+  // Keep only the component of largest area (the others are dropped with a
+  // note). If false, several components stay and the result is not valid
+  // for spectral use.
+  bool keep_largest_component = true;
+  // Fill holes whose boundary has at most this many edges (triangulate,
+  // refine and fair); 0 = keep all holes (boundaries are fine for spectral use).
+  int fill_holes_max_edges = 0;
+};
+
+struct RepairResult {
+  TriangleMesh mesh;
+  std::vector<std::string> notes;  // what was done, one sentence each; warnings start "warning:"
+};
+
+// Steps, in order: drop faces with NaN/Inf vertices or bad indices; merge
+// duplicate vertices (tolerance); polygon-soup repair (degenerate index
+// triples, duplicate faces, isolated vertices); orient the soup, splitting
+// non-manifold edges and vertices; build a halfedge mesh; remove zero-area
+// faces (edge collapses/flips); stitch duplicated borders; duplicate any
+// remaining non-manifold vertex; keep the largest component; fill small
+// holes (if asked); orient closed meshes outward.
+// Throws InputError (naming mesh.name) if nothing usable is left.
+RepairResult repair_mesh(const TriangleMesh& mesh, const RepairOptions& options = {});
+
+struct RemeshOptions {
+  int target_vertices = 0;       // wanted vertex count, >= 12
+  double tolerance = 0.10;       // accept |nV - target| <= tolerance * target
+  int max_attempts = 5;          // remesh runs adjusting the edge length
+  int iterations = 3;            // isotropic remeshing iterations per run
+  // Edges with a dihedral angle above this are kept as feature lines
+  // (box edges, rims); <= 0 disables.
+  double sharp_edge_deg = 60.0;
+  // If the input has more than this many times the target vertices, it is
+  // first simplified by edge collapse (Lindstrom-Turk) to ~2x the target,
+  // which is much faster than remeshing a dense scan directly.
+  double simplify_above_ratio = 4.0;
+};
+
+struct RemeshResult {
+  TriangleMesh mesh;
+  std::vector<std::string> notes;
+  double target_edge_length = 0.0;  // of the accepted run, in mesh units
+  int attempts = 0;                 // remesh runs made
+};
+
+// Isotropic remeshing to about target_vertices. The first edge length is the
+// side of equilateral triangles tiling the area with that many vertices:
+//   F ~ 2 V,  A = F * (sqrt(3) / 4) L^2   =>   L = sqrt(2 A / (sqrt(3) V)),
+// then L is scaled by sqrt(nV / target) and the remesh redone from the input
+// until nV is within tolerance (the closest run is returned, with a note if
+// it missed). The input must be a manifold triangle mesh (run repair_mesh
+// first); throws InputError otherwise.
+RemeshResult remesh_to_vertex_count(const TriangleMesh& mesh, const RemeshOptions& options);
+
+}  // namespace gift
