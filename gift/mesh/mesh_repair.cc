@@ -343,27 +343,31 @@ RemeshResult remesh_to_vertex_count(const TriangleMesh& mesh, const RemeshOption
                            std::to_string(input.number_of_vertices()) + " vertices before remeshing");
   }
 
-  double L = std::sqrt(2.0 * area / (std::sqrt(3.0) * target));
+  // Equilateral estimate, times 1.12: first runs with the bare estimate gave
+  // 1.21-1.28x the target vertices on spheres (remeshed edges average more
+  // than L), and nV ~ 1 / L^2, so sqrt(1.25) ~ 1.12 saves a run.
+  double L = 1.12 * std::sqrt(2.0 * area / (std::sqrt(3.0) * target));
 
   // Isotropic remeshing only splits edges longer than 4/3 L and collapses
   // edges shorter than 4/5 L: an input whose edges already lie in that band
   // is left as it is, and the vertex count does not respond to L. So unless
-  // the input is clearly finer than the target, remesh it once at L/2 first
-  // (edges <= 2/3 L); every run then coarsens that base, and the count
-  // follows L smoothly (~ 1 / L^2).
+  // the input is clearly finer than the target, remesh it once at 0.6 L
+  // first (edges <= 0.8 L, ~3x the target vertices); every run then
+  // coarsens that base, and the count follows L smoothly (~ 1 / L^2).
   Mesh base = input;
   {
     double mean_edge = 0;
     for (Mesh::Edge_index e : base.edges()) mean_edge += PMP::edge_length(e, base);
     mean_edge /= double(std::max<std::size_t>(1, base.number_of_edges()));
     if (mean_edge > 0.6 * L) {
-      remesh_once(base, 0.5 * L, 1, options.sharp_edge_deg);
+      remesh_once(base, 0.6 * L, 1, options.sharp_edge_deg);
       result.notes.push_back("refined to " + std::to_string(base.number_of_vertices()) +
                              " vertices first (input edges were not clearly shorter than the target)");
     }
   }
   Mesh best;
   double best_err = INFINITY, best_L = L;
+  double L_small = -1, n_small = 0, L_large = -1, n_large = 0;
   std::ostringstream runs;  // "L -> nV" of every run, for the notes
   runs.precision(4);
   for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
@@ -379,7 +383,19 @@ RemeshResult remesh_to_vertex_count(const TriangleMesh& mesh, const RemeshOption
       best_L = L;
     }
     if (err <= options.tolerance) break;
-    L *= std::sqrt(n / target);  // vertex density ~ 1 / L^2
+    // Bracket the target: (L_small, too many vertices), (L_large, too few).
+    if (n > target && (L_small < 0 || L > L_small)) L_small = L, n_small = n;
+    if (n < target && (L_large < 0 || L < L_large)) L_large = L, n_large = n;
+    if (L_small > 0 && L_large > 0) {
+      // Interpolate log L on log nV (the count responds in steps near the
+      // base's own resolution), kept inside the bracket's middle 60% so the
+      // bracket always shrinks.
+      double t = std::log(target / n_small) / std::log(n_large / n_small);
+      t = std::clamp(t, 0.2, 0.8);
+      L = std::exp(std::log(L_small) + t * (std::log(L_large) - std::log(L_small)));
+    } else {
+      L *= std::sqrt(n / target);  // vertex density ~ 1 / L^2
+    }
   }
   result.target_edge_length = best_L;
   std::ostringstream s;

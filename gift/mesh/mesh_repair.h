@@ -63,12 +63,16 @@ struct RemeshResult {
 };
 
 // Isotropic remeshing to about target_vertices. The first edge length is the
-// side of equilateral triangles tiling the area with that many vertices:
+// side of equilateral triangles tiling the area with that many vertices,
 //   F ~ 2 V,  A = F * (sqrt(3) / 4) L^2   =>   L = sqrt(2 A / (sqrt(3) V)),
-// then L is scaled by sqrt(nV / target) and the remesh redone from the input
-// until nV is within tolerance (the closest run is returned, with a note if
-// it missed). The input must be a manifold triangle mesh (run repair_mesh
-// first); throws InputError otherwise.
+// times an empirical 1.12. Each run remeshes a fixed base (the input, first
+// refined at 0.6 L unless clearly finer than the target, because the
+// remesher leaves edges within [4/5 L, 4/3 L] alone). L is then scaled by
+// sqrt(nV / target) until the target is bracketed, then interpolated in log
+// space inside the bracket, until nV is within tolerance (the closest run
+// is returned, with a warning note if it missed). The input must be a
+// manifold triangle mesh (run repair_mesh first); throws InputError
+// otherwise.
 RemeshResult remesh_to_vertex_count(const TriangleMesh& mesh, const RemeshOptions& options);
 
 }  // namespace gift
