@@ -8,6 +8,14 @@ add_library(gift STATIC
   motion/path_rebuild.cc
   motion/time_scaling.cc
   motion/blend.cc
+  objects/object_category.cc
+  objects/generated_object.cc
+  objects/revolution_mesher.cc
+  objects/box_mesher.cc
+  objects/object_catalog.cc
+  objects/ground_truth.cc
+  objects/demo_regions.cc
+  objects/object_files.cc
   spectral/laplacian.cc
   spectral/eigenbasis.cc
   spectral/descriptors.cc

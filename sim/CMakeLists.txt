@@ -11,6 +11,7 @@ add_executable(gift_cli
   apps/commands/sclerp_command.cc
   apps/commands/path_command.cc
   apps/commands/mesh_command.cc
+  apps/commands/objects_command.cc
   apps/commands/bench_command.cc
 )
 set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)

@@ -1,0 +1,189 @@
+#include "gift/objects/ground_truth.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "gift/core/error.h"
+#include "gift/mesh/mesh_geometry.h"
+#include "gift/objects/demo_regions.h"
+#include "gift/objects/object_catalog.h"
+
+namespace gift {
+namespace {
+
+const std::vector<GeneratedObject>& category(ObjectCategory c) {
+  static std::map<ObjectCategory, std::vector<GeneratedObject>> cache;
+  auto it = cache.find(c);
+  if (it == cache.end()) it = cache.emplace(c, generate_category(c)).first;
+  return it->second;
+}
+
+const std::vector<ObjectCategory> kAll = {ObjectCategory::kBlocks, ObjectCategory::kMarkers,
+                                          ObjectCategory::kBottles, ObjectCategory::kButtonBoxes,
+                                          ObjectCategory::kCups, ObjectCategory::kCans,
+                                          ObjectCategory::kBoxes};
+
+TEST(GroundTruth, SelfMapIsIdentity) {
+  for (ObjectCategory c : kAll)
+    for (const GeneratedObject& o : category(c)) {
+      const Eigen::VectorXi map = ground_truth_map(o, o);
+      int wrong = 0;
+      for (int i = 0; i < map.size(); ++i) wrong += map[i] != i;
+      // Only the pole vertices of a revolution (phi arbitrary) may tie.
+      EXPECT_EQ(wrong, 0) << o.name;
+    }
+}
+
+TEST(GroundTruth, RoundTripStaysWithinAFewMillimetres) {
+  for (ObjectCategory c : kAll) {
+    const auto& list = category(c);
+    const GeneratedObject& a = list[0];
+    for (std::size_t k = 1; k < list.size(); ++k) {
+      const GeneratedObject& b = list[k];
+      const Eigen::VectorXi ab = ground_truth_map(a, b);  // b vertex -> a vertex
+      const Eigen::VectorXi ba = ground_truth_map(b, a);  // a vertex -> b vertex
+      // a -> b -> a lands near the start, measured on a (m).
+      double sum = 0.0;
+      for (int i = 0; i < a.mesh.num_vertices(); ++i)
+        sum += (a.mesh.V.row(ab[ba[i]]) - a.mesh.V.row(i)).norm();
+      const double mean = sum / a.mesh.num_vertices();
+      EXPECT_LT(mean, 0.006) << a.name << " <-> " << b.name;
+    }
+  }
+}
+
+// Corresponding landmarks land on the same anatomical place on every
+// instance: bottom centre, top centre, the middle of named parts.
+TEST(GroundTruth, LandmarksCorrespondAcrossInstances) {
+  for (ObjectCategory c : {ObjectCategory::kMarkers, ObjectCategory::kBottles, ObjectCategory::kCans}) {
+    for (const GeneratedObject& o : category(c)) {
+      const int bottom = vertex_at_canonical(o, Eigen::Vector2d(0.0, 0.0));
+      const int top = vertex_at_canonical(o, Eigen::Vector2d(1.0, 0.0));
+      EXPECT_LT(o.mesh.V.row(bottom).head<2>().norm(), 1e-9) << o.name;
+      EXPECT_LT(o.mesh.V.row(top).head<2>().norm(), 1e-9) << o.name;
+      EXPECT_NEAR(o.mesh.V(top, 2), o.mesh.V.col(2).maxCoeff(), 0.003) << o.name;
+    }
+  }
+  // Bottles: the body-middle landmark is below the neck-middle landmark and
+  // the neck is narrower than the body, on every instance.
+  for (const GeneratedObject& o : category(ObjectCategory::kBottles)) {
+    const int body = vertex_at_canonical(o, Eigen::Vector2d(0.325, 1.0));
+    const int neck = vertex_at_canonical(o, Eigen::Vector2d(0.81, 1.0));
+    EXPECT_LT(o.mesh.V(body, 2), o.mesh.V(neck, 2)) << o.name;
+    EXPECT_GT(o.mesh.V.row(body).head<2>().norm(), 1.4 * o.mesh.V.row(neck).head<2>().norm()) << o.name;
+  }
+  // Boxes: canonical face centres are the physical face centres.
+  for (ObjectCategory c : {ObjectCategory::kBlocks, ObjectCategory::kButtonBoxes, ObjectCategory::kBoxes})
+    for (const GeneratedObject& o : category(c)) {
+      const int bottom = vertex_at_canonical(o, Eigen::Vector3d(0, 0, -1));
+      const int top = vertex_at_canonical(o, Eigen::Vector3d(0, 0, 1));
+      const int side = vertex_at_canonical(o, Eigen::Vector3d(1, 0, 0));
+      const double grid = 0.01;  // the nearest vertex is within a cell
+      EXPECT_LT(o.mesh.V.row(bottom).norm(), grid) << o.name;
+      EXPECT_LT(o.mesh.V.row(top).head<2>().norm(), grid) << o.name;
+      EXPECT_NEAR(o.mesh.V(top, 2), o.mesh.V.col(2).maxCoeff(), 0.002) << o.name;
+      // The +x face centre (tapered blocks lean in: within 10 % of the extent).
+      EXPECT_GT(o.mesh.V(side, 0), 0.9 * o.mesh.V.col(0).maxCoeff()) << o.name;
+      EXPECT_LT(std::abs(o.mesh.V(side, 1)), grid) << o.name;
+      EXPECT_NEAR(o.mesh.V(side, 2), 0.5 * (o.mesh.V(top, 2) + o.mesh.V(bottom, 2)), 0.2 * o.mesh.V(top, 2)) << o.name;
+    }
+}
+
+TEST(GroundTruth, CarriedIndicatorKeepsItsAreaFraction) {
+  for (ObjectCategory c : kAll) {
+    const auto& list = category(c);
+    const GeneratedObject& demo = list[0];
+    // Indicator of a canonical half-space: s < 0.5 (revolution) or u > 0.
+    Eigen::VectorXd f(demo.mesh.num_vertices());
+    const bool rev = category_info(c).parametrisation == Parametrisation::kRevolution;
+    for (int i = 0; i < f.size(); ++i) f[i] = rev ? (demo.canon(i, 1) < M_PI ? 1.0 : 0.0) : (demo.canon(i, 0) > 0 ? 1.0 : 0.0);
+    const Eigen::VectorXd a_demo = lumped_vertex_areas(demo.mesh);
+    const double frac_demo = a_demo.dot(f) / a_demo.sum();
+    EXPECT_NEAR(frac_demo, 0.5, 0.02) << demo.name;
+    for (std::size_t k = 1; k < list.size(); ++k) {
+      const Eigen::VectorXd g = carry_function(demo, list[k], f);
+      const Eigen::VectorXd a = lumped_vertex_areas(list[k].mesh);
+      EXPECT_NEAR(a.dot(g) / a.sum(), frac_demo, 0.03) << list[k].name;
+    }
+  }
+}
+
+TEST(GroundTruth, CarriedDemoRegionsKeepTheirPlace) {
+  for (ObjectCategory c : {ObjectCategory::kBlocks, ObjectCategory::kMarkers,
+                           ObjectCategory::kBottles, ObjectCategory::kButtonBoxes}) {
+    const auto& list = category(c);
+    const std::vector<DemoFunction> demo_f = demo_functions(list[0]);
+    for (std::size_t k = 1; k < list.size(); ++k) {
+      const std::vector<DemoFunction> own = demo_functions(list[k]);
+      ASSERT_EQ(own.size(), demo_f.size());
+      for (std::size_t j = 0; j < own.size(); ++j) {
+        const Eigen::VectorXd g = carry_function(list[0], list[k], demo_f[j].values);
+        EXPECT_GE(g.minCoeff(), 0.0);
+        EXPECT_LE(g.maxCoeff(), 1.0);
+        EXPECT_GT(g.maxCoeff(), 0.5) << list[k].name << " " << own[j].name;
+        // The carried region overlaps the instance's own region: the
+        // weighted centroids are close compared to the object size.
+        const auto centroid = [&](const Eigen::VectorXd& w) {
+          return Eigen::Vector3d((list[k].mesh.V.transpose() * w) / w.sum());
+        };
+        const double size = bounding_box(list[k].mesh).diagonal();
+        EXPECT_LT((centroid(g) - centroid(own[j].values)).norm(), 0.1 * size)
+            << list[k].name << " " << own[j].name;
+      }
+    }
+  }
+}
+
+TEST(GroundTruth, CarryConstantAndSymmetryIdentity) {
+  const auto& list = category(ObjectCategory::kBottles);
+  const Eigen::VectorXd one = Eigen::VectorXd::Ones(list[0].mesh.num_vertices());
+  EXPECT_TRUE(carry_function(list[0], list[3], one).isOnes());
+  const auto syms = category_symmetries(ObjectCategory::kBottles, 12);
+  ASSERT_EQ(syms.size(), 24u);
+  EXPECT_TRUE(syms[0].isIdentity());
+  // Symmetries map the canonical surface onto itself.
+  for (ObjectCategory c : kAll) {
+    const GeneratedObject& o = category(c)[0];
+    const Eigen::MatrixX3d e = canonical_embedding(o);
+    for (const Eigen::Matrix3d& s : category_symmetries(c, 8)) {
+      EXPECT_TRUE((s.transpose() * s).isIdentity(1e-12));
+      const Eigen::VectorXi m = ground_truth_map(o, o, s);
+      double worst = 0.0;
+      for (int i = 0; i < m.size(); ++i)
+        worst = std::max(worst, (e.row(m[i]) - e.row(i) * s.transpose()).norm());
+      EXPECT_LT(worst, 0.15) << o.name;
+    }
+  }
+  EXPECT_EQ(category_symmetries(ObjectCategory::kBlocks).size(), 8u);
+  EXPECT_EQ(category_symmetries(ObjectCategory::kButtonBoxes).size(), 4u);
+}
+
+TEST(GroundTruth, SymmetricErrorFindsAFlip) {
+  // A block RIF flipped by u -> -u, v -> -v (180 deg about z) has zero
+  // symmetry-aware error, and the plain error of a one-pad function is large.
+  const auto& list = category(ObjectCategory::kBlocks);
+  const GeneratedObject& demo = list[0];
+  const GeneratedObject& test = list[2];
+  Eigen::VectorXd f(demo.mesh.num_vertices());
+  for (int i = 0; i < f.size(); ++i) f[i] = demo.canon(i, 1) > 0.5 ? 1.0 : 0.0;  // one side
+  const Eigen::Matrix3d flip = Eigen::Vector3d(-1, -1, 1).asDiagonal();
+  const Eigen::VectorXd g = carry_function(demo, test, f, flip);
+  const Eigen::VectorXd truth = carry_function(demo, test, f);
+  EXPECT_GT(mean_absolute_error(g, truth), 0.05);
+  int best = -1;
+  EXPECT_LT(symmetric_mean_absolute_error(demo, test, f, g, &best), 1e-12);
+  // f ignores u, so 180 deg about z and the mirror v -> -v both undo the flip.
+  EXPECT_EQ(category_symmetries(ObjectCategory::kBlocks)[std::size_t(best)](1, 1), -1.0);
+}
+
+TEST(GroundTruth, RejectsMismatchedInput) {
+  const GeneratedObject& a = category(ObjectCategory::kBlocks)[0];
+  const GeneratedObject& b = category(ObjectCategory::kBottles)[0];
+  EXPECT_THROW(ground_truth_map(a, b), InputError);
+  EXPECT_THROW(carry_function(a, a, Eigen::VectorXd::Zero(3)), InputError);
+  EXPECT_THROW(ground_truth_map(a, a, 2.0 * Eigen::Matrix3d::Identity()), InputError);
+}
+
+}  // namespace
+}  // namespace gift
