@@ -24,5 +24,8 @@ echo "goal:      $goal"
 echo "== motion: ScLERP between two poses (5 steps)"
 "$gift" sclerp --from "0.4 0 0.3 0 1 0 0" --to "0.6 0.2 0.1 0 0.7071067812 0.7071067812 0" --steps 5
 
+echo "== objects: generate the category objects with ground truth (deterministic)"
+"$gift" objects generate --out "$root/build/objects" > "$out/objects.txt" && tail -n +2 "$out/objects.txt" | wc -l | xargs echo "objects written to $root/build/objects:"
+
 echo "== motion benchmark"
 "$gift" bench motion --json "$out/bench_motion.json"

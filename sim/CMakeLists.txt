@@ -16,3 +16,12 @@ add_executable(gift_cli
 )
 set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)
 target_link_libraries(gift_cli PRIVATE sim gift CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# The generated category objects (gift objects generate): built with
+# everything, into <build>/objects, regenerated when the program changes.
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/objects/objects.txt
+  COMMAND gift_cli objects generate --out ${CMAKE_BINARY_DIR}/objects > ${CMAKE_BINARY_DIR}/objects_summary.txt
+  DEPENDS gift_cli
+  COMMENT "Generating category objects into ${CMAKE_BINARY_DIR}/objects")
+add_custom_target(gift_objects ALL DEPENDS ${CMAKE_BINARY_DIR}/objects/objects.txt)
