@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "gift/core/error.h"
+#include "gift/objects/ground_truth.h"
 
 namespace gift {
 namespace {
@@ -95,6 +96,14 @@ std::vector<DemoFunction> demo_functions(const GeneratedObject& o, const RegionO
       table(false);
       break;
   }
+  return out;
+}
+
+std::vector<DemoFunction> ground_truth_functions(const GeneratedObject& demo,
+                                                 const GeneratedObject& test,
+                                                 const RegionOptions& options) {
+  std::vector<DemoFunction> out = demo_functions(demo, options);
+  for (DemoFunction& f : out) f.values = carry_function(demo, test, f.values);
   return out;
 }
 

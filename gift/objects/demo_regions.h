@@ -58,6 +58,13 @@ struct DemoFunction {
 std::vector<DemoFunction> demo_functions(const GeneratedObject& object,
                                          const RegionOptions& options = {});
 
+// Table I's ground truth on a test object: every demo function of `demo`
+// carried to `test` by carry_function (nearest canonical neighbour), with
+// the same names, kinds and primary flags.
+std::vector<DemoFunction> ground_truth_functions(const GeneratedObject& demo,
+                                                 const GeneratedObject& test,
+                                                 const RegionOptions& options = {});
+
 // The primary RIF / EIF of a skill category object (throws gift::InputError
 // if it has none: D4 has no EIF, distractors no RIF).
 DemoFunction primary_function(const GeneratedObject& object, FunctionKind kind,

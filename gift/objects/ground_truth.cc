@@ -77,6 +77,39 @@ Eigen::VectorXd carry_function(const GeneratedObject& src, const GeneratedObject
   return g;
 }
 
+GeneratedObject with_canonical_from(const GeneratedObject& reference, const TriangleMesh& mesh_O) {
+  if (mesh_O.num_vertices() == 0 || !mesh_O.V.allFinite())
+    throw InputError("mesh '" + mesh_O.name + "'", "is empty or has non-finite vertices");
+  if (reference.canon.rows() != reference.mesh.num_vertices())
+    throw InputError("object '" + reference.name + "'", "has no canonical coordinates");
+  const Points positions = reference.mesh.V;
+  Tree tree(3, std::cref(positions), 10);
+  tree.index->buildIndex();
+  GeneratedObject out;
+  out.category = reference.category;
+  out.name = reference.name + "_from_" + mesh_O.name;
+  out.shape = reference.shape;
+  out.demonstration = reference.demonstration;
+  out.grasp_width = reference.grasp_width;
+  out.mesh = mesh_O;
+  out.canon.resize(mesh_O.num_vertices(), reference.canon.cols());
+  const bool rev = category_info(reference.category).parametrisation == Parametrisation::kRevolution;
+  constexpr double kTwoPi = 6.28318530717958647692;
+  for (int i = 0; i < mesh_O.num_vertices(); ++i) {
+    const Eigen::Vector3d q = mesh_O.V.row(i).transpose();
+    Eigen::Index idx = 0;
+    double d2 = 0.0;
+    tree.query(q.data(), 1, &idx, &d2);
+    out.canon.row(i) = reference.canon.row(idx);
+    if (rev && q.head<2>().norm() > 1e-6) {
+      double phi = std::atan2(q.y(), q.x());
+      if (phi < 0) phi += kTwoPi;
+      out.canon(i, 1) = phi < kTwoPi ? phi : 0.0;
+    }
+  }
+  return out;
+}
+
 std::vector<Eigen::Matrix3d> category_symmetries(ObjectCategory category, int rotation_samples) {
   std::vector<Eigen::Matrix3d> out;
   const CategoryInfo& info = category_info(category);

@@ -33,6 +33,18 @@ Eigen::VectorXd carry_function(const GeneratedObject& src, const GeneratedObject
                                const Eigen::VectorXd& f,
                                const Eigen::Matrix3d& symmetry = Eigen::Matrix3d::Identity());
 
+// Canonical coordinates for another mesh of the same physical object given
+// in the object frame O (a remeshed copy, a mesh reconstructed from depth
+// images and moved into O with the known pose): each vertex takes the canon
+// row of the nearest vertex of `reference` in 3-D (m). For a revolution
+// category phi is then replaced by the vertex's own angle atan2(y, x) (exact
+// for the category's bodies of revolution), except on the axis. Returns a
+// GeneratedObject with mesh = mesh_O and the reference's category and name
+// (+ "_from_" + mesh_O.name). Nearest in 3-D: on walls thinner than the
+// vertex spacing (a 2 mm cup rim) a point may take the other side's canon.
+// Throws gift::InputError for an empty mesh.
+GeneratedObject with_canonical_from(const GeneratedObject& reference, const TriangleMesh& mesh_O);
+
 // The category's symmetries as linear maps of the canonical embedding
 // (identity first). Revolution: rotations about z by 2 pi k / n (k < n)
 // and the same composed with the mirror y -> -y (phi -> -phi); 2n maps; the

@@ -12,6 +12,7 @@
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_geometry.h"
 #include "gift/mesh/mesh_io.h"
+#include "gift/objects/object_catalog.h"
 
 namespace gift {
 namespace fs = std::filesystem;
@@ -94,6 +95,7 @@ void write_canonical_file(const GeneratedObject& o, const std::string& path) {
 }
 
 ObjectFiles write_generated_object(const GeneratedObject& o, const std::string& dir) {
+  check_generated_object(o);  // never write a broken object (throws std::logic_error)
   const std::string sub = (fs::path(dir) / category_info(o.category).name).string();
   std::error_code ec;
   fs::create_directories(sub, ec);

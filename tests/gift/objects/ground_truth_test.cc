@@ -6,6 +6,7 @@
 
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_geometry.h"
+#include "gift/mesh/mesh_topology.h"
 #include "gift/objects/demo_regions.h"
 #include "gift/objects/object_catalog.h"
 
@@ -175,6 +176,48 @@ TEST(GroundTruth, SymmetricErrorFindsAFlip) {
   EXPECT_LT(symmetric_mean_absolute_error(demo, test, f, g, &best), 1e-12);
   // f ignores u, so 180 deg about z and the mirror v -> -v both undo the flip.
   EXPECT_EQ(category_symmetries(ObjectCategory::kBlocks)[std::size_t(best)](1, 1), -1.0);
+}
+
+TEST(GroundTruth, CanonicalFromAReferenceMatchesTheGenerator) {
+  // The same shapes triangulated with another seed: canon taken from the
+  // seed-1 reference by nearest vertex agrees with the generator's own.
+  GenerateOptions other;
+  other.seed = 11;
+  for (ObjectCategory c : kAll) {
+    const auto& ref = category(c);
+    const auto remeshed = generate_category(c, other);
+    for (std::size_t k = 0; k < ref.size(); ++k) {
+      const GeneratedObject self = with_canonical_from(ref[k], ref[k].mesh);
+      EXPECT_LT((canonical_embedding(self) - canonical_embedding(ref[k])).cwiseAbs().maxCoeff(), 1e-9);
+      const GeneratedObject g = with_canonical_from(ref[k], remeshed[k].mesh);
+      const Eigen::MatrixX3d d = canonical_embedding(g) - canonical_embedding(remeshed[k]);
+      const Eigen::VectorXd err = d.rowwise().norm();
+      // Mean error below half the mean canonical edge length (nearest vertex).
+      const Eigen::MatrixX2i edges = edge_list(ref[k].mesh);
+      const Eigen::MatrixX3d e = canonical_embedding(ref[k]);
+      double edge = 0.0;
+      for (int i = 0; i < edges.rows(); ++i) edge += (e.row(edges(i, 0)) - e.row(edges(i, 1))).norm();
+      edge /= double(edges.rows());
+      EXPECT_LT(err.mean(), 0.5 * edge) << ref[k].name;
+    }
+  }
+  EXPECT_THROW(with_canonical_from(category(ObjectCategory::kCans)[0], TriangleMesh{}), InputError);
+}
+
+TEST(GroundTruth, GroundTruthFunctionsOfTheDemoAreItsFunctions) {
+  for (ObjectCategory c : {ObjectCategory::kBlocks, ObjectCategory::kMarkers,
+                           ObjectCategory::kBottles, ObjectCategory::kButtonBoxes}) {
+    const GeneratedObject& demo = category(c)[0];
+    const auto own = demo_functions(demo);
+    const auto gt = ground_truth_functions(demo, demo);
+    ASSERT_EQ(own.size(), gt.size());
+    for (std::size_t j = 0; j < own.size(); ++j) {
+      EXPECT_EQ(own[j].name, gt[j].name);
+      EXPECT_TRUE(own[j].values == gt[j].values) << demo.name << " " << own[j].name;
+    }
+    const auto test_gt = ground_truth_functions(demo, category(c)[1]);
+    EXPECT_EQ(test_gt[0].values.size(), category(c)[1].mesh.num_vertices());
+  }
 }
 
 TEST(GroundTruth, RejectsMismatchedInput) {

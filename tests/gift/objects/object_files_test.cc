@@ -111,47 +111,57 @@ TEST(ObjectMjcf, EveryObjectLoadsInMujocoWithMassFromDensity) {
   }
 }
 
-// All objects put on a floor (resting, z = 0) stay upright where they were
-// put for 1 s: stable on a table. (MuJoCo 2.2.2's plane-mesh collision can
+// Every object put on a floor (resting, z = 0) stays upright where it was
+// put for 0.5 s: stable on a table. (MuJoCo 2.2.2's plane-mesh collision can
 // let a flat-bottomed mesh sink after a drop of ~0.5-10 mm for some
 // triangulations, so the objects are placed resting, as scenes should.)
 TEST(ObjectMjcf, ObjectsStandStablyOnATable) {
   const Written& w = written();
-  std::ostringstream assets, bodies;
-  std::vector<std::string> names;
-  std::vector<Eigen::Vector3d> start;
-  double x = 0.0;
   for (std::size_t i = 0; i < w.objects.size(); ++i) {
     const GeneratedObject& o = w.objects[i];
-    const double width = bounding_box(o.mesh).extent().head<2>().maxCoeff();
-    x += 0.5 * width + 0.05;
-    const Eigen::Vector3d p(x, 0, 0.0);
-    x += 0.5 * width;
-    const ObjectMjcf j = object_mjcf(o, fs::absolute(w.files[i].stl).string(), p);
-    assets << j.asset << "\n";
-    bodies << j.body << "\n";
-    names.push_back(o.name);
-    start.push_back(p);
-  }
-  const std::string xml = "<mujoco><option timestep=\"0.002\"/><size nconmax=\"2000\" njmax=\"8000\"/><asset>" + assets.str() +
-                          "</asset><worldbody><geom type=\"plane\" size=\"0 0 1\" friction=\"0.8 0.005 0.0001\"/>" +
-                          bodies.str() + "</worldbody></mujoco>";
-  const sim::ModelPtr m = sim::load_mjcf_string(xml, "objects_on_table.xml");
-  mjData* d = mj_makeData(m.get());
-  for (int step = 0; step < 500; ++step) mj_step(m.get(), d);  // 1 s
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const int body = mj_name2id(m.get(), mjOBJ_BODY, names[i].c_str());
-    ASSERT_GE(body, 0);
-    const int adr = m->jnt_qposadr[m->body_jntadr[body]];
-    const Eigen::Vector3d p(d->qpos[adr], d->qpos[adr + 1], d->qpos[adr + 2]);
-    const Eigen::Vector4d q(d->qpos[adr + 3], d->qpos[adr + 4], d->qpos[adr + 5], d->qpos[adr + 6]);
+    const Eigen::Vector3d start(0.1, -0.2, 0.0);
+    const ObjectMjcf j = object_mjcf(o, fs::absolute(w.files[i].stl).string(), start);
+    const std::string xml = "<mujoco><option timestep=\"0.002\"/><asset>" + j.asset +
+                            "</asset><worldbody><geom type=\"plane\" size=\"0 0 1\" "
+                            "friction=\"0.8 0.005 0.0001\"/>" + j.body + "</worldbody></mujoco>";
+    const sim::ModelPtr m = sim::load_mjcf_string(xml, o.name + "_on_table.xml");
+    mjData* d = mj_makeData(m.get());
+    for (int step = 0; step < 250; ++step) mj_step(m.get(), d);
+    const Eigen::Vector3d p(d->qpos[0], d->qpos[1], d->qpos[2]);
+    const Eigen::Vector4d q(d->qpos[3], d->qpos[4], d->qpos[5], d->qpos[6]);
     // Tilt of the body z axis from the world z axis.
     const double tilt = 2 * std::asin(std::min(1.0, std::hypot(q[1], q[2]) / q.norm()));
-    EXPECT_LT(tilt, 0.05) << names[i];
-    EXPECT_LT((p - start[i]).head<2>().norm(), 0.005) << names[i];
-    EXPECT_NEAR(p.z(), 0.0, 0.001) << names[i];
+    EXPECT_LT(tilt, 0.02) << o.name;
+    EXPECT_LT((p - start).head<2>().norm(), 0.002) << o.name;
+    EXPECT_NEAR(p.z(), 0.0, 0.001) << o.name;
+    mj_deleteData(d);
   }
-  mj_deleteData(d);
+}
+
+// A scene composed of a whole category (unique asset, body, joint and geom
+// names) loads.
+TEST(ObjectMjcf, CategoryScenesCompose) {
+  const Written& w = written();
+  for (const CategoryInfo& c : all_categories()) {
+    std::string assets, bodies;
+    double x = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < w.objects.size(); ++i) {
+      if (w.objects[i].category != c.id) continue;
+      const ObjectMjcf j = object_mjcf(w.objects[i], fs::absolute(w.files[i].stl).string(),
+                                       Eigen::Vector3d(x, 0, 0));
+      assets += j.asset;
+      bodies += j.body;
+      x += 0.2;
+      ++n;
+    }
+    const std::string xml = "<mujoco><asset>" + assets + "</asset><worldbody>" + bodies +
+                            "</worldbody></mujoco>";
+    sim::ModelPtr m;
+    ASSERT_NO_THROW(m = sim::load_mjcf_string(xml, c.name + "_scene.xml")) << c.name;
+    EXPECT_EQ(m->nbody, n + 1);
+    EXPECT_EQ(m->nmesh, n);
+  }
 }
 
 }  // namespace
