@@ -122,6 +122,7 @@ Mesh to_surface_mesh(const TriangleMesh& m) {
   polys.reserve(std::size_t(m.num_faces()));
   for (int f = 0; f < m.num_faces(); ++f)
     polys.push_back({std::size_t(m.F(f, 0)), std::size_t(m.F(f, 1)), std::size_t(m.F(f, 2))});
+  PMP::remove_isolated_points_in_polygon_soup(pts, polys);  // unreferenced vertices
   if (!PMP::is_polygon_soup_a_polygon_mesh(polys))
     throw InputError(what(m), "is not an oriented manifold triangle mesh",
                      "run `gift mesh repair` on it first");

@@ -70,7 +70,8 @@ struct RemeshResult {
 // remesher leaves edges within [4/5 L, 4/3 L] alone). L is then scaled by
 // sqrt(nV / target) until the target is bracketed, then interpolated in log
 // space inside the bracket, until nV is within tolerance (the closest run
-// is returned, with a warning note if it missed). The input must be a
+// is returned, with a warning note if it missed). Unreferenced vertices are
+// dropped. The input must be a
 // manifold triangle mesh (run repair_mesh first); throws InputError
 // otherwise.
 RemeshResult remesh_to_vertex_count(const TriangleMesh& mesh, const RemeshOptions& options);

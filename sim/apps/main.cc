@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print timing figures");
   bench->require_subcommand(1);
   gift_cli::add_bench_motion_command(*bench);
+  gift_cli::add_bench_mesh_command(*bench);
 
   return gift_cli::run(app, argc, argv);
 }

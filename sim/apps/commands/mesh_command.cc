@@ -1,6 +1,11 @@
 // gift mesh check FILE [--json OUT]
 // gift mesh repair FILE --out FILE [--vertices N] [--fill-holes E] ...
+// gift bench mesh [--repeats N] [--json OUT]
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <unistd.h>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -10,6 +15,7 @@
 
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_geometry.h"
+#include "gift/mesh/mesh_generators.h"
 #include "gift/mesh/mesh_io.h"
 #include "gift/mesh/mesh_normalization.h"
 #include "gift/mesh/mesh_repair.h"
@@ -145,7 +151,105 @@ void run_repair(const RepairArgs& a) {
   if (!after.is_valid_for_spectral()) set_exit_code(kExitBadInput);
 }
 
+// ---- gift bench mesh ----------------------------------------------------
+
+struct BenchMeshArgs {
+  int repeats = 3;
+  std::string json;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// A UV sphere as naive exporters write it: (s+1)^2 vertices with the seam
+// column and the pole rows duplicated, so it has duplicate vertices, a
+// boundary along the seam and 2s zero-area pole triangles to repair.
+gift::TriangleMesh naive_uv_sphere(int s) {
+  gift::TriangleMesh m;
+  m.V.resize((s + 1) * (s + 1), 3);
+  for (int i = 0; i <= s; ++i)
+    for (int j = 0; j <= s; ++j) {
+      const double th = M_PI * i / s, ph = 2 * M_PI * j / s;
+      m.V.row(i * (s + 1) + j) << std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th);
+    }
+  m.F.resize(2 * s * s, 3);
+  int f = 0;
+  for (int i = 0; i < s; ++i)
+    for (int j = 0; j < s; ++j) {
+      const int a = i * (s + 1) + j, b = (i + 1) * (s + 1) + j, c = b + 1, d = a + 1;
+      m.F.row(f++) << a, b, c;
+      m.F.row(f++) << a, c, d;
+    }
+  m.name = "naive_uv_sphere(" + std::to_string(s) + ")";
+  return m;
+}
+
+void run_bench_mesh(const BenchMeshArgs& a) {
+  using Clock = std::chrono::steady_clock;
+  if (a.repeats < 1) throw gift::InputError("--repeats", "must be at least 1");
+  auto seconds = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const std::string tmp = "/tmp/gift_bench_mesh_" + std::to_string(::getpid()) + ".ply";
+  nlohmann::json rows = nlohmann::json::array();
+  std::printf("median of %d runs, seconds; input: naive UV sphere (duplicate seam/pole vertices, degenerate pole faces)\n",
+              a.repeats);
+  std::printf("%8s %10s %10s %10s %10s %14s %14s\n", "input_nV", "ply_io", "validate", "repair", "repaired_nV",
+              "remesh_same", "remesh_half");
+  for (int s : {31, 54, 100, 173}) {  // ~1k, 3k, 10k, 30k vertices
+    const gift::TriangleMesh in = naive_uv_sphere(s);
+    std::vector<double> io, val, rep, same, half;
+    int repaired_nv = 0, same_nv = 0, half_nv = 0;
+    for (int r = 0; r < a.repeats; ++r) {
+      auto t = Clock::now();
+      gift::MeshWriteOptions wo;
+      wo.binary_ply = true;
+      gift::write_mesh(in, tmp, wo);
+      (void)gift::read_mesh(tmp);
+      io.push_back(seconds(t));
+      t = Clock::now();
+      (void)gift::validate_mesh(in);
+      val.push_back(seconds(t));
+      t = Clock::now();
+      const gift::RepairResult fixed = gift::repair_mesh(in);
+      rep.push_back(seconds(t));
+      repaired_nv = fixed.mesh.num_vertices();
+      gift::RemeshOptions mo;
+      mo.target_vertices = repaired_nv;
+      t = Clock::now();
+      same_nv = gift::remesh_to_vertex_count(fixed.mesh, mo).mesh.num_vertices();
+      same.push_back(seconds(t));
+      mo.target_vertices = repaired_nv / 2;
+      t = Clock::now();
+      half_nv = gift::remesh_to_vertex_count(fixed.mesh, mo).mesh.num_vertices();
+      half.push_back(seconds(t));
+    }
+    std::printf("%8d %10.4f %10.4f %10.4f %10d %8.3f (%5d) %8.3f (%5d)\n", in.num_vertices(), median(io),
+                median(val), median(rep), repaired_nv, median(same), same_nv, median(half), half_nv);
+    rows.push_back({{"input_vertices", in.num_vertices()}, {"ply_io_s", median(io)}, {"validate_s", median(val)},
+                    {"repair_s", median(rep)}, {"repaired_vertices", repaired_nv},
+                    {"remesh_same_s", median(same)}, {"remesh_same_vertices", same_nv},
+                    {"remesh_half_s", median(half)}, {"remesh_half_vertices", half_nv}});
+  }
+  std::remove(tmp.c_str());
+  if (!a.json.empty()) write_json({{"repeats", a.repeats}, {"rows", rows}}, a.json);
+}
+
 }  // namespace
+
+void add_bench_mesh_command(CLI::App& bench) {
+  auto a = std::make_shared<BenchMeshArgs>();
+  CLI::App* cmd = bench.add_subcommand(
+      "mesh",
+      "Median times of binary-PLY write+read, validation, repair and remeshing (to the\n"
+      "repaired vertex count and to half of it) for naive UV spheres of ~1k, 3k, 10k\n"
+      "and 30k vertices.");
+  cmd->add_option("--repeats", a->repeats, "runs per size (median)")->capture_default_str();
+  cmd->add_option("--json", a->json, "also write the figures as JSON");
+  cmd->callback([a] { run_bench_mesh(*a); });
+}
+
 
 void add_mesh_command(CLI::App& root) {
   CLI::App* mesh = root.add_subcommand("mesh", "Check and repair triangle meshes (.obj .ply .off .stl)");
