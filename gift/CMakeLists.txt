@@ -26,6 +26,7 @@ add_library(gift STATIC
   fmap/transfer.cc
   fmap/selection_score.cc
   fmap/map_pipeline.cc
+  fmap/map_evaluation.cc
   mesh/mesh_generators.cc
   mesh/mesh_topology.cc
   mesh/mesh_geometry.cc

@@ -13,6 +13,10 @@ add_executable(gift_cli
   apps/commands/mesh_command.cc
   apps/commands/objects_command.cc
   apps/commands/bench_command.cc
+  apps/commands/fmap_cli.cc
+  apps/commands/fmap_command.cc
+  apps/commands/transfer_command.cc
+  apps/commands/bench_fmap_command.cc
 )
 set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)
 target_link_libraries(gift_cli PRIVATE sim gift CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -44,21 +44,39 @@ struct Quadratic {
 
   int count() const { return k1 ? int(ops1.cols() / k1) : 0; }
 
-  // H(C) = C AAt + lap ∘ C + Σ_d [R X1ᵀ - X2ᵀ R],  R = C X1 - X2 C.
+  // H(C) = C AAt + lap ∘ C + Σ_d [R X1ᵀ - X2ᵀ R],  R = C X1 - X2 C
+  //      = C (AAt + S1) + S2 C + lap ∘ C - Σ_d [X2 C X1ᵀ + X2ᵀ C X1],
+  // S1 = Σ X1 X1ᵀ, S2 = Σ X2ᵀ X2 (precomputed by prepare()); for symmetric
+  // (multiplicative) operators the cross terms are 2 X2 C X1.
+  Eigen::MatrixXd S1, S2;
+  void prepare() {
+    S1 = AAt;
+    S2 = Eigen::MatrixXd::Zero(k2, k2);
+    for (int d = 0; d < count(); ++d) {
+      const auto X1 = ops1.middleCols(d * k1, k1);
+      const auto X2 = ops2.middleCols(d * k2, k2);
+      S1.noalias() += X1 * X1.transpose();
+      S2.noalias() += X2.transpose() * X2;
+    }
+  }
   Eigen::MatrixXd apply(const Eigen::MatrixXd& C) const {
-    Eigen::MatrixXd out = C * AAt + lap.cwiseProduct(C);
+    Eigen::MatrixXd out = C * S1 + lap.cwiseProduct(C);
     const int m = count();
     if (m == 0) return out;
-    const Eigen::MatrixXd CX1 = C * ops1;  // k2 x k1*m
-    Eigen::MatrixXd R(k2, k1 * m);
-    for (int d = 0; d < m; ++d)
-      R.middleCols(d * k1, k1) = CX1.middleCols(d * k1, k1) - ops2.middleCols(d * k2, k2) * C;
+    out.noalias() += S2 * C;
+    Eigen::MatrixXd X2C(k2, k1);
     for (int d = 0; d < m; ++d) {
       const auto X1 = ops1.middleCols(d * k1, k1);
       const auto X2 = ops2.middleCols(d * k2, k2);
-      const auto Rd = R.middleCols(d * k1, k1);
-      out.noalias() += Rd * X1.transpose();
-      out.noalias() -= X2.transpose() * Rd;
+      if (symmetric[d]) {
+        X2C.noalias() = X2 * C;
+        out.noalias() -= 2.0 * X2C * X1;
+      } else {
+        X2C.noalias() = X2 * C;
+        out.noalias() -= X2C * X1.transpose();
+        X2C.noalias() = X2.transpose() * C;
+        out.noalias() -= X2C * X1;
+      }
     }
     return out;
   }
@@ -192,6 +210,9 @@ Eigen::MatrixXd fit_functional_map(const LaplaceBasis& src, const LaplaceBasis& 
     q.ops2.middleCols(k2 * (m_comm + i), k2) = std::sqrt(o.w_orientation) * O2;
   }
 
+  q.symmetric.assign(m_comm + m_orient, false);
+  for (int i = 0; i < m_comm; ++i) q.symmetric[i] = true;
+  q.prepare();
   const Eigen::MatrixXd rhs = o.w_descriptor * B * A.transpose();  // k2 x k1
   // Warm start: rows of C decouple without the operator terms:
   //   c_i (AAt + diag(lap_i)) = rhs_i.
@@ -203,13 +224,27 @@ Eigen::MatrixXd fit_functional_map(const LaplaceBasis& src, const LaplaceBasis& 
     C.row(i) = H.ldlt().solve(rhs.row(i).transpose()).transpose();
   }
 
-  // Preconditioned CG on H(C) = rhs.
+  // Preconditioned CG on H(C) = rhs. Preconditioner: the Sylvester part
+  // C ↦ C S1 + S2 C + λ̄ C (λ̄: mean of the Laplacian weights), inverted
+  // exactly in the eigenbases of S1 and S2: C̃ = U2ᵀ R U1, C̃_ij /= (d2_i + d1_j + λ̄).
   FitReport rep;
   const double rhs_norm = rhs.norm();
   if (q.count() > 0 && rhs_norm > 0) {
-    const Eigen::MatrixXd inv_diag = q.diagonal().cwiseMax(1e-300).cwiseInverse();
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> e1(q.S1), e2(q.S2);
+    const Eigen::MatrixXd& U1 = e1.eigenvectors();
+    const Eigen::MatrixXd& U2 = e2.eigenvectors();
+    Eigen::MatrixXd inv_den(k2, k1);
+    const double lap_mean = q.lap.mean();
+    for (int j = 0; j < k1; ++j)
+      for (int i = 0; i < k2; ++i)
+        inv_den(i, j) =
+            1.0 / std::max(e2.eigenvalues()[i] + e1.eigenvalues()[j] + lap_mean, 1e-12);
+    auto precondition = [&](const Eigen::MatrixXd& R) -> Eigen::MatrixXd {
+      const Eigen::MatrixXd t = inv_den.cwiseProduct(U2.transpose() * R * U1);
+      return U2 * t * U1.transpose();
+    };
     Eigen::MatrixXd r = rhs - q.apply(C);
-    Eigen::MatrixXd zr = inv_diag.cwiseProduct(r);
+    Eigen::MatrixXd zr = precondition(r);
     Eigen::MatrixXd p = zr;
     double rz = (r.array() * zr.array()).sum();
     for (rep.iterations = 0; rep.iterations < o.max_iterations; ++rep.iterations) {
@@ -220,7 +255,7 @@ Eigen::MatrixXd fit_functional_map(const LaplaceBasis& src, const LaplaceBasis& 
       const double alpha = rz / pHp;
       C += alpha * p;
       r -= alpha * Hp;
-      zr = inv_diag.cwiseProduct(r);
+      zr = precondition(r);
       const double rz_new = (r.array() * zr.array()).sum();
       p = zr + (rz_new / rz) * p;
       rz = rz_new;

@@ -36,7 +36,7 @@ struct FitOptions {
   double w_laplacian = 1e-2;      // Laplacian commutativity (isometry prior)
   double w_commutativity = 1e-1;  // descriptor commutativity
   double w_orientation = 0.0;     // orientation preservation (0 = off; needs meshes)
-  int commutativity_step = 5;     // operators from descriptors 0, step, 2 step, ...
+  int commutativity_step = 1;     // operators from descriptors 0, step, 2 step, ...
   int max_iterations = 300;       // conjugate gradient iterations
   double tolerance = 1e-6;        // CG stop: |residual| <= tolerance · |rhs|
 };

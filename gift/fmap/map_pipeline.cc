@@ -34,8 +34,14 @@ MapPipelineResult run_from_bases(MapPipelineResult r, const MapPipelineOptions& 
                          std::to_string(k) + " needed",
                      "recompute the bases with more eigenpairs");
   auto t0 = Clock::now();
-  const Eigen::MatrixXd d_src = wave_kernel_signature(r.src_basis, o.wks);
-  const Eigen::MatrixXd d_dst = wave_kernel_signature(r.dst_basis, o.wks);
+  if (o.descriptor_step < 1) throw InputError("descriptor_step", "must be at least 1");
+  auto keep = [&](const Eigen::MatrixXd& d) {
+    Eigen::MatrixXd out(d.rows(), (d.cols() + o.descriptor_step - 1) / o.descriptor_step);
+    for (int c = 0; c < out.cols(); ++c) out.col(c) = d.col(c * o.descriptor_step);
+    return out;
+  };
+  const Eigen::MatrixXd d_src = keep(wave_kernel_signature(r.src_basis, o.wks));
+  const Eigen::MatrixXd d_dst = keep(wave_kernel_signature(r.dst_basis, o.wks));
   r.timings.descriptors_s = seconds_since(t0);
 
   t0 = Clock::now();
@@ -48,7 +54,9 @@ MapPipelineResult run_from_bases(MapPipelineResult r, const MapPipelineOptions& 
   if (o.k_final > o.k0) {
     ZoomOutOptions zo = o.zoomout;
     zo.k_final = o.k_final;
-    ZoomOutResult z = zoomout(r.C_fit, r.src_basis, r.dst_basis, zo);
+    if (!src || !dst)
+      throw InputError("ZoomOut", "needs the meshes (vertex graphs)", "pass both meshes");
+    ZoomOutResult z = zoomout(r.C_fit, r.src_basis, r.dst_basis, *src, *dst, zo);
     r.C = std::move(z.C);
     r.dst_to_src = std::move(z.dst_to_src);
     r.zoomout_iterations = z.iterations;

@@ -1,6 +1,7 @@
 #include "gift/fmap/point_map.h"
 
 #include <algorithm>
+#include <limits>
 #include <string>
 #include <thread>
 
@@ -25,12 +26,54 @@ struct RowCloud {
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, RowCloud>,
                                                  RowCloud, -1, uint32_t>;
 
+int thread_count(int threads, int work_items) {
+  if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, std::min(threads, work_items / 256));
+}
+
+// Runs work(begin, end) over [0, m) split among `threads` threads.
+template <class Work>
+void parallel_ranges(int m, int threads, const Work& work) {
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t)
+    pool.emplace_back(work, int(int64_t(m) * t / threads), int(int64_t(m) * (t + 1) / threads));
+  work(0, int(int64_t(m) / threads));
+  for (auto& th : pool) th.join();
+}
+
+using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+std::vector<int> brute_force_nearest(const Eigen::MatrixXd& data, const Eigen::MatrixXd& queries,
+                                     int threads) {
+  const int m = int(queries.rows());
+  const Eigen::VectorXd data_sq = data.rowwise().squaredNorm();
+  std::vector<int> out(m);
+  constexpr int kBlock = 256;
+  auto work = [&](int begin, int end) {
+    Eigen::MatrixXd dist;
+    for (int b = begin; b < end; b += kBlock) {
+      const int rows = std::min(kBlock, end - b);
+      // n x rows: |x|² - 2 x·q (|q|² is the same for every x).
+      dist.noalias() = data * queries.middleRows(b, rows).transpose();
+      dist = (-2.0 * dist).colwise() + data_sq;
+      for (int r = 0; r < rows; ++r) {
+        Eigen::Index best = 0;
+        dist.col(r).minCoeff(&best);
+        out[b + r] = int(best);
+      }
+    }
+  };
+  parallel_ranges(m, thread_count(threads, m), work);
+  return out;
+}
+
 }  // namespace
 
 std::vector<int> nearest_rows(const Eigen::MatrixXd& data, const Eigen::MatrixXd& queries,
                               int threads) {
   if (data.rows() == 0 || data.cols() != queries.cols())
     throw InputError("nearest neighbour search", "data is empty or dimensions differ");
+  if (data.cols() > 8) return brute_force_nearest(data, queries, threads);
   RowCloud cloud;
   cloud.n = int(data.rows());
   cloud.dim = int(data.cols());
@@ -52,13 +95,104 @@ std::vector<int> nearest_rows(const Eigen::MatrixXd& data, const Eigen::MatrixXd
       out[i] = int(idx);
     }
   };
-  if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, std::max(1, m / 256));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t)
-    pool.emplace_back(work, int(int64_t(m) * t / threads), int(int64_t(m) * (t + 1) / threads));
-  work(0, int(int64_t(m) / threads));
-  for (auto& th : pool) th.join();
+  parallel_ranges(m, thread_count(threads, m), work);
+  return out;
+}
+
+VertexGraph VertexGraph::of(const TriangleMesh& mesh) {
+  const int n = mesh.num_vertices();
+  std::vector<std::vector<int>> adj(n);
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const int a = mesh.F(f, c), b = mesh.F(f, (c + 1) % 3);
+      if (a < 0 || b < 0 || a >= n || b >= n) continue;
+      adj[a].push_back(b);
+      adj[b].push_back(a);
+    }
+  VertexGraph g;
+  g.offsets.assign(1, 0);
+  for (auto& a : adj) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+    g.neighbours.insert(g.neighbours.end(), a.begin(), a.end());
+    g.offsets.push_back(int(g.neighbours.size()));
+  }
+  return g;
+}
+
+std::vector<int> nearest_rows_by_descent(const Eigen::MatrixXd& data, const Eigen::MatrixXd& queries,
+                                         const VertexGraph& data_graph,
+                                         const VertexGraph& query_graph,
+                                         const std::vector<int>& seed, int threads) {
+  const int n = int(data.rows()), m = int(queries.rows()), d = int(data.cols());
+  if (data_graph.num_vertices() != n || query_graph.num_vertices() != m ||
+      int(seed.size()) != m || queries.cols() != d)
+    throw InputError("nearest neighbour search", "graphs, seeds and embeddings differ in size");
+  const RowMat X = data, Q = queries;  // contiguous rows
+  std::vector<int> out(m);
+  auto dist2 = [&](int i, int j) {
+    return (Eigen::Map<const Eigen::RowVectorXd>(Q.data() + size_t(i) * d, d) -
+            Eigen::Map<const Eigen::RowVectorXd>(X.data() + size_t(j) * d, d))
+        .squaredNorm();
+  };
+  auto work = [&](int begin, int end) {
+    std::vector<int> seeds;
+    for (int i = begin; i < end; ++i) {
+      seeds.clear();
+      seeds.push_back(seed[i]);
+      for (int e = query_graph.offsets[i]; e < query_graph.offsets[i + 1]; ++e)
+        seeds.push_back(seed[query_graph.neighbours[e]]);
+      std::sort(seeds.begin(), seeds.end());
+      seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+      int best = -1;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (int s : seeds) {
+        if (s < 0 || s >= n) continue;
+        int j = s;
+        double dj = dist2(i, j);
+        for (bool moved = true; moved;) {
+          moved = false;
+          int next = j;
+          double dn = dj;
+          for (int e = data_graph.offsets[j]; e < data_graph.offsets[j + 1]; ++e) {
+            const int v = data_graph.neighbours[e];
+            const double dv = dist2(i, v);
+            if (dv < dn || (dv == dn && v < next)) {
+              next = v;
+              dn = dv;
+            }
+          }
+          if (next != j && dn < dj) {
+            j = next;
+            dj = dn;
+            moved = true;
+          }
+        }
+        if (dj < best_d || (dj == best_d && j < best)) {
+          best = j;
+          best_d = dj;
+        }
+      }
+      out[i] = best < 0 ? 0 : best;
+    }
+  };
+  parallel_ranges(m, thread_count(threads, m), work);
+  return out;
+}
+
+std::vector<int> farthest_point_sample(const TriangleMesh& mesh, int count) {
+  const int n = mesh.num_vertices();
+  count = std::max(1, std::min(count, n));
+  std::vector<int> out;
+  Eigen::VectorXd d = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+  int next = 0;
+  for (int s = 0; s < count; ++s) {
+    out.push_back(next);
+    d = d.cwiseMin((mesh.V.rowwise() - mesh.V.row(next)).rowwise().squaredNorm());
+    Eigen::Index far = 0;
+    d.maxCoeff(&far);
+    next = int(far);
+  }
   return out;
 }
 

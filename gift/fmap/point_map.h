@@ -12,15 +12,42 @@
 
 #include <Eigen/Core>
 
+#include "gift/mesh/triangle_mesh.h"
 #include "gift/spectral/eigenbasis.h"
 
 namespace gift {
 
 // For each row of `queries` (m x d), the index of the nearest row of `data`
-// (n x d), exact Euclidean nearest neighbour (kd-tree, nanoflann), ties to
-// the lowest index. Uses up to `threads` threads (0 = hardware concurrency).
+// (n x d), exact Euclidean nearest neighbour: a kd-tree (nanoflann) for
+// d <= 8, blocked brute force (|q|² - 2 q·x + |x|², matrix products) above,
+// where kd-trees degenerate. Uses up to `threads` threads (0 = all cores).
 std::vector<int> nearest_rows(const Eigen::MatrixXd& data, const Eigen::MatrixXd& queries,
                               int threads = 0);
+
+// Vertex adjacency of a mesh in compressed form (neighbours of vertex v are
+// neighbours[offsets[v] .. offsets[v+1])).
+struct VertexGraph {
+  std::vector<int> offsets;     // nV + 1
+  std::vector<int> neighbours;  // 2 * nE
+  static VertexGraph of(const TriangleMesh& mesh);
+  int num_vertices() const { return int(offsets.size()) - 1; }
+};
+
+// Nearest row of `data` for each row of `queries`, by greedy descent on the
+// data mesh's vertex graph: from each seed, move to the neighbour that is
+// nearer to the query until none is; keep the best end point. Seeds of query
+// i: seed[i] and seed[i'] for the query-mesh neighbours i' of i. Exact when
+// the distance to the query has no spurious local minimum on the graph (the
+// spectral embedding is smooth, so in practice most vertices); cost
+// O(m · seeds · degree · d) instead of O(m · n · d).
+std::vector<int> nearest_rows_by_descent(const Eigen::MatrixXd& data, const Eigen::MatrixXd& queries,
+                                         const VertexGraph& data_graph,
+                                         const VertexGraph& query_graph,
+                                         const std::vector<int>& seed, int threads = 0);
+
+// Farthest point sampling (Euclidean, in 3D) of `count` vertices, starting at
+// vertex 0: a deterministic, evenly spread subset.
+std::vector<int> farthest_point_sample(const TriangleMesh& mesh, int count);
 
 // DST -> SRC: for every vertex i of mesh 2, the vertex j of mesh 1 minimising
 // |Φ2[i] - (Φ1 Cᵀ)[j]| (equivalently ZoomOut's rule). C is k2 x k1; the first

@@ -14,12 +14,15 @@ int main(int argc, char** argv) {
 
   gift_cli::add_sclerp_command(app);
   gift_cli::add_path_command(app);
+  gift_cli::add_fmap_command(app);
+  gift_cli::add_transfer_command(app);
   gift_cli::add_mesh_command(app);
   gift_cli::add_objects_command(app);
 
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print timing figures");
   bench->require_subcommand(1);
   gift_cli::add_bench_motion_command(*bench);
+  gift_cli::add_bench_fmap_command(*bench);
   gift_cli::add_bench_mesh_command(*bench);
 
   return gift_cli::run(app, argc, argv);

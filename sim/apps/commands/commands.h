@@ -11,6 +11,9 @@ void add_path_command(CLI::App& root);          // gift path rebuild
 void add_objects_command(CLI::App& root);       // gift objects generate
 void add_mesh_command(CLI::App& root);          // gift mesh check|repair
 void add_bench_motion_command(CLI::App& bench);  // gift bench motion
+void add_fmap_command(CLI::App& root);          // gift fmap
+void add_transfer_command(CLI::App& root);      // gift transfer
+void add_bench_fmap_command(CLI::App& bench);   // gift bench fmap
 void add_bench_mesh_command(CLI::App& bench);    // gift bench mesh
 
 }  // namespace gift_cli
