@@ -566,4 +566,17 @@ void write_mesh(const TriangleMesh& mesh, const std::string& path, const MeshWri
                    "use .obj, .ply, .off or .stl");
 }
 
+void write_mesh_function(const TriangleMesh& mesh, const Eigen::VectorXd& f, const std::string& path,
+                         const ColormapOptions& colors, bool binary_ply) {
+  if (f.size() != mesh.num_vertices())
+    throw InputError("function written to '" + path + "'",
+                     "has " + std::to_string(f.size()) + " values for " + std::to_string(mesh.num_vertices()) +
+                         " vertices of mesh '" + mesh.name + "'");
+  const VertexColors c = colormap(f, colors);
+  MeshWriteOptions o;
+  o.colors = &c;
+  o.binary_ply = binary_ply;
+  write_mesh(mesh, path, o);
+}
+
 }  // namespace gift

@@ -51,6 +51,13 @@ struct MeshWriteOptions {
 void write_mesh(const TriangleMesh& mesh, const std::string& path,
                 const MeshWriteOptions& options = {});
 
+// Writes a mesh coloured by a function on its vertices (f: nV values) through
+// colormap() (viridis, range from `colors` or the finite min/max of f).
+// Format from the extension: .obj or .ply. Throws InputError if f has the
+// wrong length.
+void write_mesh_function(const TriangleMesh& mesh, const Eigen::VectorXd& f, const std::string& path,
+                         const ColormapOptions& colors = {}, bool binary_ply = false);
+
 // Lower-case extension with the dot (".obj"), "" if none.
 std::string mesh_file_extension(const std::string& path);
 

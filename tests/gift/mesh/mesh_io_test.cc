@@ -10,6 +10,7 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -252,6 +253,31 @@ TEST(MeshIo, ColoursAreWrittenAndDoNotDisturbGeometry) {
   EXPECT_THROW(write_mesh(m, temp_path("bad.ply"), w), InputError);
   EXPECT_THROW(write_mesh(m, temp_path("x.unknown")), InputError);
   EXPECT_THROW(write_mesh(m, "/nonexistent-dir/x.obj"), InputError);
+}
+
+TEST(MeshIo, WriteMeshFunctionColoursByValue) {
+  const TriangleMesh m = make_grid_square(2, 1.0);
+  Eigen::VectorXd f = m.V.col(0);  // x: 0 at vertex 0, 1 at vertex 2
+  const std::string path = temp_path("f.ply");
+  write_mesh_function(m, f, path);
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::string> body;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (!header) body.push_back(line);
+    if (line == "end_header") header = false;
+  }
+  ASSERT_GE(body.size(), 3u);
+  auto rgb = [](const Eigen::Matrix<std::uint8_t, 3, 1>& c) {
+    return " " + std::to_string(int(c[0])) + " " + std::to_string(int(c[1])) + " " + std::to_string(int(c[2]));
+  };
+  EXPECT_NE(body[0].find(rgb(viridis(0.0))), std::string::npos) << body[0];
+  EXPECT_NE(body[1].find(rgb(viridis(0.5))), std::string::npos) << body[1];
+  EXPECT_NE(body[2].find(rgb(viridis(1.0))), std::string::npos) << body[2];
+  EXPECT_EQ(read_mesh(path).V, m.V);
+  EXPECT_THROW(write_mesh_function(m, Eigen::VectorXd::Zero(3), path), InputError);
+  EXPECT_THROW(write_mesh_function(m, f, temp_path("f.stl")), InputError);  // no colours in STL
 }
 
 TEST(Colormap, EndsMonotoneLuminanceAndNan) {
