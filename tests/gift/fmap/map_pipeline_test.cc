@@ -1,0 +1,111 @@
+#include "gift/fmap/map_pipeline.h"
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "gift/core/error.h"
+#include "gift/fmap/point_map.h"
+#include "gift/fmap/transfer.h"
+#include "tests/gift/fmap/test_shapes.h"
+
+namespace gift {
+namespace {
+
+MapPipelineOptions small_options() {
+  MapPipelineOptions o;
+  o.k0 = 20;
+  o.k_final = 40;
+  return o;
+}
+
+TEST(MapPipeline, RecoversThePermutationOfAMovedShuffledCopy) {
+  const TriangleMesh src = testing::deformed(make_icosphere(3));  // 642 vertices
+  std::vector<int> perm;
+  const TriangleMesh dst = testing::moved_and_shuffled(src, &perm);
+  const MapPipelineResult r = estimate_map(src, dst, small_options());
+  ASSERT_EQ(int(r.dst_to_src.size()), dst.num_vertices());
+  int exact = 0;
+  for (int i = 0; i < dst.num_vertices(); ++i) exact += r.dst_to_src[i] == perm[i];
+  EXPECT_GT(exact, 0.9 * dst.num_vertices()) << exact << " of " << dst.num_vertices();
+  EXPECT_EQ(r.C_fit.rows(), 20);
+  EXPECT_EQ(r.C.rows(), 40);
+  EXPECT_GT(r.score, 0.5);  // an isometry: nearly diagonal
+  // The point map SRC -> DST is the inverse permutation.
+  const std::vector<int> back = point_map_src_to_dst(r.C, r.src_basis, r.dst_basis);
+  int exact_back = 0;
+  for (int i = 0; i < dst.num_vertices(); ++i) exact_back += back[perm[i]] == i;
+  EXPECT_GT(exact_back, 0.9 * dst.num_vertices());
+  EXPECT_GE(r.timings.total_s, r.timings.basis_s);
+}
+
+TEST(MapPipeline, TransfersFunctionsOntoADifferentlyTriangulatedCopy) {
+  const TriangleMesh src = testing::deformed(make_icosphere(3));              // 642 vertices
+  const TriangleMesh dst = testing::deformed(make_uv_sphere(22, 36), 0.0, "uv");  // 758 vertices
+  const MapPipelineResult r = estimate_map(src, dst, small_options());
+  // A smooth function of the sphere direction, known on both meshes.
+  auto f_of = [](const TriangleMesh& m) {
+    Eigen::VectorXd f(m.num_vertices());
+    for (int i = 0; i < m.num_vertices(); ++i) {
+      const Eigen::Vector3d u = m.V.row(i).transpose().normalized();
+      f[i] = std::exp(-3.0 * (u - Eigen::Vector3d(0.6, 0.6, 0.5).normalized()).squaredNorm());
+    }
+    return f;
+  };
+  const Eigen::VectorXd f = f_of(src), expected = f_of(dst);
+  const Eigen::VectorXd by_c = transfer_by_functional_map(r.C, r.src_basis, r.dst_basis, f);
+  const Eigen::VectorXd by_p = transfer_by_point_map(r.dst_to_src, f);
+  const double scale = expected.norm();
+  EXPECT_LT((by_c - expected).norm() / scale, 0.1);
+  EXPECT_LT((by_p - expected).norm() / scale, 0.1);
+  EXPECT_LT((by_p - expected).cwiseAbs().maxCoeff(), 0.2);
+}
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MapPipeline, BadInputIsAnInputErrorNamingTheMesh) {
+  const TriangleMesh good = testing::deformed(make_icosphere(2), 0.0, "good.off");  // 162
+  TriangleMesh tiny = make_icosphere(0);  // 12 vertices < k
+  tiny.name = "tiny.off";
+  EXPECT_NE(message_of([&] { estimate_map(good, tiny, small_options()); }).find("tiny.off"),
+            std::string::npos);
+
+  TriangleMesh two = good;
+  two.name = "two.off";
+  const int n = good.num_vertices();
+  two.V.resize(2 * n, 3);
+  two.V << good.V, (good.V.array() + 5.0).matrix();
+  two.F.resize(2 * good.num_faces(), 3);
+  two.F << good.F, (good.F.array() + n).matrix();
+  EXPECT_NE(message_of([&] { estimate_map(two, good, small_options()); }).find("disconnected"),
+            std::string::npos);
+
+  TriangleMesh nan = good;
+  nan.name = "nan.off";
+  nan.V(3, 2) = std::nan("");
+  EXPECT_NE(message_of([&] { estimate_map(good, nan, small_options()); }).find("nan.off"),
+            std::string::npos);
+
+  // Bases that do not belong to the meshes.
+  const LaplaceBasis b_good = compute_laplace_basis(good, 40);
+  const TriangleMesh other = testing::deformed(make_uv_sphere(10, 16), 0.0, "other.off");
+  EXPECT_NE(message_of([&] { estimate_map_from_bases(b_good, b_good, small_options(), &good, &other); })
+                .find("other.off"),
+            std::string::npos);
+  // Too few eigenpairs in a cached basis.
+  EXPECT_THROW(estimate_map_from_bases(b_good.truncated(30), b_good, small_options(), &good, &good),
+               InputError);
+  MapPipelineOptions bad = small_options();
+  bad.k0 = 1;
+  EXPECT_THROW(estimate_map(good, good, bad), InputError);
+}
+
+}  // namespace
+}  // namespace gift
