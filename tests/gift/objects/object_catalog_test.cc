@@ -26,9 +26,9 @@ std::map<ObjectCategory, std::vector<const GeneratedObject*>> by_category() {
 }
 
 TEST(ObjectCatalog, SameSeedGivesIdenticalObjects) {
-  for (const CategoryInfo& c : all_categories()) {
-    const auto a = generate_category(c.id);
-    const auto b = generate_category(c.id);
+  {
+    const auto& a = objects();
+    const auto b = generate_all_objects();
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i) {
       EXPECT_EQ(a[i].name, b[i].name);
