@@ -1,5 +1,5 @@
 // gift objects generate --out DIR [--category C] [--seed S]
-//   [--min-vertices N] [--max-vertices N]
+//   [--min-vertices N] [--max-vertices N] [--regions]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -7,7 +7,10 @@
 #include <memory>
 
 #include "gift/core/error.h"
+#include "gift/mesh/colormap.h"
 #include "gift/mesh/mesh_geometry.h"
+#include "gift/mesh/mesh_io.h"
+#include "gift/objects/demo_regions.h"
 #include "gift/objects/object_catalog.h"
 #include "gift/objects/object_files.h"
 #include "sim/apps/cli_util.h"
@@ -22,7 +25,32 @@ struct ObjectsGenerateArgs {
   std::uint64_t seed = 1;
   int min_vertices = 1800;
   int max_vertices = 3400;
+  bool regions = false;
 };
+
+// DIR/<category>/<name>.<function>.ply: the demo functions on the demo
+// object, their ground truth (carried from the demo) on the test objects,
+// as viridis vertex colours on [0, 1].
+int write_regions(const std::vector<gift::GeneratedObject>& objects, const std::string& dir) {
+  int written = 0;
+  const gift::GeneratedObject* demo = nullptr;
+  for (const gift::GeneratedObject& o : objects) {
+    if (o.demonstration) demo = &o;
+    if (!demo || demo->category != o.category) continue;
+    gift::ColormapOptions range;
+    range.lo = 0.0;
+    range.hi = 1.0;
+    for (const gift::DemoFunction& f : gift::ground_truth_functions(*demo, o)) {
+      const gift::VertexColors colors = gift::colormap(f.values, range);
+      gift::MeshWriteOptions w;
+      w.colors = &colors;
+      gift::write_mesh(o.mesh, dir + "/" + gift::category_info(o.category).name + "/" + o.name + "." +
+                                   f.name + ".ply", w);
+      ++written;
+    }
+  }
+  return written;
+}
 
 void run_objects_generate(const ObjectsGenerateArgs& args) {
   gift::GenerateOptions options;
@@ -41,6 +69,7 @@ void run_objects_generate(const ObjectsGenerateArgs& args) {
   const auto t1 = std::chrono::steady_clock::now();
   gift::write_generated_objects(objects, args.out);
   const auto t2 = std::chrono::steady_clock::now();
+  if (args.regions) note(std::to_string(write_regions(objects, args.out)) + " region files (.ply)");
 
   std::printf("%-22s %-4s %5s %5s %7s %7s %7s %7s  %s\n", "name", "demo", "nV", "nF", "x_mm",
               "y_mm", "z_mm", "grip_mm", "shape");
@@ -77,6 +106,9 @@ void add_objects_command(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--max-vertices", args->max_vertices, "largest vertex budget per object")
       ->capture_default_str();
+  cmd->add_flag("--regions", args->regions,
+                "also write <name>.<function>.ply: the demo's RIF/EIF (Table I regions) on the demo\n"
+                "object and their ground truth carried to each test object, viridis on [0, 1]");
   cmd->callback([args] { run_objects_generate(*args); });
 }
 

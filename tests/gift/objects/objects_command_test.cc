@@ -34,6 +34,16 @@ TEST(ObjectsCommand, SameSeedWritesIdenticalFiles) {
   EXPECT_NE(read_file(a + "/markers/markers_demo.obj"), read_file(c + "/markers/markers_demo.obj"));
 }
 
+TEST(ObjectsCommand, RegionsWritesColouredGroundTruth) {
+  const std::string a = ::testing::TempDir() + "/gift_objcmd_regions";
+  fs::remove_all(a);
+  const auto r = run_gift("objects generate --out '" + a + "' --category bottles --regions");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(a + "/bottles/bottles_demo.rif_body.ply"));
+  EXPECT_TRUE(fs::exists(a + "/bottles/bottles_03.eif_table.ply"));
+  EXPECT_NE(r.err.find("21 region files"), std::string::npos) << r.err;  // 7 objects x 3
+}
+
 TEST(ObjectsCommand, BadInputExitsTwo) {
   const std::string a = ::testing::TempDir() + "/gift_objcmd_bad";
   const auto r = run_gift("objects generate --out '" + a + "' --category teapots");
