@@ -21,7 +21,7 @@ struct MapPipelineOptions {
   int k0 = 85;       // size of the fitted map (paper: 85)
   int k_final = 200; // ZoomOut target (paper: 200); <= k0: no ZoomOut
   EigenbasisOptions eigen;
-  WksOptions wks;        // 100 energies, variance 6
+  WksOptions wks;        // 100 energies, variance 7
   int descriptor_step = 5;  // keep WKS columns 0, step, 2 step, ... (pyFM: 100 -> 20)
   // Fit weights: descriptors 1, Laplacian 1e-2, descriptor commutativity 1e-1
   // (pyFM's), orientation 1e-1 (measured on FAUST 000 -> 024: it halves the

@@ -14,7 +14,7 @@ namespace gift {
 //   [log λ_1 + 2σ, log λ_K - 2σ],  σ = variance · (log λ_K - log λ_1) / num_energies.
 struct WksOptions {
   int num_energies = 100;  // columns of the descriptor
-  double variance = 6.0;   // σ in units of the energy step (Aubry et al. use 6)
+  double variance = 7.0;   // σ in units of the energy step (pyFM: 7, Aubry et al.: 6)
   int num_eigenpairs = 0;  // K: eigenpairs used (0 = all of the basis)
   bool scaled = true;      // divide by Σ_k of the Gaussian weights
 };
