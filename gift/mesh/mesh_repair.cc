@@ -49,17 +49,23 @@ std::string count(std::size_t n, const std::string& one, const std::string& many
 
 // Cluster vertices within tol (grid of cell tol, 27 neighbours) onto the
 // first vertex of each cluster; returns the representative of every vertex.
-std::vector<std::size_t> merge_close(const std::vector<Point>& pts, double tol, std::size_t* merged) {
+// Non-finite points stay alone (their faces are already dropped). Cells
+// are counted from the box corner lo, so they stay small integers.
+std::vector<std::size_t> merge_close(const std::vector<Point>& pts, const std::vector<char>& finite,
+                                     double tol, const Point& lo, std::size_t* merged) {
   std::vector<std::size_t> rep(pts.size());
   *merged = 0;
   struct Hash {
     size_t operator()(const std::array<long long, 3>& k) const {
-      return size_t(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+      return size_t((unsigned long long)k[0] * 73856093ULL ^ (unsigned long long)k[1] * 19349663ULL ^
+                    (unsigned long long)k[2] * 83492791ULL);
     }
   };
   if (tol <= 0) {
     std::map<std::array<double, 3>, std::size_t> seen;
     for (std::size_t i = 0; i < pts.size(); ++i) {
+      rep[i] = i;
+      if (!finite[i]) continue;
       auto [it, fresh] = seen.emplace(std::array<double, 3>{pts[i].x(), pts[i].y(), pts[i].z()}, i);
       rep[i] = it->second;
       *merged += !fresh;
@@ -68,10 +74,11 @@ std::vector<std::size_t> merge_close(const std::vector<Point>& pts, double tol, 
   }
   std::unordered_map<std::array<long long, 3>, std::vector<std::size_t>, Hash> grid;
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    const std::array<long long, 3> c = {(long long)std::floor(pts[i].x() / tol),
-                                        (long long)std::floor(pts[i].y() / tol),
-                                        (long long)std::floor(pts[i].z() / tol)};
     rep[i] = i;
+    if (!finite[i]) continue;
+    const std::array<long long, 3> c = {(long long)std::floor((pts[i].x() - lo.x()) / tol),
+                                        (long long)std::floor((pts[i].y() - lo.y()) / tol),
+                                        (long long)std::floor((pts[i].z() - lo.z()) / tol)};
     for (long long dx = -1; dx <= 1 && rep[i] == i; ++dx)
       for (long long dy = -1; dy <= 1 && rep[i] == i; ++dy)
         for (long long dz = -1; dz <= 1 && rep[i] == i; ++dz) {
@@ -206,7 +213,11 @@ RepairResult repair_mesh(const TriangleMesh& mesh, const RepairOptions& options)
     const double diag = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                   CGAL::square(box.zmax() - box.zmin()));
     std::size_t merged = 0;
-    const std::vector<std::size_t> rep = merge_close(pts, options.merge_tolerance_rel * diag, &merged);
+    // Tolerances below 1e-12 of the diagonal are treated as exact (grid cells
+    // would exceed what the integer cell keys hold comfortably).
+    const double tol = options.merge_tolerance_rel >= 1e-12 ? options.merge_tolerance_rel * diag : 0.0;
+    const std::vector<std::size_t> rep =
+        merge_close(pts, finite, tol, Point(box.xmin(), box.ymin(), box.zmin()), &merged);
     for (Polygon& p : polys)
       for (std::size_t& i : p) i = rep[i];
     if (merged) note("merged " + count(merged, "duplicate vertex", "duplicate vertices"));

@@ -15,7 +15,7 @@ namespace gift {
 
 struct RepairOptions {
   // Vertices closer than this fraction of the bounding-box diagonal are
-  // merged (0 = only bit-identical positions).
+  // merged (0, or below 1e-12: only bit-identical positions).
   double merge_tolerance_rel = 1e-10;
   // Keep only the component of largest area (the others are dropped with a
   // note). If false, several components stay and the result is not valid

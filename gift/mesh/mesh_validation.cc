@@ -47,14 +47,19 @@ int count_duplicates(const Eigen::MatrixX3d& V, const std::vector<char>& finite,
   // Uniform grid of cell size tol: a neighbour within tol is in the 27 cells.
   struct Hash {
     size_t operator()(const std::array<long long, 3>& k) const {
-      return size_t(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+      return size_t((unsigned long long)k[0] * 73856093ULL ^ (unsigned long long)k[1] * 19349663ULL ^
+                    (unsigned long long)k[2] * 83492791ULL);
     }
   };
+  // Cells counted from the box corner, so the keys stay small integers.
+  Eigen::RowVector3d lo = Eigen::RowVector3d::Constant(INFINITY);
+  for (int v = 0; v < V.rows(); ++v)
+    if (finite[size_t(v)]) lo = lo.cwiseMin(V.row(v));
   std::unordered_map<std::array<long long, 3>, std::vector<int>, Hash> grid;
   for (int v = 0; v < V.rows(); ++v) {
     if (!finite[size_t(v)]) continue;
     std::array<long long, 3> c;
-    for (int k = 0; k < 3; ++k) c[size_t(k)] = (long long)std::floor(V(v, k) / tol);
+    for (int k = 0; k < 3; ++k) c[size_t(k)] = (long long)std::floor((V(v, k) - lo[k]) / tol);
     bool dup = false;
     for (long long dx = -1; dx <= 1 && !dup; ++dx)
       for (long long dy = -1; dy <= 1 && !dup; ++dy)
@@ -132,7 +137,9 @@ MeshReport validate_mesh(const TriangleMesh& mesh, const ValidationOptions& opti
     if (area <= area_tol) ++r.degenerate_faces;
   }
   for (int v = 0; v < nV; ++v) r.unreferenced_vertices += !referenced[size_t(v)];
-  r.duplicate_vertices = count_duplicates(mesh.V, finite, options.duplicate_tolerance_rel * diag);
+  // Below 1e-12 of the diagonal: exact comparison (see count_duplicates).
+  r.duplicate_vertices = count_duplicates(
+      mesh.V, finite, options.duplicate_tolerance_rel >= 1e-12 ? options.duplicate_tolerance_rel * diag : 0.0);
 
   const EdgeTopology topo = edge_topology(m);
   r.edges = topo.num_edges();

@@ -15,7 +15,7 @@ namespace gift {
 
 struct ValidationOptions {
   // Two vertices are duplicates when closer than this fraction of the
-  // bounding-box diagonal (0 = bit-identical positions only).
+  // bounding-box diagonal (0, or below 1e-12: bit-identical positions only).
   double duplicate_tolerance_rel = 1e-10;
   // A face is degenerate when it repeats a vertex index or its area is at
   // most this fraction of diagonal^2 (sliver faces of zero area).

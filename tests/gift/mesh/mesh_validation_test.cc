@@ -97,6 +97,19 @@ TEST(MeshValidation, DuplicateVerticesExactAndWithinTolerance) {
   EXPECT_EQ(validate_mesh(m, exact).duplicate_vertices, 1);
 }
 
+TEST(MeshValidation, DuplicatesFarFromOriginAndTinyTolerances) {
+  // Grid keys are relative to the box corner: no overflow 1e12 m away, and a
+  // tolerance below 1e-12 of the diagonal falls back to exact comparison.
+  TriangleMesh m = make({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}}, {{0, 1, 2}, {3, 4, 2}});
+  m.V.rowwise() += Eigen::RowVector3d(1e12, -1e12, 1e12);
+  EXPECT_EQ(validate_mesh(m).duplicate_vertices, 1);
+  ValidationOptions tiny;
+  tiny.duplicate_tolerance_rel = 1e-15;
+  EXPECT_EQ(validate_mesh(m, tiny).duplicate_vertices, 1);
+  m.V(4, 0) = NAN;
+  EXPECT_EQ(validate_mesh(m).duplicate_vertices, 1);
+}
+
 TEST(MeshValidation, TwoComponents) {
   TriangleMesh a = make_icosphere(1, 1.0), b = make_icosphere(1, 0.5);
   TriangleMesh m;
