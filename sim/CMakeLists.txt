@@ -28,6 +28,8 @@ add_executable(gift_cli
   apps/cli_util.cc
   apps/commands/sclerp_command.cc
   apps/commands/path_command.cc
+  apps/commands/mesh_command.cc
+  apps/commands/objects_command.cc
   apps/commands/bench_command.cc
   apps/commands/sim_render_command.cc
   apps/commands/sim_bench_command.cc
@@ -38,3 +40,19 @@ set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)
 target_link_libraries(gift_cli PRIVATE sim gift CLI11::CLI11 nlohmann_json::nlohmann_json)
 # `gift sim bench` finds its default scene in the source tree.
 target_compile_definitions(gift_cli PRIVATE GIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  apps/commands/fmap_cli.cc
+  apps/commands/fmap_command.cc
+  apps/commands/transfer_command.cc
+  apps/commands/bench_fmap_command.cc
+)
+set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)
+target_link_libraries(gift_cli PRIVATE sim gift CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# The generated category objects (gift objects generate): built with
+# everything, into <build>/objects, regenerated when the program changes.
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/objects/objects.txt
+  COMMAND gift_cli objects generate --out ${CMAKE_BINARY_DIR}/objects > ${CMAKE_BINARY_DIR}/objects_summary.txt
+  DEPENDS gift_cli
+  COMMENT "Generating category objects into ${CMAKE_BINARY_DIR}/objects")
+add_custom_target(gift_objects ALL DEPENDS ${CMAKE_BINARY_DIR}/objects/objects.txt)

@@ -8,10 +8,16 @@ namespace gift_cli {
 
 void add_sclerp_command(CLI::App& root);        // gift sclerp
 void add_path_command(CLI::App& root);          // gift path rebuild
+void add_objects_command(CLI::App& root);       // gift objects generate
+void add_mesh_command(CLI::App& root);          // gift mesh check|repair
 void add_bench_motion_command(CLI::App& bench);  // gift bench motion
 void add_sim_render_command(CLI::App& sim);       // gift sim render
 void add_sim_bench_command(CLI::App& sim);        // gift sim bench
 void add_sim_teach_command(CLI::App& sim);        // gift sim teach
 void add_sim_replay_command(CLI::App& sim);       // gift sim replay
+void add_fmap_command(CLI::App& root);          // gift fmap
+void add_transfer_command(CLI::App& root);      // gift transfer
+void add_bench_fmap_command(CLI::App& bench);   // gift bench fmap
+void add_bench_mesh_command(CLI::App& bench);    // gift bench mesh
 
 }  // namespace gift_cli
