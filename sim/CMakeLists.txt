@@ -1,6 +1,7 @@
 # The bench: MuJoCo world, backends, and the `gift` command line.
 add_library(sim STATIC
   world/mjcf_model.cc
+  scenario/table1.cc
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC gift mujoco::mujoco)
@@ -12,6 +13,7 @@ add_executable(gift_cli
   apps/commands/path_command.cc
   apps/commands/mesh_command.cc
   apps/commands/objects_command.cc
+  apps/commands/table1_command.cc
   apps/commands/bench_command.cc
 )
 set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)

@@ -10,6 +10,7 @@ void add_sclerp_command(CLI::App& root);        // gift sclerp
 void add_path_command(CLI::App& root);          // gift path rebuild
 void add_objects_command(CLI::App& root);       // gift objects generate
 void add_mesh_command(CLI::App& root);          // gift mesh check|repair
+void add_table1_command(CLI::App& root);        // gift table1
 void add_bench_motion_command(CLI::App& bench);  // gift bench motion
 
 }  // namespace gift_cli

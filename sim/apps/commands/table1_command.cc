@@ -1,0 +1,159 @@
+// gift table1 [--json OUT] [--objects DIR] [--skills D1,D2,...] [--max-objects N] ...
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "gift/core/error.h"
+#include "sim/apps/cli_util.h"
+#include "sim/apps/commands/commands.h"
+#include "sim/scenario/table1.h"
+
+namespace gift_cli {
+namespace {
+
+struct Table1Args {
+  std::string json_path;
+  std::string markdown_path;
+  std::string objects_dir;
+  std::string skills = "D1,D2,D3,D4";
+  int max_objects = 0;
+  std::uint64_t seed = 1;
+  std::string transfer = "pointmap";
+  int k0 = 85;
+  int k_final = 200;
+  bool no_selection = false;
+  int max_distractors = 0;
+};
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+nlohmann::json to_json(const sim::Table1Result& result) {
+  nlohmann::json j = nlohmann::json::object();
+  auto or_null = [](bool has, double v) { return has ? nlohmann::json(v) : nlohmann::json(); };
+  for (const sim::SkillResult& s : result.skills) {
+    nlohmann::json objects = nlohmann::json::array();
+    for (const sim::TransferRecord& r : s.objects) {
+      objects.push_back({{"object", r.object},
+                         {"shape", r.shape},
+                         {"vertices", r.vertices},
+                         {"rif_mae", r.rif.mae},
+                         {"rif_mae_symmetric", r.rif.mae_symmetric},
+                         {"eif_mae", or_null(r.has_eif, r.eif.mae)},
+                         {"eif_mae_symmetric", or_null(r.has_eif, r.eif.mae_symmetric)},
+                         {"score", r.score},
+                         {"time_s", r.time_s},
+                         {"basis_s", r.timings.basis_s},
+                         {"descriptors_s", r.timings.descriptors_s},
+                         {"fit_s", r.timings.fit_s},
+                         {"zoomout_s", r.timings.zoomout_s}});
+    }
+    j[s.skill] = {{"rif_mae", s.rif.mae},
+                  {"rif_std", s.rif.std},
+                  {"eif_mae", or_null(s.has_eif(), s.eif.mae)},
+                  {"eif_std", or_null(s.has_eif(), s.eif.std)},
+                  {"total_mae", s.total.mae},
+                  {"total_std", s.total.std},
+                  {"time_s", s.time_s_mean},
+                  {"objects", int(s.objects.size())},
+                  {"symmetric",
+                   {{"rif_mae", s.rif_symmetric.mae},
+                    {"rif_std", s.rif_symmetric.std},
+                    {"eif_mae", or_null(s.has_eif(), s.eif_symmetric.mae)},
+                    {"eif_std", or_null(s.has_eif(), s.eif_symmetric.std)},
+                    {"total_mae", s.total_symmetric.mae},
+                    {"total_std", s.total_symmetric.std}}},
+                  {"category", s.category},
+                  {"demo_object", s.demo_object},
+                  {"rif", s.rif_name},
+                  {"eif", s.has_eif() ? nlohmann::json(s.eif_name) : nlohmann::json()},
+                  {"demo_basis_s", s.demo_basis_s},
+                  {"selection_triples", s.selection_triples},
+                  {"selection_correct", s.selection_correct},
+                  {"transfer", result.transfer_method},
+                  {"k0", result.k0},
+                  {"k_final", result.k_final},
+                  {"per_object", objects}};
+  }
+  return j;
+}
+
+void run_table1_command(const Table1Args& args) {
+  sim::Table1Options options;
+  options.skills = split_commas(args.skills);
+  options.objects_dir = args.objects_dir;
+  options.seed = args.seed;
+  options.max_test_objects = args.max_objects;
+  options.selection = !args.no_selection;
+  options.max_distractors = args.max_distractors;
+  if (args.transfer == "pointmap") {
+    options.transfer = sim::TransferMethod::kPointMap;
+  } else if (args.transfer == "fmap") {
+    options.transfer = sim::TransferMethod::kFunctionalMap;
+  } else {
+    throw gift::InputError("--transfer '" + args.transfer + "'", "unknown method",
+                           "use pointmap or fmap");
+  }
+  options.map.k0 = args.k0;
+  options.map.k_final = args.k_final;
+  const sim::Table1Result result =
+      sim::run_table1(options, [](const std::string& m) { note("table1: " + m); });
+  const std::string markdown = sim::table1_markdown(result);
+  std::cout << markdown;
+  if (!args.markdown_path.empty()) {
+    std::ofstream out(args.markdown_path);
+    if (!out) throw gift::InputError("--markdown '" + args.markdown_path + "'", "cannot be written");
+    out << markdown;
+  }
+  if (!args.json_path.empty()) {
+    std::ofstream out(args.json_path);
+    if (!out) throw gift::InputError("--json '" + args.json_path + "'", "cannot be written");
+    out << to_json(result).dump(2) << '\n';
+  }
+}
+
+}  // namespace
+
+void add_table1_command(CLI::App& root) {
+  auto args = std::make_shared<Table1Args>();
+  CLI::App* cmd = root.add_subcommand(
+      "table1",
+      "The paper's Table I: transfer each skill's demo RIF/EIF to the category's test objects\n"
+      "through the functional map, score against the ground truth carried by canonical\n"
+      "coordinates (plain and symmetry-aware MAE), time each transfer, and rank same-category\n"
+      "objects above distractors by R(C). Prints Markdown next to the paper's figures.");
+  cmd->add_option("--json", args->json_path,
+                  "write {\"D1\": {rif_mae, rif_std, eif_mae, eif_std, total_mae, total_std, "
+                  "time_s, objects, ...}, ...} here");
+  cmd->add_option("--markdown", args->markdown_path, "also write the Markdown tables here");
+  cmd->add_option("--objects", args->objects_dir,
+                  "objects written by `gift objects generate --out DIR` (default: generate in "
+                  "memory with --seed)");
+  cmd->add_option("--skills", args->skills, "comma-separated skills")->capture_default_str();
+  cmd->add_option("--max-objects", args->max_objects, "test objects per skill (0: all)")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "generator seed without --objects")->capture_default_str();
+  cmd->add_option("--transfer", args->transfer,
+                  "pointmap (g = f at the matched vertex) or fmap (g = Phi2 C Phi1^+ f, clamped "
+                  "to [0, 1])")
+      ->capture_default_str();
+  cmd->add_option("--k", args->k0, "eigenfunctions of the fitted map (k0)")->capture_default_str();
+  cmd->add_option("--zoomout", args->k_final, "ZoomOut target size")->capture_default_str();
+  cmd->add_flag("--no-selection", args->no_selection, "skip the distractor ranking");
+  cmd->add_option("--max-distractors", args->max_distractors,
+                  "distractor objects for the ranking (0: all)")
+      ->capture_default_str();
+  cmd->callback([args] { run_table1_command(*args); });
+}
+
+}  // namespace gift_cli

@@ -1,0 +1,322 @@
+#include "sim/scenario/table1.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "gift/core/error.h"
+#include "gift/fmap/transfer.h"
+#include "gift/objects/ground_truth.h"
+#include "gift/objects/object_catalog.h"
+#include "gift/objects/object_category.h"
+#include "gift/objects/object_files.h"
+#include "gift/spectral/eigenbasis.h"
+
+namespace sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+int basis_size(const gift::MapPipelineOptions& map) { return std::max(map.k0, map.k_final); }
+
+std::vector<gift::GeneratedObject> load_category(const gift::CategoryInfo& info,
+                                                 const Table1Options& options) {
+  if (options.objects_dir.empty()) {
+    gift::GenerateOptions generate;
+    generate.seed = options.seed;
+    return gift::generate_category(info.id, generate);
+  }
+  return gift::read_generated_category(options.objects_dir, info.name);
+}
+
+// The demo's primary function of a kind, or nullptr when it has none.
+const gift::DemoFunction* find_primary(const std::vector<gift::DemoFunction>& functions,
+                                       gift::FunctionKind kind) {
+  for (const auto& f : functions) {
+    if (f.primary && f.kind == kind) return &f;
+  }
+  return nullptr;
+}
+
+FunctionScore score_function(const gift::GeneratedObject& demo, const gift::GeneratedObject& test,
+                             const Eigen::VectorXd& f_demo, const Eigen::VectorXd& g_test) {
+  FunctionScore s;
+  const Eigen::VectorXd gt = gift::carry_function(demo, test, f_demo);
+  s.abs_error = (g_test - gt).cwiseAbs();
+  s.mae = gift::mean_absolute_error(g_test, gt);
+  int best = 0;
+  s.mae_symmetric = gift::symmetric_mean_absolute_error(demo, test, f_demo, g_test, &best);
+  const Eigen::Matrix3d S = gift::category_symmetries(demo.category)[best];
+  s.abs_error_symmetric = (g_test - gift::carry_function(demo, test, f_demo, S)).cwiseAbs();
+  return s;
+}
+
+// Mean of per-object MAEs and the standard deviation of the pooled errors.
+Stat pooled(const std::vector<const FunctionScore*>& scores, bool symmetric) {
+  Stat st;
+  if (scores.empty()) return st;
+  double sum = 0.0, sum_sq = 0.0;
+  long count = 0;
+  for (const FunctionScore* s : scores) {
+    st.mae += symmetric ? s->mae_symmetric : s->mae;
+    const Eigen::VectorXd& e = symmetric ? s->abs_error_symmetric : s->abs_error;
+    sum += e.sum();
+    sum_sq += e.squaredNorm();
+    count += e.size();
+  }
+  st.mae /= scores.size();
+  const double mean = sum / count;
+  st.std = std::sqrt(std::max(0.0, sum_sq / count - mean * mean));
+  return st;
+}
+
+}  // namespace
+
+const std::vector<PaperRow>& paper_table1() {
+  static const std::vector<PaperRow> rows = {
+      {"D1", 0.175, 0.200, 0.201, 0.330, 0.188, 0.265, 4.16},
+      {"D2", 0.159, 0.198, 0.170, 0.215, 0.165, 0.206, 7.89},
+      {"D3", 0.127, 0.181, 0.061, 0.161, 0.094, 0.171, 5.84},
+      {"D4", 0.145, 0.193, -1.0, -1.0, 0.145, 0.193, 11.89},
+  };
+  return rows;
+}
+
+TransferRecord evaluate_transfer(const gift::GeneratedObject& demo,
+                                 const gift::LaplaceBasis& demo_basis,
+                                 const gift::DemoFunction& rif, const gift::DemoFunction* eif,
+                                 const gift::GeneratedObject& test, const Table1Options& options) {
+  TransferRecord r;
+  r.object = test.name;
+  r.shape = test.shape;
+  r.vertices = test.mesh.num_vertices();
+  r.has_eif = eif != nullptr;
+
+  const auto t0 = Clock::now();
+  gift::LaplaceBasis test_basis =
+      gift::compute_laplace_basis(test.mesh, basis_size(options.map), options.map.eigen);
+  const double basis_s = seconds_since(t0);
+  const gift::MapPipelineResult map = gift::estimate_map_from_bases(
+      demo_basis, std::move(test_basis), options.map, &demo.mesh, &test.mesh);
+
+  Eigen::MatrixXd f(demo.mesh.num_vertices(), r.has_eif ? 2 : 1);
+  f.col(0) = rif.values;
+  if (r.has_eif) f.col(1) = eif->values;
+  Eigen::MatrixXd g;
+  if (options.transfer == TransferMethod::kPointMap) {
+    g = gift::transfer_by_point_map(map.dst_to_src, f);
+  } else {
+    // Band-limited reconstruction rings past [0, 1]; the functions live there.
+    g = gift::transfer_by_functional_map(map.C, map.src_basis, map.dst_basis, f)
+            .cwiseMax(0.0)
+            .cwiseMin(1.0);
+  }
+  r.time_s = seconds_since(t0);
+  r.timings = map.timings;
+  r.timings.basis_s = basis_s;
+  r.score = map.score;
+
+  r.rif = score_function(demo, test, rif.values, g.col(0));
+  if (r.has_eif) r.eif = score_function(demo, test, eif->values, g.col(1));
+  return r;
+}
+
+void aggregate(SkillResult& skill) {
+  std::vector<const FunctionScore*> rif, eif, both;
+  double time = 0.0;
+  for (const TransferRecord& r : skill.objects) {
+    rif.push_back(&r.rif);
+    both.push_back(&r.rif);
+    if (r.has_eif) {
+      eif.push_back(&r.eif);
+      both.push_back(&r.eif);
+    }
+    time += r.time_s;
+  }
+  skill.time_s_mean = skill.objects.empty() ? 0.0 : time / skill.objects.size();
+  for (bool symmetric : {false, true}) {
+    Stat& s_rif = symmetric ? skill.rif_symmetric : skill.rif;
+    Stat& s_eif = symmetric ? skill.eif_symmetric : skill.eif;
+    Stat& s_total = symmetric ? skill.total_symmetric : skill.total;
+    s_rif = pooled(rif, symmetric);
+    s_eif = pooled(eif, symmetric);
+    s_total = pooled(both, symmetric);
+    // Total MAE: mean of the function MAEs (the paper's totals are exactly that).
+    s_total.mae = eif.empty() ? s_rif.mae : 0.5 * (s_rif.mae + s_eif.mae);
+  }
+}
+
+Table1Result run_table1(const Table1Options& options, const Progress& progress) {
+  auto say = [&](const std::string& m) {
+    if (progress) progress(m);
+  };
+  if (options.skills.empty()) throw gift::InputError("--skills", "names no skill", "e.g. D1,D3");
+  Table1Result result;
+  result.transfer_method =
+      options.transfer == TransferMethod::kPointMap ? "point map" : "functional map";
+  result.k0 = options.map.k0;
+  result.k_final = options.map.k_final;
+
+  // Distractor bases at k0, shared by all skills (selection only).
+  std::vector<gift::GeneratedObject> distractors;
+  std::vector<gift::LaplaceBasis> distractor_bases;
+  if (options.selection) {
+    for (const gift::CategoryInfo& info : gift::all_categories()) {
+      if (!info.skill.empty()) continue;
+      for (auto& object : load_category(info, options)) distractors.push_back(std::move(object));
+    }
+    if (options.max_distractors > 0 && int(distractors.size()) > options.max_distractors) {
+      distractors.resize(options.max_distractors);
+    }
+    for (size_t i = 0; i < distractors.size(); ++i) {
+      say("basis of distractor " + distractors[i].name + " (" + std::to_string(i + 1) + "/" +
+          std::to_string(distractors.size()) + ")");
+      distractor_bases.push_back(
+          gift::compute_laplace_basis(distractors[i].mesh, options.map.k0, options.map.eigen));
+    }
+    result.selection_run = true;
+  }
+
+  for (const std::string& skill_name : options.skills) {
+    const gift::CategoryInfo& info = gift::category_by_skill(skill_name);
+    std::vector<gift::GeneratedObject> objects = load_category(info, options);
+    if (objects.size() < 2 || !objects.front().demonstration) {
+      throw gift::InputError("objects of category '" + info.name + "'",
+                             "need a demonstration object and at least one test object",
+                             "run `gift objects generate --out DIR`");
+    }
+    const gift::GeneratedObject& demo = objects.front();
+    const std::vector<gift::DemoFunction> functions = gift::demo_functions(demo, options.regions);
+    const gift::DemoFunction* rif = find_primary(functions, gift::FunctionKind::kRif);
+    const gift::DemoFunction* eif = find_primary(functions, gift::FunctionKind::kEif);
+    if (!rif) throw gift::InputError("demo object '" + demo.name + "'", "has no primary RIF");
+
+    SkillResult skill;
+    skill.skill = skill_name;
+    skill.category = info.name;
+    skill.demo_object = demo.name;
+    skill.rif_name = rif->name;
+    skill.eif_name = eif ? eif->name : "";
+    say(skill_name + ": basis of demo " + demo.name);
+    const auto t0 = Clock::now();
+    const gift::LaplaceBasis demo_basis =
+        gift::compute_laplace_basis(demo.mesh, basis_size(options.map), options.map.eigen);
+    skill.demo_basis_s = seconds_since(t0);
+
+    size_t n_test = objects.size() - 1;
+    if (options.max_test_objects > 0) n_test = std::min<size_t>(n_test, options.max_test_objects);
+    for (size_t i = 1; i <= n_test; ++i) {
+      say(skill_name + ": " + demo.name + " -> " + objects[i].name + " (" + std::to_string(i) +
+          "/" + std::to_string(n_test) + ")");
+      skill.objects.push_back(evaluate_transfer(demo, demo_basis, *rif, eif, objects[i], options));
+    }
+    aggregate(skill);
+
+    if (options.selection) {
+      gift::MapPipelineOptions score_only = options.map;
+      score_only.k_final = score_only.k0;  // R(C) is read at k0: no ZoomOut needed
+      for (size_t d = 0; d < distractors.size(); ++d) {
+        const double distractor_score =
+            gift::estimate_map_from_bases(demo_basis, distractor_bases[d], score_only, &demo.mesh,
+                                          &distractors[d].mesh)
+                .score;
+        for (const TransferRecord& r : skill.objects) {
+          ++result.selection.triples;
+          ++skill.selection_triples;
+          if (r.score > distractor_score) {
+            ++result.selection.correct;
+            ++skill.selection_correct;
+          } else {
+            char line[256];
+            std::snprintf(line, sizeof line, "%s: R(%s) = %.4f <= R(%s) = %.4f", skill_name.c_str(),
+                          r.object.c_str(), r.score, distractors[d].name.c_str(), distractor_score);
+            result.selection.failures.push_back(line);
+          }
+        }
+      }
+    }
+    result.skills.push_back(std::move(skill));
+  }
+  return result;
+}
+
+std::string table1_markdown(const Table1Result& result) {
+  std::map<std::string, const PaperRow*> paper;
+  for (const PaperRow& row : paper_table1()) paper[row.skill] = &row;
+  auto num = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3f", v);
+    return std::string(b);
+  };
+  auto paper_pair = [&](double mae, double std) {
+    return mae < 0 ? std::string("- | -") : num(mae) + " | " + num(std);
+  };
+  std::ostringstream out;
+  for (bool symmetric : {false, true}) {
+    out << (symmetric ? "\n### Table I, symmetry-aware (best category symmetry per object and "
+                        "function)\n\n"
+                      : "### Table I: function transfer, ours | paper\n\n");
+    out << "| Skill | RIF MAE | RIF STD | EIF MAE | EIF STD | Total MAE | Total STD | Time (s) "
+           "| Paper RIF MAE | STD | Paper EIF MAE | STD | Paper total MAE | STD | Paper time (s) "
+           "|\n";
+    out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const SkillResult& s : result.skills) {
+      const Stat& rif = symmetric ? s.rif_symmetric : s.rif;
+      const Stat& eif = symmetric ? s.eif_symmetric : s.eif;
+      const Stat& total = symmetric ? s.total_symmetric : s.total;
+      out << "| " << s.skill << " | " << num(rif.mae) << " | " << num(rif.std) << " | "
+          << (s.has_eif() ? num(eif.mae) + " | " + num(eif.std) : std::string("- | -")) << " | "
+          << num(total.mae) << " | " << num(total.std) << " | " << num(s.time_s_mean) << " | ";
+      const auto it = paper.find(s.skill);
+      if (it != paper.end()) {
+        const PaperRow& p = *it->second;
+        out << paper_pair(p.rif_mae, p.rif_std) << " | " << paper_pair(p.eif_mae, p.eif_std)
+            << " | " << paper_pair(p.total_mae, p.total_std) << " | " << num(p.time_s) << " |\n";
+      } else {
+        out << "- | - | - | - | - | - | - |\n";
+      }
+    }
+  }
+  out << "\n### Per object\n\n| Skill | Object | Shape | Vertices | RIF MAE | EIF MAE | "
+         "Total MAE (sym.) | R(C) | Time (s) |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const SkillResult& s : result.skills) {
+    for (const TransferRecord& r : s.objects) {
+      const double total = r.has_eif ? 0.5 * (r.rif.mae + r.eif.mae) : r.rif.mae;
+      const double total_sym =
+          r.has_eif ? 0.5 * (r.rif.mae_symmetric + r.eif.mae_symmetric) : r.rif.mae_symmetric;
+      out << "| " << s.skill << " | " << r.object << " | " << r.shape << " | " << r.vertices
+          << " | " << num(r.rif.mae) << " | " << (r.has_eif ? num(r.eif.mae) : "-") << " | "
+          << num(total) << " (" << num(total_sym) << ") | " << num(r.score) << " | "
+          << num(r.time_s) << " |\n";
+    }
+  }
+  out << "\n";
+  if (result.selection_run) {
+    char b[200];
+    std::snprintf(b, sizeof b,
+                  "Selection: %d of %d (demo, test object, distractor) triples rank the test "
+                  "object above the distractor (%.1f %%; target >= 95 %%).\n",
+                  result.selection.correct, result.selection.triples,
+                  100.0 * result.selection.fraction());
+    out << b;
+  }
+  out << "Settings: transfer by " << result.transfer_method << ", k0 = " << result.k0
+      << ", ZoomOut to " << result.k_final
+      << "; time per object = its basis + descriptors + fit + ZoomOut + transfer (demo basis "
+         "cached: ";
+  for (size_t i = 0; i < result.skills.size(); ++i) {
+    out << (i ? ", " : "") << result.skills[i].skill << " " << num(result.skills[i].demo_basis_s)
+        << " s";
+  }
+  out << ").\n";
+  return out.str();
+}
+
+}  // namespace sim

@@ -1,0 +1,133 @@
+// The paper's Table I: accuracy of function transfer (RIF, EIF) from each
+// skill's demonstration object to the category's test objects, scored
+// against ground truth carried through canonical coordinates
+// (gift/objects/ground_truth.h), never through the functional map.
+//
+// Per skill (D1 blocks, D2 markers, D3 bottles, D4 button boxes):
+//   f   = the demo object's primary RIF / EIF (gift/objects/demo_regions.h)
+//   g   = f carried to a test object through the estimated map
+//         (point map DST -> SRC after ZoomOut, or g = Φ2 C Φ1⁺ f)
+//   gt  = carry_function(demo, test, f)
+//   e   = |g - gt| per vertex
+// MAE = mean over test objects of the per-object vertex mean of e (as in
+// the paper); STD = standard deviation of e pooled over all vertices of all
+// test objects (the paper's STD exceeds its MAE, which only a per-vertex
+// spread does). Total: MAE = mean of the RIF and EIF MAEs, STD pooled over
+// both. The symmetry-aware variant replaces gt by the best of the
+// category's symmetries per object and function (category_symmetries).
+// Time per object: the test object's basis, descriptors, fit, ZoomOut and
+// the transfer (the demo basis is computed once and cached with the skill,
+// as in the method; its time is reported apart).
+//
+// Selection: for every (demo, test object, distractor) triple, whether
+// R(C_demo->test) > R(C_demo->distractor) at k0 (distractors: the cup, can
+// and box categories).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gift/fmap/map_pipeline.h"
+#include "gift/objects/demo_regions.h"
+#include "gift/objects/generated_object.h"
+
+namespace sim {
+
+enum class TransferMethod { kPointMap, kFunctionalMap };
+
+struct Table1Options {
+  std::vector<std::string> skills{"D1", "D2", "D3", "D4"};
+  std::string objects_dir;      // empty: generate the objects in memory with `seed`
+  std::uint64_t seed = 1;       // generator seed when objects_dir is empty
+  int max_test_objects = 0;     // 0: every test object of the category
+  TransferMethod transfer = TransferMethod::kPointMap;
+  gift::MapPipelineOptions map;  // paper: k0 = 85, ZoomOut to 200
+  gift::RegionOptions regions;   // lambda_D, lambda_p
+  bool selection = true;         // also score demo -> distractor maps
+  int max_distractors = 0;       // 0: all distractor objects
+};
+
+struct FunctionScore {
+  double mae = 0.0;            // vertex mean of |g - gt|
+  double mae_symmetric = 0.0;  // same against the best category symmetry
+  Eigen::VectorXd abs_error;   // nV, |g - gt|
+  Eigen::VectorXd abs_error_symmetric;
+};
+
+struct TransferRecord {  // one test object
+  std::string object;
+  std::string shape;
+  int vertices = 0;
+  FunctionScore rif;
+  bool has_eif = false;
+  FunctionScore eif;
+  double time_s = 0.0;  // basis + descriptors + fit + ZoomOut + transfer
+  double score = 0.0;   // R(C) at k0
+  gift::MapTimings timings;
+};
+
+struct Stat {
+  double mae = 0.0;
+  double std = 0.0;
+};
+
+struct SkillResult {
+  std::string skill;
+  std::string category;
+  std::string demo_object;
+  std::string rif_name, eif_name;  // eif_name empty: no EIF (D4)
+  double demo_basis_s = 0.0;
+  std::vector<TransferRecord> objects;
+  Stat rif, eif, total;                          // plain
+  Stat rif_symmetric, eif_symmetric, total_symmetric;
+  double time_s_mean = 0.0;
+  int selection_triples = 0;  // (this demo, a test object, a distractor) triples scored
+  int selection_correct = 0;  // ... where the test object scored higher
+  bool has_eif() const { return !eif_name.empty(); }
+};
+
+struct SelectionResult {
+  int triples = 0;
+  int correct = 0;
+  double fraction() const { return triples ? double(correct) / triples : 0.0; }
+  std::vector<std::string> failures;  // "demo > distractor over test" lines, for the report
+};
+
+struct Table1Result {
+  std::vector<SkillResult> skills;
+  SelectionResult selection;
+  bool selection_run = false;
+  std::string transfer_method;  // "point map" or "functional map"
+  int k0 = 0, k_final = 0;
+};
+
+using Progress = std::function<void(const std::string&)>;
+
+// The whole table. Throws gift::InputError for an unknown skill, a missing
+// objects dir or objects that cannot carry the bases.
+Table1Result run_table1(const Table1Options& options, const Progress& progress = {});
+
+// One demo -> test transfer, scored (what run_table1 does per object).
+// demo_basis must be the demo's basis with at least max(k0, k_final) pairs.
+TransferRecord evaluate_transfer(const gift::GeneratedObject& demo,
+                                 const gift::LaplaceBasis& demo_basis,
+                                 const gift::DemoFunction& rif, const gift::DemoFunction* eif,
+                                 const gift::GeneratedObject& test, const Table1Options& options);
+
+// Aggregates (MAE, pooled STD) of a skill's records, filled into `skill`.
+void aggregate(SkillResult& skill);
+
+// The Markdown table in the paper's layout, ours beside the paper's figures,
+// then the symmetry-aware table, the selection figure and the settings.
+std::string table1_markdown(const Table1Result& result);
+
+// The paper's Table I (total MAE per skill) for comparison.
+struct PaperRow {
+  const char* skill;
+  double rif_mae, rif_std, eif_mae, eif_std, total_mae, total_std, time_s;  // eif < 0: none
+};
+const std::vector<PaperRow>& paper_table1();
+
+}  // namespace sim
