@@ -13,6 +13,7 @@ add_library(sim STATIC
   camera/depth_camera.cc
   camera/depth_noise.cc
   camera/point_cloud.cc
+  scenario/table1.cc
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC gift mujoco::mujoco)
@@ -30,6 +31,7 @@ add_executable(gift_cli
   apps/commands/path_command.cc
   apps/commands/mesh_command.cc
   apps/commands/objects_command.cc
+  apps/commands/table1_command.cc
   apps/commands/bench_command.cc
   apps/commands/sim_render_command.cc
   apps/commands/sim_bench_command.cc
