@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up (packages + build) and runs the main job, headless.
-# For now that is a demonstration of the motion module on the bundled
-# demonstration path; it grows into the paper's tables as the bench does.
+# Today: the motion module on the bundled demonstration path, the generated
+# category objects, and the paper's Table I on them (Table II needs the
+# end-to-end skills and the scenario runner, not built yet).
 #   scripts/run.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -29,3 +30,7 @@ echo "== objects: generate the category objects with ground truth (deterministic
 
 echo "== motion benchmark"
 "$gift" bench motion --json "$out/bench_motion.json"
+
+echo "== Table I: function transfer on the generated category objects (a few minutes)"
+"$gift" table1 --objects "$root/build/objects" --json "$out/table1.json" --markdown "$out/table1.md"
+echo "Table I written to $out/table1.md and $out/table1.json"
