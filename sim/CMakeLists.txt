@@ -37,11 +37,6 @@ add_executable(gift_cli
   apps/commands/sim_bench_command.cc
   apps/commands/sim_teach_command.cc
   apps/commands/sim_replay_command.cc
-)
-set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)
-target_link_libraries(gift_cli PRIVATE sim gift CLI11::CLI11 nlohmann_json::nlohmann_json)
-# `gift sim bench` finds its default scene in the source tree.
-target_compile_definitions(gift_cli PRIVATE GIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   apps/commands/fmap_cli.cc
   apps/commands/fmap_command.cc
   apps/commands/transfer_command.cc
@@ -49,6 +44,8 @@ target_compile_definitions(gift_cli PRIVATE GIFT_SOURCE_DIR="${PROJECT_SOURCE_DI
 )
 set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)
 target_link_libraries(gift_cli PRIVATE sim gift CLI11::CLI11 nlohmann_json::nlohmann_json)
+# `gift sim bench` finds its default scene in the source tree.
+target_compile_definitions(gift_cli PRIVATE GIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The generated category objects (gift objects generate): built with
 # everything, into <build>/objects, regenerated when the program changes.
