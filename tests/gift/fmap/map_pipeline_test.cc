@@ -8,6 +8,7 @@
 #include "gift/fmap/point_map.h"
 #include "gift/fmap/transfer.h"
 #include "tests/gift/fmap/test_shapes.h"
+#include "tests/support/errors.h"
 
 namespace gift {
 namespace {
@@ -61,20 +62,11 @@ TEST(MapPipeline, TransfersFunctionsOntoADifferentlyTriangulatedCopy) {
   EXPECT_LT((by_p - expected).cwiseAbs().maxCoeff(), 0.2);
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(MapPipeline, BadInputIsAnInputErrorNamingTheMesh) {
   const TriangleMesh good = testing::deformed(make_icosphere(2), 0.0, "good.off");  // 162
   TriangleMesh tiny = make_icosphere(0);  // 12 vertices < k
   tiny.name = "tiny.off";
-  EXPECT_NE(message_of([&] { estimate_map(good, tiny, small_options()); }).find("tiny.off"),
+  EXPECT_NE(testing::input_error_message([&] { estimate_map(good, tiny, small_options()); }).find("tiny.off"),
             std::string::npos);
 
   TriangleMesh two = good;
@@ -84,19 +76,19 @@ TEST(MapPipeline, BadInputIsAnInputErrorNamingTheMesh) {
   two.V << good.V, (good.V.array() + 5.0).matrix();
   two.F.resize(2 * good.num_faces(), 3);
   two.F << good.F, (good.F.array() + n).matrix();
-  EXPECT_NE(message_of([&] { estimate_map(two, good, small_options()); }).find("disconnected"),
+  EXPECT_NE(testing::input_error_message([&] { estimate_map(two, good, small_options()); }).find("disconnected"),
             std::string::npos);
 
   TriangleMesh nan = good;
   nan.name = "nan.off";
   nan.V(3, 2) = std::nan("");
-  EXPECT_NE(message_of([&] { estimate_map(good, nan, small_options()); }).find("nan.off"),
+  EXPECT_NE(testing::input_error_message([&] { estimate_map(good, nan, small_options()); }).find("nan.off"),
             std::string::npos);
 
   // Bases that do not belong to the meshes.
   const LaplaceBasis b_good = compute_laplace_basis(good, 40);
   const TriangleMesh other = testing::deformed(make_uv_sphere(10, 16), 0.0, "other.off");
-  EXPECT_NE(message_of([&] { estimate_map_from_bases(b_good, b_good, small_options(), &good, &other); })
+  EXPECT_NE(testing::input_error_message([&] { estimate_map_from_bases(b_good, b_good, small_options(), &good, &other); })
                 .find("other.off"),
             std::string::npos);
   // Too few eigenpairs in a cached basis.

@@ -8,6 +8,7 @@
 
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_generators.h"
+#include "tests/support/errors.h"
 
 namespace gift {
 namespace {
@@ -29,15 +30,6 @@ TEST(BasisIo, RoundTripIsExact) {
   std::remove(path.c_str());
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(BasisIo, RejectsWrongTruncatedCorruptAndMismatchedFiles) {
   const TriangleMesh m = make_icosphere(2);
   const LaplaceBasis b = compute_laplace_basis(m, 8);
@@ -46,23 +38,23 @@ TEST(BasisIo, RejectsWrongTruncatedCorruptAndMismatchedFiles) {
   std::ifstream in(good, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 
-  const std::string mismatch = message_of([&] { load_laplace_basis(good, m.num_vertices() + 1); });
+  const std::string mismatch = testing::input_error_message([&] { load_laplace_basis(good, m.num_vertices() + 1); });
   EXPECT_NE(mismatch.find("basis_good.bin"), std::string::npos);
   EXPECT_NE(mismatch.find("vertices"), std::string::npos);
 
   const std::string wrong = temp_path("basis_wrong.bin");
   std::ofstream(wrong) << "OFF\n3 1 0\n";
-  EXPECT_NE(message_of([&] { load_laplace_basis(wrong); }).find("not a GIFT basis"), std::string::npos);
+  EXPECT_NE(testing::input_error_message([&] { load_laplace_basis(wrong); }).find("not a GIFT basis"), std::string::npos);
 
   const std::string cut = temp_path("basis_cut.bin");
   std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
-  EXPECT_NE(message_of([&] { load_laplace_basis(cut); }).find("truncated"), std::string::npos);
+  EXPECT_NE(testing::input_error_message([&] { load_laplace_basis(cut); }).find("truncated"), std::string::npos);
 
   std::string flipped = bytes;
   flipped[bytes.size() / 2] ^= 0x10;
   const std::string corrupt = temp_path("basis_corrupt.bin");
   std::ofstream(corrupt, std::ios::binary) << flipped;
-  EXPECT_NE(message_of([&] { load_laplace_basis(corrupt); }).find("corrupt"), std::string::npos);
+  EXPECT_NE(testing::input_error_message([&] { load_laplace_basis(corrupt); }).find("corrupt"), std::string::npos);
 
   EXPECT_THROW(load_laplace_basis(temp_path("does_not_exist.bin")), InputError);
   EXPECT_THROW(save_laplace_basis(b, "/nonexistent-dir/x.bin"), InputError);

@@ -10,6 +10,7 @@
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_generators.h"
 #include "gift/spectral/laplacian.h"
+#include "tests/support/errors.h"
 
 namespace gift {
 namespace {
@@ -118,19 +119,10 @@ TEST(Eigenbasis, StatefulSolverReusesFactorisation) {
   EXPECT_THROW(large.project(Eigen::MatrixXd::Ones(5, 1)), InputError);
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(Eigenbasis, BadInputIsAnInputErrorNamingTheMesh) {
   TriangleMesh tiny = make_icosphere(0);  // 12 vertices
   tiny.name = "tiny.off";
-  const std::string small = message_of([&] { compute_laplace_basis(tiny, 12); });
+  const std::string small = testing::input_error_message([&] { compute_laplace_basis(tiny, 12); });
   EXPECT_NE(small.find("tiny.off"), std::string::npos);
   EXPECT_NE(small.find("too small"), std::string::npos);
   EXPECT_NO_THROW(compute_laplace_basis(tiny, 11));
@@ -143,21 +135,21 @@ TEST(Eigenbasis, BadInputIsAnInputErrorNamingTheMesh) {
   two.V << a.V, (a.V.array() + 3.0).matrix();
   two.F.resize(2 * a.num_faces(), 3);
   two.F << a.F, (a.F.array() + n).matrix();
-  const std::string disconnected = message_of([&] { compute_laplace_basis(two, 5); });
+  const std::string disconnected = testing::input_error_message([&] { compute_laplace_basis(two, 5); });
   EXPECT_NE(disconnected.find("two.off"), std::string::npos);
   EXPECT_NE(disconnected.find("disconnected"), std::string::npos);
 
   TriangleMesh nan_mesh = a;
   nan_mesh.name = "nan.off";
   nan_mesh.V(4, 0) = std::nan("");
-  EXPECT_NE(message_of([&] { compute_laplace_basis(nan_mesh, 5); }).find("nan.off"), std::string::npos);
+  EXPECT_NE(testing::input_error_message([&] { compute_laplace_basis(nan_mesh, 5); }).find("nan.off"), std::string::npos);
 
   EXPECT_THROW(compute_laplace_basis(a, 0), InputError);
   EXPECT_THROW(LaplaceBeltramiSolver(a, EigenbasisOptions{1e-6, 60, +1.0}), InputError);
 
   const LaplaceBasis b = compute_laplace_basis(a, 5);
   EXPECT_NO_THROW(check_basis_matches(b, a.num_vertices(), "a"));
-  EXPECT_NE(message_of([&] { check_basis_matches(b, 7, "other.off"); }).find("other.off"),
+  EXPECT_NE(testing::input_error_message([&] { check_basis_matches(b, 7, "other.off"); }).find("other.off"),
             std::string::npos);
 }
 
