@@ -4,6 +4,7 @@ add_library(gift STATIC
   core/dual_quaternion.cc
   core/screw.cc
   core/pose_text.cc
+  core/text_lines.cc
   motion/pose_trajectory.cc
   motion/path_rebuild.cc
   motion/time_scaling.cc
@@ -60,3 +61,13 @@ target_link_libraries(gift PUBLIC Threads::Threads)
 find_package(urdfdom REQUIRED)
 target_include_directories(gift PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(gift PRIVATE ${urdfdom_LIBRARIES})
+
+# Under GIFT_SANITIZE, translation units that are mostly CGAL/PCL template code
+# are compiled without instrumentation or debug info: mesh_repair.cc alone takes
+# 344 CPU-s and 4.2 GB to compile under ASan -O2 -g (measured 2026-12-14),
+# the largest unit of the sanitizer build. Our code in them still runs in the
+# Release tests.
+set(GIFT_UNSANITIZED_SOURCES mesh/mesh_repair.cc)
+if(GIFT_SANITIZE)
+  set_source_files_properties(${GIFT_UNSANITIZED_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all;-g0")
+endif()

@@ -11,7 +11,10 @@ echo "== build (Release) and full test suite"
 ctest --test-dir "$root/build" --output-on-failure -j "$jobs"
 
 echo "== fast tests under ASan + UBSan"
-"$root/scripts/setup.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGIFT_SANITIZE=ON \
-  -DGIFT_ONLY_FAST_TESTS=ON
+# -O1 -g1 (line tables): what ASan recommends, and it compiles in 56 % of the
+# CPU time of -O2 -g (mesh_repair.cc: 191 s against 344 s, measured 2026-12-14).
+"$root/scripts/setup.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+  -DGIFT_SANITIZE=ON -DGIFT_ONLY_FAST_TESTS=ON
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$root/build-asan" --output-on-failure -j "$jobs" -L fast

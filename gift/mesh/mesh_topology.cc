@@ -2,27 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <numeric>
 #include <utility>
 
+#include "gift/mesh/disjoint_sets.h"
+
 namespace gift {
-namespace {
-
-// Union-find over vertex indices.
-struct DisjointSets {
-  std::vector<int> parent;
-  explicit DisjointSets(int n) : parent(size_t(n)) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[size_t(x)] != x) {
-      parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-      x = parent[size_t(x)];
-    }
-    return x;
-  }
-  void unite(int a, int b) { parent[size_t(find(a))] = find(b); }
-};
-
-}  // namespace
 
 EdgeTopology edge_topology(const TriangleMesh& mesh) {
   const int nF = mesh.num_faces();
@@ -86,7 +70,7 @@ std::vector<std::vector<int>> vertex_faces(const TriangleMesh& mesh) {
 
 int face_components(const TriangleMesh& mesh, std::vector<int>* face_component) {
   const int nF = mesh.num_faces();
-  DisjointSets sets(mesh.num_vertices());
+  DisjointSets sets(size_t(mesh.num_vertices()));
   for (int f = 0; f < nF; ++f) {
     sets.unite(mesh.F(f, 0), mesh.F(f, 1));
     sets.unite(mesh.F(f, 0), mesh.F(f, 2));

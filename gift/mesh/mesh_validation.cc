@@ -12,22 +12,10 @@
 
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_topology.h"
+#include "gift/mesh/disjoint_sets.h"
 
 namespace gift {
 namespace {
-
-struct DisjointSets {
-  std::vector<int> parent;
-  explicit DisjointSets(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[size_t(x)] != x) {
-      parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-      x = parent[size_t(x)];
-    }
-    return x;
-  }
-  void unite(int a, int b) { parent[size_t(find(a))] = find(b); }
-};
 
 std::string plural(int n, const std::string& one, const std::string& many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);

@@ -8,20 +8,14 @@
 
 #include "gift/core/error.h"
 #include "gift/core/pose_text.h"
+#include "gift/core/text_lines.h"
 
 namespace gift {
 
 PoseTrajectory read_pose_trajectory(std::istream& in, const std::string& source_name) {
   PoseTrajectory trajectory;
-  std::string line;
-  int line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    const std::string where = source_name + " line " + std::to_string(line_number);
+  for_each_data_line(in, source_name, [&](const std::string& line, const std::string& where) {
     const std::vector<double> n = parse_numbers(line, where);
-    if (n.empty()) continue;
     if (n.size() != 8) {
       throw InputError(where, "expected 8 numbers \"t x y z qw qx qy qz\", got " +
                                   std::to_string(n.size()));
@@ -36,8 +30,7 @@ PoseTrajectory read_pose_trajectory(std::istream& in, const std::string& source_
                        "times must be strictly increasing");
     }
     trajectory.push_back(p);
-  }
-  if (in.bad()) throw InputError(source_name, "read failed");
+  });
   if (trajectory.empty()) {
     throw InputError(source_name, "contains no pose",
                      "one pose a line as \"t x y z qw qx qy qz\"");

@@ -5,6 +5,7 @@
 
 #include "gift/core/error.h"
 #include "gift/core/pose_text.h"
+#include "gift/core/text_lines.h"
 
 namespace sim {
 
@@ -19,17 +20,10 @@ const char* to_string(GripperAction a) {
 
 std::vector<Waypoint> read_waypoints(std::istream& in, const std::string& source_name) {
   std::vector<Waypoint> out;
-  std::string line;
-  int line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    const std::string where = source_name + " line " + std::to_string(line_number);
+  gift::for_each_data_line(in, source_name, [&](const std::string& line, const std::string& where) {
     std::istringstream words(line);
     std::vector<std::string> tokens;
     for (std::string w; words >> w;) tokens.push_back(w);
-    if (tokens.empty()) continue;
     Waypoint wp;
     if (tokens.size() == 10) {
       if (tokens[8] != "gripper" || (tokens[9] != "open" && tokens[9] != "close")) {
@@ -54,7 +48,7 @@ std::vector<Waypoint> read_waypoints(std::istream& in, const std::string& source
       throw gift::InputError(where, "time does not increase", "times must be strictly increasing");
     }
     out.push_back(wp);
-  }
+  });
   if (out.empty()) {
     throw gift::InputError(source_name, "contains no waypoint",
                            "one a line: t x y z qw qx qy qz [gripper open|close]");

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/meshes.h"
+
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_generators.h"
 #include "gift/mesh/mesh_geometry.h"
@@ -15,17 +17,7 @@
 namespace gift {
 namespace {
 
-TriangleMesh make(std::initializer_list<std::array<double, 3>> v, std::initializer_list<std::array<int, 3>> f) {
-  TriangleMesh m;
-  m.V.resize(Eigen::Index(v.size()), 3);
-  int i = 0;
-  for (const auto& p : v) m.V.row(i++) << p[0], p[1], p[2];
-  m.F.resize(Eigen::Index(f.size()), 3);
-  i = 0;
-  for (const auto& t : f) m.F.row(i++) << t[0], t[1], t[2];
-  m.name = "hand.obj";
-  return m;
-}
+using testing::make_mesh;
 
 // ---- remeshing ------------------------------------------------------------
 
@@ -78,7 +70,7 @@ TEST(MeshRemesh, BadInput) {
   o.target_vertices = 5;
   EXPECT_THROW(remesh_to_vertex_count(make_icosphere(2, 1.0), o), InputError);
   o.target_vertices = 100;
-  const TriangleMesh nm = make({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}},
+  const TriangleMesh nm = make_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}},
                                {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}});
   EXPECT_THROW(remesh_to_vertex_count(nm, o), InputError);
 }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/meshes.h"
+
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_generators.h"
 #include "gift/mesh/mesh_geometry.h"
@@ -13,27 +15,8 @@
 namespace gift {
 namespace {
 
-TriangleMesh make(std::initializer_list<std::array<double, 3>> v, std::initializer_list<std::array<int, 3>> f) {
-  TriangleMesh m;
-  m.V.resize(Eigen::Index(v.size()), 3);
-  int i = 0;
-  for (const auto& p : v) m.V.row(i++) << p[0], p[1], p[2];
-  m.F.resize(Eigen::Index(f.size()), 3);
-  i = 0;
-  for (const auto& t : f) m.F.row(i++) << t[0], t[1], t[2];
-  m.name = "hand.obj";
-  return m;
-}
-
-TriangleMesh append(const TriangleMesh& a, const TriangleMesh& b) {
-  TriangleMesh m;
-  m.V.resize(a.num_vertices() + b.num_vertices(), 3);
-  m.V << a.V, b.V;
-  m.F.resize(a.num_faces() + b.num_faces(), 3);
-  m.F << a.F, (b.F.array() + a.num_vertices()).matrix();
-  m.name = a.name;
-  return m;
-}
+using testing::make_mesh;
+using testing::append_meshes;
 
 bool has_note(const RepairResult& r, const std::string& fragment) {
   for (const auto& n : r.notes)
@@ -86,7 +69,7 @@ TEST(MeshRepair, BowTie) {
   TriangleMesh b = make_grid_square(2, 0.5);
   // b's corner 0 placed on a's corner (1,1): then merged into one vertex.
   b.V.rowwise() += Eigen::RowVector3d(1, 1, 0);
-  TriangleMesh m = append(a, b);
+  TriangleMesh m = append_meshes(a, b);
   ASSERT_EQ(validate_mesh(m).duplicate_vertices, 1);
   const RepairResult merged_only = repair_mesh(m);
   expect_valid(merged_only);
@@ -95,7 +78,7 @@ TEST(MeshRepair, BowTie) {
 }
 
 TEST(MeshRepair, BowTieByIndex) {
-  const TriangleMesh m = make({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -2, 0}}, {{0, 1, 2}, {0, 3, 4}});
+  const TriangleMesh m = make_mesh({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -2, 0}}, {{0, 1, 2}, {0, 3, 4}});
   ASSERT_EQ(validate_mesh(m).non_manifold_vertices, 1);
   const RepairResult r = repair_mesh(m);
   expect_valid(r);
@@ -171,7 +154,7 @@ TEST(MeshRepair, DuplicateVerticesAlongASeam) {
 TEST(MeshRepair, TwoComponentsKeepLargestWithWarning) {
   TriangleMesh big = make_icosphere(2, 1.0), small = make_icosphere(1, 0.3);
   small.V.rowwise() += Eigen::RowVector3d(4, 0, 0);
-  const TriangleMesh m = append(big, small);
+  const TriangleMesh m = append_meshes(big, small);
   const RepairResult r = repair_mesh(m);
   expect_valid(r);
   EXPECT_EQ(r.mesh.num_vertices(), big.num_vertices());
@@ -219,7 +202,7 @@ TEST(MeshRepair, FillsSmallHolesOnlyWhenAsked) {
 }
 
 TEST(MeshRepair, NothingUsableIsAnError) {
-  const TriangleMesh m = make({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 1}, {1, 2, 2}});
+  const TriangleMesh m = make_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 1}, {1, 2, 2}});
   EXPECT_THROW(repair_mesh(m), InputError);
 }
 

@@ -8,24 +8,15 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "tests/support/meshes.h"
+
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_generators.h"
 
 namespace gift {
 namespace {
 
-TriangleMesh make(std::initializer_list<std::array<double, 3>> v, std::initializer_list<std::array<int, 3>> f,
-                  const std::string& name = "hand") {
-  TriangleMesh m;
-  m.V.resize(Eigen::Index(v.size()), 3);
-  int i = 0;
-  for (const auto& p : v) m.V.row(i++) << p[0], p[1], p[2];
-  m.F.resize(Eigen::Index(f.size()), 3);
-  i = 0;
-  for (const auto& t : f) m.F.row(i++) << t[0], t[1], t[2];
-  m.name = name;
-  return m;
-}
+using testing::make_mesh;
 
 TEST(MeshValidation, ClosedIcosphereIsValid) {
   const MeshReport r = validate_mesh(make_icosphere(3, 1.0));
@@ -54,7 +45,7 @@ TEST(MeshValidation, OpenSquareHasOneBoundaryLoopAndIsValid) {
 
 TEST(MeshValidation, NonManifoldEdge) {
   // Three triangles on the edge 0-1.
-  const TriangleMesh m = make({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}},
+  const TriangleMesh m = make_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}},
                               {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}});
   const MeshReport r = validate_mesh(m);
   EXPECT_EQ(r.non_manifold_edges, 1);
@@ -65,7 +56,7 @@ TEST(MeshValidation, NonManifoldEdge) {
 }
 
 TEST(MeshValidation, BowTieVertex) {
-  const TriangleMesh m = make({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}},
+  const TriangleMesh m = make_mesh({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}},
                               {{0, 1, 2}, {0, 3, 4}});
   const MeshReport r = validate_mesh(m);
   EXPECT_EQ(r.non_manifold_vertices, 1);
@@ -77,7 +68,7 @@ TEST(MeshValidation, BowTieVertex) {
 TEST(MeshValidation, DegenerateFaces) {
   // A collinear (zero-area) triangle and one repeating an index, attached to
   // a good one.
-  const TriangleMesh m = make({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}},
+  const TriangleMesh m = make_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}},
                               {{0, 1, 2}, {0, 3, 1}, {1, 1, 2}});
   const MeshReport r = validate_mesh(m);
   EXPECT_EQ(r.degenerate_faces, 2);
@@ -87,7 +78,7 @@ TEST(MeshValidation, DegenerateFaces) {
 
 TEST(MeshValidation, DuplicateVerticesExactAndWithinTolerance) {
   // Two triangles sharing an edge geometrically but not by index.
-  const TriangleMesh m = make({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, 1, 1e-13}, {1, 1, 0}},
+  const TriangleMesh m = make_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, 1, 1e-13}, {1, 1, 0}},
                               {{0, 1, 2}, {3, 5, 4}});
   const MeshReport r = validate_mesh(m);
   EXPECT_EQ(r.duplicate_vertices, 2);
@@ -100,7 +91,7 @@ TEST(MeshValidation, DuplicateVerticesExactAndWithinTolerance) {
 TEST(MeshValidation, DuplicatesFarFromOriginAndTinyTolerances) {
   // Grid keys are relative to the box corner: no overflow 1e12 m away, and a
   // tolerance below 1e-12 of the diagonal falls back to exact comparison.
-  TriangleMesh m = make({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}}, {{0, 1, 2}, {3, 4, 2}});
+  TriangleMesh m = make_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}}, {{0, 1, 2}, {3, 4, 2}});
   m.V.rowwise() += Eigen::RowVector3d(1e12, -1e12, 1e12);
   EXPECT_EQ(validate_mesh(m).duplicate_vertices, 1);
   ValidationOptions tiny;
@@ -184,7 +175,7 @@ TEST(MeshValidation, InvariantUnderVertexPermutationAndRigidMotion) {
 }
 
 TEST(MeshValidation, RequireValidThrowsWithNameCountsAndHint) {
-  TriangleMesh a = make({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {5, 5, 5}, {6, 5, 5}, {5, 6, 5}},
+  TriangleMesh a = make_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {5, 5, 5}, {6, 5, 5}, {5, 6, 5}},
                         {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}, {5, 6, 7}}, "x.obj");
   try {
     require_valid_for_spectral(a);
