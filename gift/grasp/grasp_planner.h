@@ -1,0 +1,110 @@
+// LoCoMo-style grasp planning for a parallel-jaw gripper (Schunk PG70) on an
+// oriented point cloud (Adjigble et al., IROS 2018, re-designed: neighbour
+// search and sampling instead of all pairs).
+//
+// Pipeline (frames: W world, G gripper TCP, see gripper_model.h):
+//  1. contact samples: a seeded random order of the points thinned to a
+//     minimum spacing (Poisson disk in that order), at most num_samples;
+//  2. contact profile at each sample: the points of the cloud within
+//     surface_radius_m, a plane fit (PCA normal, planarity) and the
+//     zero-moment shift z = mean(points in the sphere) - contact point,
+//     projected on the tangent plane (LoCoMo: exp(-|z|^2 / (2 sigma^2)));
+//  3. antipodal pairs from a kd-tree radius search among the samples:
+//     distance within the opening, the line between the contacts inside the
+//     friction cone (half-angle atan(mu)) of both outward normals;
+//  4. the best pairs (by profile scores) are expanded into num_rotations
+//     poses about the contact axis (y_G along the axis, z_G the approach);
+//     for each pose the pads' footprint (30 x 40 mm) is intersected with the
+//     cloud: the extreme points along ±y_G are where the pads stop, the
+//     points within patch_depth_m of them are the contact patches; G is
+//     re-centred between the patches, the patches' mean normals must lie
+//     in the friction cone, and the score is the pads' zero-moment term
+//     times the pad coverage times the friction margin;
+//  5. the gripper (palm, camera housing, fingers open at the pre-grasp
+//     opening, swept back along -z_G by approach_clearance_m) must not
+//     contain a cloud point; near-duplicates are suppressed; best first.
+// Every step depends only on distances and on point indices, so a rigid
+// motion of the cloud moves every grasp by the same motion.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gift/core/dual_quaternion.h"
+#include "gift/grasp/gripper_model.h"
+
+namespace gift {
+
+struct GraspCandidate {
+  DualQuaternion X_WG;            // TCP pose: z_G approach, jaws along ±y_G, G between the pads
+  double opening_m = 0.0;         // distance between the two contact patches along y_G (m)
+  double score = 0.0;             // in (0, 1], larger is better
+  Eigen::Vector3d contact_a_W = Eigen::Vector3d::Zero();  // left pad (+y_G) contact, W (m)
+  Eigen::Vector3d contact_b_W = Eigen::Vector3d::Zero();  // right pad (-y_G) contact, W (m)
+};
+
+struct GraspPlannerOptions {
+  GripperModel gripper{};                 // PG70 geometry (gripper_model.h)
+  double friction_coefficient = 0.5;      // mu; cone half-angle atan(mu). Planning value, below
+                                          // the sim pads' 1.2 and LoCoMo's 45 deg for margin
+  int num_samples = 500;                  // contact samples (at most)
+  double sample_spacing_m = 0.004;        // minimum distance between contact samples (m)
+  double surface_radius_m = 0.015;        // contact-profile sphere radius (m)
+  double zero_moment_sigma_m = 0.01;      // sigma of exp(-|z|^2 / (2 sigma^2)) (m)
+  int num_rotations = 12;                 // poses about the contact axis (even: +-z_G both tried)
+  int max_pairs = 400;                    // contact pairs expanded into poses (best first)
+  int max_grasps = 20;                    // grasps returned (at most)
+  double min_opening_m = 0.002;           // thinner contact pairs are ignored (m)
+  double clearance_m = 0.002;             // pads must open this much beyond each contact (m)
+  double patch_depth_m = 0.002;           // points within this of a pad's stop belong to its patch
+  double approach_clearance_m = 0.02;     // gripper swept back along -z_G for the approach (m)
+  double nms_distance_m = 0.005;          // a grasp within this distance ...
+  double nms_angle_rad = 0.26;            // ... and this rotation of a better one is dropped
+  std::uint64_t seed = 1;                 // sampling order (same seed -> same grasps)
+  // Optional region (e.g. the transferred RIF): one weight per point; only
+  // points with weight >= region_threshold (delta) may be contact samples.
+  // Empty = every point. The whole cloud still counts for pads and collisions.
+  Eigen::VectorXd region_weights;         // n or empty
+  double region_threshold = 0.5;          // delta
+};
+
+// What the planner saw, for messages and benchmarks.
+struct GraspPlanStats {
+  int points = 0;            // cloud size
+  int samples = 0;           // contact samples drawn
+  int pairs = 0;             // antipodal pairs within the opening
+  int poses = 0;             // poses evaluated (pairs x rotations, after early stop)
+  int pad_rejected = 0;      // poses whose pad patches failed (missing side, cone, opening)
+  int collisions = 0;        // poses whose gripper contained a cloud point
+  int accepted = 0;          // collision-free poses before suppression
+  double extent_m = 0.0;     // largest side of the cloud's bounding box (m)
+};
+
+struct GraspPlan {
+  std::vector<GraspCandidate> grasps;  // best first
+  GraspPlanStats stats;
+  std::string message;                 // why no grasp was found (empty when grasps exist)
+};
+
+// Plans grasps on an oriented cloud. points_W, normals_W: 3 x n, W (m),
+// normals outward (unit length not required, zero not allowed).
+// Throws InputError naming "points_W"/"normals_W"/"options.*" on an empty
+// cloud, fewer than 10 points, NaN/Inf, missing or zero normals, a size
+// mismatch, or options out of range.
+std::vector<GraspCandidate> plan_grasps(const Eigen::Matrix3Xd& points_W,
+                                        const Eigen::Matrix3Xd& normals_W,
+                                        const GraspPlannerOptions& options = {});
+
+// The same, with the statistics and a message when nothing was found.
+GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3Xd& normals_W,
+                             const GraspPlannerOptions& options = {});
+
+// Checks an oriented cloud as plan_grasps does; `name` prefixes the input
+// names in errors (e.g. "cloud 'mug.ply'").
+void check_oriented_cloud(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3Xd& normals_W,
+                          const std::string& name, int min_points = 10);
+
+}  // namespace gift
