@@ -39,6 +39,12 @@ add_library(gift STATIC
   robot/status.cc
   robot/move_to.cc
   robot/urdf_kinematics.cc
+  grasp/point_index.cc
+  grasp/gripper_model.cc
+  grasp/oriented_cloud.cc
+  grasp/grasp_planner.cc
+  grasp/grasp_filters.cc
+  grasp/reachability.cc
 )
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gift PUBLIC Eigen3::Eigen)

@@ -41,6 +41,8 @@ add_executable(gift_cli
   apps/commands/fmap_command.cc
   apps/commands/transfer_command.cc
   apps/commands/bench_fmap_command.cc
+  apps/commands/grasp_command.cc
+  apps/commands/bench_grasp_command.cc
 )
 set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)
 target_link_libraries(gift_cli PRIVATE sim gift CLI11::CLI11 nlohmann_json::nlohmann_json)

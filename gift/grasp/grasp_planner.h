@@ -59,6 +59,7 @@ struct GraspPlannerOptions {
   int max_grasps = 20;                    // grasps returned (at most)
   double min_opening_m = 0.002;           // thinner contact pairs are ignored (m)
   double clearance_m = 0.002;             // pads must open this much beyond each contact (m)
+  double pregrasp_opening_m = 0.0;        // jaw opening on the approach (m); <= 0: fully open
   double patch_depth_m = 0.002;           // points within this of a pad's stop belong to its patch
   double approach_clearance_m = 0.02;     // gripper swept back along -z_G for the approach (m)
   double nms_distance_m = 0.005;          // a grasp within this distance ...

@@ -20,12 +20,14 @@ int main(int argc, char** argv) {
   gift_cli::add_mesh_command(app);
   gift_cli::add_objects_command(app);
   gift_cli::add_table1_command(app);
+  gift_cli::add_grasp_command(app);
 
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print timing figures");
   bench->require_subcommand(1);
   gift_cli::add_bench_motion_command(*bench);
   gift_cli::add_bench_fmap_command(*bench);
   gift_cli::add_bench_mesh_command(*bench);
+  gift_cli::add_bench_grasp_command(*bench);
 
   CLI::App* sim_cmd = app.add_subcommand("sim", "The MuJoCo bench: render, bench, teach, replay");
   sim_cmd->require_subcommand(1);

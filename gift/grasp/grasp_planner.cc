@@ -1,0 +1,509 @@
+#include "gift/grasp/grasp_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <random>
+#include <sstream>
+#include <unordered_map>
+
+#include <Eigen/Eigenvalues>
+
+#include "gift/core/error.h"
+#include "gift/grasp/point_index.h"
+
+namespace gift {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string fmt_m(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+
+void check_options(const GraspPlannerOptions& o, int n) {
+  auto positive = [](double v, const char* name, const char* hint) {
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw InputError(std::string("options.") + name, "must be a positive number", hint);
+  };
+  positive(o.friction_coefficient, "friction_coefficient", "a pad-object friction such as 0.5");
+  positive(o.sample_spacing_m, "sample_spacing_m", "a few millimetres, e.g. 0.004");
+  positive(o.surface_radius_m, "surface_radius_m", "about half a pad, e.g. 0.015");
+  positive(o.zero_moment_sigma_m, "zero_moment_sigma_m", "e.g. 0.01");
+  positive(o.gripper.max_opening_m, "gripper.max_opening_m", "the PG70 opens 0.07 m");
+  if (o.num_samples < 2) throw InputError("options.num_samples", "must be at least 2");
+  if (o.num_rotations < 1) throw InputError("options.num_rotations", "must be at least 1");
+  if (o.max_pairs < 1) throw InputError("options.max_pairs", "must be at least 1");
+  if (o.max_grasps < 1) throw InputError("options.max_grasps", "must be at least 1");
+  for (double v : {o.min_opening_m, o.clearance_m, o.patch_depth_m, o.approach_clearance_m,
+                   o.nms_distance_m, o.nms_angle_rad})
+    if (!(v >= 0.0) || !std::isfinite(v))
+      throw InputError("options", "lengths and angles must be finite and >= 0",
+                       "check min_opening_m, clearance_m, patch_depth_m, approach_clearance_m, nms_*");
+  if (o.pregrasp_opening_m > o.gripper.max_opening_m)
+    throw InputError("options.pregrasp_opening_m",
+                     "exceeds the gripper's maximum opening " + fmt_m(o.gripper.max_opening_m) + " m");
+  if (o.region_weights.size() != 0) {
+    if (o.region_weights.size() != n)
+      throw InputError("options.region_weights",
+                       "has " + std::to_string(o.region_weights.size()) + " weights for " +
+                           std::to_string(n) + " points",
+                       "give one weight per point, or none");
+    if (!o.region_weights.allFinite())
+      throw InputError("options.region_weights", "contains NaN or Inf");
+    if (!std::isfinite(o.region_threshold))
+      throw InputError("options.region_threshold", "must be finite");
+  }
+}
+
+// Seeded Fisher-Yates (mt19937_64 is fully specified, so the order is the
+// same on every platform).
+std::vector<int> seeded_order(std::vector<int> items, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  for (int i = int(items.size()) - 1; i > 0; --i) std::swap(items[i], items[rng() % std::uint64_t(i + 1)]);
+  return items;
+}
+
+// Poisson-disk thinning in the given order: a point is kept when no kept
+// point is closer than `spacing`. The hash grid only accelerates the exact
+// distance test, so the result depends on distances and order alone.
+std::vector<int> thin(const Eigen::Matrix3Xd& P, const std::vector<int>& order, double spacing,
+                      int max_count) {
+  struct Key {
+    std::int64_t x, y, z;
+    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct Hash {
+    size_t operator()(const Key& k) const {
+      return size_t(k.x * 73856093) ^ size_t(k.y * 19349663) ^ size_t(k.z * 83492791);
+    }
+  };
+  std::unordered_map<Key, std::vector<int>, Hash> grid;
+  auto key_of = [&](const Eigen::Vector3d& p) {
+    return Key{std::int64_t(std::floor(p.x() / spacing)), std::int64_t(std::floor(p.y() / spacing)),
+               std::int64_t(std::floor(p.z() / spacing))};
+  };
+  const double s2 = spacing * spacing;
+  std::vector<int> kept;
+  for (int i : order) {
+    if (int(kept.size()) >= max_count) break;
+    const Eigen::Vector3d p = P.col(i);
+    const Key k = key_of(p);
+    bool free = true;
+    for (std::int64_t dx = -1; dx <= 1 && free; ++dx)
+      for (std::int64_t dy = -1; dy <= 1 && free; ++dy)
+        for (std::int64_t dz = -1; dz <= 1 && free; ++dz) {
+          auto it = grid.find(Key{k.x + dx, k.y + dy, k.z + dz});
+          if (it == grid.end()) continue;
+          for (int j : it->second)
+            if ((P.col(j) - p).squaredNorm() < s2) {
+              free = false;
+              break;
+            }
+        }
+    if (!free) continue;
+    grid[k].push_back(i);
+    kept.push_back(i);
+  }
+  return kept;
+}
+
+// Contact profile of one sample: LoCoMo's zero-moment shift in the sphere.
+struct Profile {
+  double zms_score = 0.0;   // exp(-|z_t|^2 / (2 sigma^2))
+  double planarity = 0.0;   // 1 - 3 lambda_min / trace, in [0, 1]
+};
+
+struct Pair {
+  int a = 0, b = 0;         // indices into the samples; a is on the +axis side
+  double pre_score = 0.0;
+};
+
+// A pose candidate before the exact collision check.
+struct Pose {
+  Eigen::Matrix3d R_WG;
+  Eigen::Vector3d p_WG;
+  double opening = 0.0, score = 0.0;
+  Eigen::Vector3d contact_a, contact_b;
+};
+
+// Per-pair coordinates of a point: along the contact axis u (y), and in the
+// plane normal to it on the basis (e0, e1).
+struct PairCoords {
+  double y, a, b;
+  int index;
+};
+
+bool in_box(const GripperBox& box, double x, double y, double z) {
+  return x >= box.min_G.x() && x <= box.max_G.x() && y >= box.min_G.y() && y <= box.max_G.y() &&
+         z >= box.min_G.z() && z <= box.max_G.z();
+}
+
+}  // namespace
+
+void check_oriented_cloud(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3Xd& normals_W,
+                          const std::string& name, int min_points) {
+  const std::string pts = name.empty() ? "points_W" : name + " points";
+  const std::string nrm = name.empty() ? "normals_W" : name + " normals";
+  const int n = int(points_W.cols());
+  if (n == 0) throw InputError(pts, "is empty", "give an oriented cloud of the object's surface");
+  if (n < min_points)
+    throw InputError(pts, "has " + std::to_string(n) + " point" + (n == 1 ? "" : "s") +
+                              "; the planner needs at least " + std::to_string(min_points),
+                     "give a denser cloud of the object's surface");
+  if (normals_W.cols() == 0)
+    throw InputError(nrm, "missing (the cloud has no normals)",
+                     "give one outward normal per point (nx ny nz)");
+  if (normals_W.cols() != n)
+    throw InputError(nrm, "has " + std::to_string(normals_W.cols()) + " normals for " +
+                              std::to_string(n) + " points",
+                     "give one outward normal per point");
+  for (int i = 0; i < n; ++i) {
+    if (!points_W.col(i).allFinite())
+      throw InputError(pts, "point " + std::to_string(i) + " is NaN or Inf",
+                       "remove invalid points first");
+    if (!normals_W.col(i).allFinite())
+      throw InputError(nrm, "normal " + std::to_string(i) + " is NaN or Inf",
+                       "remove invalid points first");
+    if (!(normals_W.col(i).norm() > 1e-12))
+      throw InputError(nrm, "normal " + std::to_string(i) + " is zero", "estimate normals first");
+  }
+}
+
+GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& normals_W,
+                             const GraspPlannerOptions& o) {
+  check_oriented_cloud(P, normals_W, "");
+  const int n = int(P.cols());
+  check_options(o, n);
+  GraspPlan plan;
+  GraspPlanStats& st = plan.stats;
+  st.points = n;
+  st.extent_m = (P.rowwise().maxCoeff() - P.rowwise().minCoeff()).maxCoeff();
+  Eigen::Matrix3Xd N = normals_W.colwise().normalized();
+
+  const GripperModel& g = o.gripper;
+  const double pregrasp = o.pregrasp_opening_m > 0.0 ? o.pregrasp_opening_m : g.max_opening_m;
+  const double q_open = 0.5 * pregrasp;
+  const double max_pair = pregrasp - 2.0 * o.clearance_m;
+  const double cos_cone = std::cos(std::atan(o.friction_coefficient));
+  const double cone = std::atan(o.friction_coefficient);
+  const double two_s2 = 2.0 * o.zero_moment_sigma_m * o.zero_moment_sigma_m;
+
+  // 1. Contact samples.
+  std::vector<int> eligible;
+  eligible.reserve(n);
+  for (int i = 0; i < n; ++i)
+    if (o.region_weights.size() == 0 || o.region_weights[i] >= o.region_threshold) eligible.push_back(i);
+  if (eligible.empty()) {
+    plan.message = "no point has a region weight >= " + fmt_m(o.region_threshold);
+    return plan;
+  }
+  const std::vector<int> samples =
+      thin(P, seeded_order(eligible, o.seed), o.sample_spacing_m, o.num_samples);
+  const int m = int(samples.size());
+  st.samples = m;
+
+  // 2. Contact profiles (sphere of surface_radius_m in the full cloud).
+  const PointIndex index(P);
+  std::vector<Profile> profile(m);
+  std::vector<int> nb;
+  for (int s = 0; s < m; ++s) {
+    const Eigen::Vector3d p = P.col(samples[s]);
+    const Eigen::Vector3d nrm = N.col(samples[s]);
+    index.radius(p, o.surface_radius_m, nb);
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int j : nb) mean += P.col(j);
+    mean /= double(nb.size());
+    Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+    for (int j : nb) C += (P.col(j) - mean) * (P.col(j) - mean).transpose();
+    const Eigen::Vector3d z = mean - p;
+    const Eigen::Vector3d z_t = z - z.dot(nrm) * nrm;  // zero-moment shift in the tangent plane
+    profile[s].zms_score = std::exp(-z_t.squaredNorm() / two_s2);
+    const double tr = C.trace();
+    if (nb.size() >= 3 && tr > 0.0) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C, Eigen::EigenvaluesOnly);
+      profile[s].planarity = std::clamp(1.0 - 3.0 * es.eigenvalues()[0] / tr, 0.0, 1.0);
+    }
+  }
+
+  // 3. Antipodal pairs among the samples (kd-tree radius search).
+  Eigen::Matrix3Xd S(3, m);
+  for (int s = 0; s < m; ++s) S.col(s) = P.col(samples[s]);
+  const PointIndex sample_index(S);
+  std::vector<Pair> pairs;
+  for (int a = 0; a < m; ++a) {
+    sample_index.radius(S.col(a), max_pair, nb);
+    for (int b : nb) {
+      if (b <= a) continue;  // each unordered pair once (the test below is symmetric in a, b)
+      const Eigen::Vector3d d = S.col(a) - S.col(b);  // from b to a: a is on the +u side
+      const double len = d.norm();
+      if (len < o.min_opening_m || len > max_pair) continue;
+      const Eigen::Vector3d u = d / len;
+      const double ca = N.col(samples[a]).dot(u), cb = -N.col(samples[b]).dot(u);
+      if (ca < cos_cone || cb < cos_cone) continue;  // outside a friction cone
+      const double margin = 1.0 - std::max(std::acos(std::min(1.0, ca)), std::acos(std::min(1.0, cb))) / cone;
+      Pair pr{a, b, 0.0};
+      pr.pre_score = profile[a].zms_score * profile[b].zms_score *
+                     (0.5 + 0.25 * (profile[a].planarity + profile[b].planarity)) * (0.5 + 0.5 * margin);
+      pairs.push_back(pr);
+    }
+  }
+  st.pairs = int(pairs.size());
+  if (pairs.empty()) {
+    std::ostringstream msg;
+    msg << "no antipodal contact pair within the pre-grasp opening (" << fmt_m(max_pair)
+        << " m after clearance) and the friction cone (mu = " << o.friction_coefficient << ", "
+        << fmt_m(cone * 180.0 / kPi) << " deg) among " << m << " contact samples; the cloud spans "
+        << fmt_m(st.extent_m) << " m";
+    if (st.extent_m > max_pair) msg << " (wider than the gripper's stroke?)";
+    plan.message = msg.str();
+    return plan;
+  }
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const Pair& x, const Pair& y) { return x.pre_score > y.pre_score; });
+  if (int(pairs.size()) > o.max_pairs) pairs.resize(o.max_pairs);
+
+  // Collision cloud: the full cloud thinned to a fraction of the thinnest
+  // gripper part, for a quick rejection; survivors are checked exactly.
+  const double coll_spacing = std::min(0.003, 0.25 * (g.pad_thickness_m + g.finger_thickness_m));
+  std::vector<int> all(n);
+  std::iota(all.begin(), all.end(), 0);
+  const std::vector<int> coll_ids = thin(P, all, coll_spacing, n);
+  Eigen::Matrix3Xd Pc(3, coll_ids.size());
+  for (size_t i = 0; i < coll_ids.size(); ++i) Pc.col(int(i)) = P.col(coll_ids[i]);
+  const PointIndex coll_index(Pc);
+
+  const std::vector<GripperBox> boxes = gripper_boxes(g, pregrasp, o.approach_clearance_m);
+  const double r_bound = gripper_bounding_radius(g, pregrasp, o.approach_clearance_m);
+  const double z_face = -g.tcp_offset_m + g.palm_size_m.z();  // palm face in G
+  const double hw = 0.5 * g.pad_width_m, hl = 0.5 * g.pad_length_m;
+  const double r_fp = std::sqrt(q_open * q_open + hw * hw + z_face * z_face) + 1e-9;
+
+  const Eigen::Vector3d centroid = P.rowwise().mean();
+  // Principal axes of the cloud: the fallback reference for the rotation
+  // origin when the pair's midpoint lies on the centroid's line.
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < n; ++i) cov += (P.col(i) - centroid) * (P.col(i) - centroid).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(cov);
+
+  std::vector<Pose> poses;
+  std::vector<PairCoords> fp_pts, coll_pts;
+  std::vector<char> footprint_kind;  // 1 pad, 2 plate
+  for (const Pair& pr : pairs) {
+    const Eigen::Vector3d pa = S.col(pr.a), pb = S.col(pr.b);
+    const Eigen::Vector3d u = (pa - pb).normalized();
+    const Eigen::Vector3d mid = 0.5 * (pa + pb);
+    // Rotation origin e0: towards the cloud centroid, normal to u.
+    Eigen::Vector3d e0 = centroid - mid;
+    e0 -= e0.dot(u) * u;
+    if (e0.norm() < 1e-6 * std::max(st.extent_m, 1e-9)) {
+      for (int k = 2; k >= 0; --k) {
+        e0 = pca.eigenvectors().col(k) - pca.eigenvectors().col(k).dot(u) * u;
+        if (e0.norm() > 1e-3) break;
+      }
+      if (e0.norm() <= 1e-3) e0 = u.unitOrthogonal();
+    }
+    e0.normalize();
+    const Eigen::Vector3d e1 = u.cross(e0);
+
+    index.radius(mid, r_fp, nb);
+    fp_pts.clear();
+    for (int j : nb) {
+      const Eigen::Vector3d d = P.col(j) - mid;
+      fp_pts.push_back({d.dot(u), d.dot(e0), d.dot(e1), j});
+    }
+    coll_index.radius(mid, r_bound + q_open, nb);
+    coll_pts.clear();
+    for (int j : nb) {
+      const Eigen::Vector3d d = Pc.col(j) - mid;
+      coll_pts.push_back({d.dot(u), d.dot(e0), d.dot(e1), j});
+    }
+
+    for (int k = 0; k < o.num_rotations; ++k) {
+      const double th = 2.0 * kPi * k / o.num_rotations;
+      const double c = std::cos(th), s = std::sin(th);
+      // G axes for the unflipped pose: y = u, z = c e0 + s e1, x = y x z = c e1 - s e0.
+      auto xz = [&](const PairCoords& q, double& x, double& z) {
+        x = -q.a * s + q.b * c;
+        z = q.a * c + q.b * s;
+      };
+      // Pad stops, re-centred twice (the jaws stop at the extreme points of
+      // the footprint; G goes midway between them).
+      double centre = 0.0, y_max = 0.0, y_min = 0.0;
+      bool ok = false, plate_hit = false;
+      for (int iter = 0; iter < 2; ++iter) {
+        double pad_max = -1e9, pad_min = 1e9, plate_max = -1e9, plate_min = 1e9;
+        for (const PairCoords& q : fp_pts) {
+          double x, z;
+          xz(q, x, z);
+          const double y = q.y - centre;
+          if (std::abs(x) > hw || std::abs(y) >= q_open || z > hl || z < z_face) continue;
+          if (z >= -hl) {
+            pad_max = std::max(pad_max, y);
+            pad_min = std::min(pad_min, y);
+          } else {
+            plate_max = std::max(plate_max, y);
+            plate_min = std::min(plate_min, y);
+          }
+        }
+        ok = pad_max > pad_min;
+        if (!ok) break;
+        // The plate (behind the pad, pad_thickness further out) must not
+        // touch before the pad does.
+        plate_hit = plate_max - g.pad_thickness_m > pad_max || plate_min + g.pad_thickness_m < pad_min;
+        y_max = pad_max + centre;
+        y_min = pad_min + centre;
+        centre = 0.5 * (y_max + y_min);
+      }
+      ++st.poses;
+      const double opening = y_max - y_min;
+      if (!ok || plate_hit || opening < o.min_opening_m || opening > max_pair) {
+        ++st.pad_rejected;
+        continue;
+      }
+      // Contact patches.
+      Eigen::Vector3d sum_a = Eigen::Vector3d::Zero(), sum_b = Eigen::Vector3d::Zero();
+      Eigen::Vector3d nrm_a = Eigen::Vector3d::Zero(), nrm_b = Eigen::Vector3d::Zero();
+      int cnt_a = 0, cnt_b = 0;
+      unsigned cells_a = 0, cells_b = 0;  // 3 x 4 pad grid occupancy bits
+      for (const PairCoords& q : fp_pts) {
+        double x, z;
+        xz(q, x, z);
+        const double y = q.y - centre;
+        if (std::abs(x) > hw || std::abs(y) >= q_open || z > hl || z < -hl) continue;
+        const int cx = std::clamp(int((x + hw) / g.pad_width_m * 3.0), 0, 2);
+        const int cz = std::clamp(int((z + hl) / g.pad_length_m * 4.0), 0, 3);
+        if (y >= y_max - centre - o.patch_depth_m) {
+          sum_a += Eigen::Vector3d(x, y, z);
+          nrm_a += N.col(q.index);
+          ++cnt_a;
+          cells_a |= 1u << (cz * 3 + cx);
+        }
+        if (y <= y_min - centre + o.patch_depth_m) {
+          sum_b += Eigen::Vector3d(x, y, z);
+          nrm_b += N.col(q.index);
+          ++cnt_b;
+          cells_b |= 1u << (cz * 3 + cx);
+        }
+      }
+      const Eigen::Vector3d zG = c * e0 + s * e1, xG = c * e1 - s * e0;
+      Eigen::Matrix3d R;
+      R.col(0) = xG;
+      R.col(1) = u;
+      R.col(2) = zG;
+      // Friction: the patch normals (outward, W) against the pad normals ±y_G.
+      const double ang_a = std::acos(std::clamp(nrm_a.normalized().dot(u), -1.0, 1.0));
+      const double ang_b = std::acos(std::clamp(-nrm_b.normalized().dot(u), -1.0, 1.0));
+      if (cnt_a == 0 || cnt_b == 0 || ang_a > cone || ang_b > cone) {
+        ++st.pad_rejected;
+        continue;
+      }
+      const Eigen::Vector3d ca_G = sum_a / cnt_a, cb_G = sum_b / cnt_b;
+      // Zero-moment shift of each pad: the patch centroid off the pad centre.
+      const double shift2 = Eigen::Vector2d(ca_G.x(), ca_G.z()).squaredNorm() +
+                            Eigen::Vector2d(cb_G.x(), cb_G.z()).squaredNorm();
+      const double coverage = 0.5 * (__builtin_popcount(cells_a) + __builtin_popcount(cells_b)) / 12.0;
+      const double score = std::exp(-shift2 / (2.0 * two_s2)) * (0.5 + 0.5 * coverage) *
+                           (1.0 - 0.5 * std::max(ang_a, ang_b) / cone);
+
+      // Gripper collision (thinned cloud), both flips about z_G (the camera
+      // housing makes them differ).
+      for (int flip : {1, -1}) {
+        bool hit = false;
+        for (const PairCoords& q : coll_pts) {
+          double x, z;
+          xz(q, x, z);
+          const double y = flip * (q.y - centre);
+          x *= flip;
+          for (const GripperBox& bx : boxes)
+            if (in_box(bx, x, y, z)) {
+              hit = true;
+              break;
+            }
+          if (hit) break;
+        }
+        if (hit) {
+          ++st.collisions;
+          continue;
+        }
+        Pose pose;
+        pose.R_WG = R;
+        if (flip < 0) {
+          pose.R_WG.col(0) = -xG;
+          pose.R_WG.col(1) = -u;
+        }
+        pose.p_WG = mid + centre * u;
+        pose.opening = opening;
+        pose.score = score;
+        const Eigen::Vector3d ca_W = mid + centre * u + R * ca_G, cb_W = mid + centre * u + R * cb_G;
+        pose.contact_a = flip > 0 ? ca_W : cb_W;  // a: the +y_G (left) pad
+        pose.contact_b = flip > 0 ? cb_W : ca_W;
+        poses.push_back(pose);
+      }
+    }
+  }
+
+  // Rank, suppress near-duplicates, check the survivors against every point.
+  std::vector<int> order(poses.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int x, int y) { return poses[x].score > poses[y].score; });
+  const double cos_half_nms = std::cos(0.5 * o.nms_angle_rad);
+  for (int id : order) {
+    if (int(plan.grasps.size()) >= o.max_grasps) break;
+    const Pose& ps = poses[id];
+    const Eigen::Quaterniond q(ps.R_WG);
+    bool dup = false;
+    for (const GraspCandidate& kept : plan.grasps) {
+      if ((kept.X_WG.translation() - ps.p_WG).norm() > o.nms_distance_m) continue;
+      if (std::abs(kept.X_WG.rotation().dot(q)) >= cos_half_nms) {
+        dup = true;
+        break;
+      }
+    }
+    if (dup) continue;
+    index.radius(ps.p_WG, r_bound, nb);
+    bool hit = false;
+    for (int j : nb) {
+      const Eigen::Vector3d p_G = ps.R_WG.transpose() * (P.col(j) - ps.p_WG);
+      for (const GripperBox& bx : boxes)
+        if (bx.contains(p_G)) {
+          hit = true;
+          break;
+        }
+      if (hit) break;
+    }
+    if (hit) {
+      ++st.collisions;
+      continue;
+    }
+    ++st.accepted;
+    GraspCandidate gc;
+    gc.X_WG = DualQuaternion::from_position_quaternion(ps.p_WG, q.normalized());
+    gc.opening_m = ps.opening;
+    gc.score = ps.score;
+    gc.contact_a_W = ps.contact_a;
+    gc.contact_b_W = ps.contact_b;
+    plan.grasps.push_back(gc);
+  }
+  if (plan.grasps.empty()) {
+    std::ostringstream msg;
+    msg << "no collision-free grasp: " << st.pairs << " antipodal pairs, " << st.poses
+        << " poses, " << st.pad_rejected << " rejected at the pads (missing contact, friction cone, "
+        << "finger plate touching first), " << st.collisions << " colliding with the cloud";
+    plan.message = msg.str();
+  }
+  return plan;
+}
+
+std::vector<GraspCandidate> plan_grasps(const Eigen::Matrix3Xd& points_W,
+                                        const Eigen::Matrix3Xd& normals_W,
+                                        const GraspPlannerOptions& options) {
+  return plan_grasps_report(points_W, normals_W, options).grasps;
+}
+
+}  // namespace gift

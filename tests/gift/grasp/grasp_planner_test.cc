@@ -1,0 +1,203 @@
+// Properties of the LoCoMo-style planner: equivariance under rigid motions,
+// antipodal grasps on boxes, the stroke limit, collision freedom, regions,
+// input errors.
+#include "gift/grasp/grasp_planner.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "gift/grasp/grasp_filters.h"
+#include "gift/grasp/oriented_cloud.h"
+#include "gift/mesh/mesh_generators.h"
+#include "gift/objects/object_catalog.h"
+#include "tests/support/errors.h"
+#include "tests/support/poses.h"
+
+namespace gift {
+namespace {
+
+OrientedCloud box_cloud(double sx, double sy, double sz, int n, std::uint64_t seed = 3) {
+  return sample_surface(make_box(sx, sy, sz, 4), n, seed);
+}
+
+OrientedCloud moved(const OrientedCloud& c, const DualQuaternion& X) {
+  OrientedCloud out = c;
+  const Eigen::Isometry3d T = X.isometry();
+  for (int i = 0; i < c.points.cols(); ++i) {
+    out.points.col(i) = T * Eigen::Vector3d(c.points.col(i));
+    out.normals.col(i) = T.linear() * c.normals.col(i);
+  }
+  return out;
+}
+
+// No point of the cloud inside the gripper (palm, camera, open fingers
+// swept back by the approach clearance) at any returned grasp.
+void expect_collision_free(const std::vector<GraspCandidate>& grasps, const Eigen::Matrix3Xd& P,
+                           const GraspPlannerOptions& o) {
+  const std::vector<GripperBox> boxes =
+      gripper_boxes(o.gripper, o.gripper.max_opening_m, o.approach_clearance_m);
+  for (size_t k = 0; k < grasps.size(); ++k) {
+    const Eigen::Isometry3d X_GW = grasps[k].X_WG.isometry().inverse();
+    for (int i = 0; i < P.cols(); ++i) {
+      const Eigen::Vector3d p_G = X_GW * Eigen::Vector3d(P.col(i));
+      for (const GripperBox& b : boxes) ASSERT_FALSE(b.contains(p_G)) << "grasp " << k << " point " << i;
+    }
+  }
+}
+
+TEST(GraspPlanner, BoxGraspsAreAntipodalAcrossParallelFaces) {
+  const double sx = 0.05, sy = 0.04, sz = 0.10;
+  const OrientedCloud c = box_cloud(sx, sy, sz, 3000);
+  const GraspPlannerOptions o;
+  const std::vector<GraspCandidate> grasps = plan_grasps(c.points, c.normals, o);
+  ASSERT_GE(grasps.size(), 5u);
+  for (size_t k = 0; k < grasps.size(); ++k) {
+    const GraspCandidate& g = grasps[k];
+    EXPECT_LT(g.opening_m, 0.07);
+    EXPECT_GT(g.score, 0.0);
+    EXPECT_LE(g.score, 1.0);
+    if (k > 0) EXPECT_LE(g.score, grasps[k - 1].score);
+    const Eigen::Vector3d y_G = g.X_WG.transform_vector(Eigen::Vector3d::UnitY());
+    // The jaw axis is along x or y of the box (z is 0.1 m, beyond the stroke).
+    const int axis = std::abs(y_G.x()) > std::abs(y_G.y()) ? 0 : 1;
+    const double extent = axis == 0 ? sx : sy;
+    EXPECT_GT(std::abs(y_G[axis]), std::cos(0.3)) << "grasp " << k;
+    // Contacts on the two opposite faces, the left pad on the +y_G side.
+    EXPECT_NEAR(std::abs(g.contact_a_W[axis]), extent / 2, 0.0025) << "grasp " << k;
+    EXPECT_NEAR(std::abs(g.contact_b_W[axis]), extent / 2, 0.0025) << "grasp " << k;
+    EXPECT_LT(g.contact_a_W[axis] * g.contact_b_W[axis], 0.0);
+    EXPECT_GT((g.contact_a_W - g.contact_b_W).dot(y_G), 0.0);
+    EXPECT_NEAR(g.opening_m, extent, 0.0025);
+    // G midway between the contacts along the jaw axis.
+    EXPECT_NEAR((g.X_WG.translation() - 0.5 * (g.contact_a_W + g.contact_b_W)).dot(y_G), 0.0, 1e-3);
+  }
+  expect_collision_free(grasps, c.points, o);
+}
+
+TEST(GraspPlanner, RigidMotionMovesEveryGraspByTheSameMotion) {
+  const GeneratedObject bottle = generate_demo_object(ObjectCategory::kBottles);
+  const OrientedCloud c = sample_surface(bottle.mesh, 3000, 5);
+  std::mt19937_64 rng(11);
+  const DualQuaternion X = testing::random_pose(rng, 0.5);
+  const std::vector<GraspCandidate> a = plan_grasps(c.points, c.normals);
+  const OrientedCloud cm = moved(c, X);
+  const std::vector<GraspCandidate> b = plan_grasps(cm.points, cm.normals);
+  ASSERT_FALSE(a.empty());
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t k = 0; k < a.size(); ++k) {
+    EXPECT_TRUE(testing::PoseNear(X * a[k].X_WG, b[k].X_WG, 1e-7)) << "grasp " << k;
+    EXPECT_NEAR(a[k].score, b[k].score, 1e-9);
+    EXPECT_NEAR(a[k].opening_m, b[k].opening_m, 1e-9);
+    EXPECT_LT((X.transform_point(a[k].contact_a_W) - b[k].contact_a_W).norm(), 1e-7);
+    EXPECT_LT((X.transform_point(a[k].contact_b_W) - b[k].contact_b_W).norm(), 1e-7);
+  }
+}
+
+TEST(GraspPlanner, SameSeedSameGraspsOtherSeedStillValid) {
+  const OrientedCloud c = box_cloud(0.05, 0.03, 0.08, 2000);
+  GraspPlannerOptions o;
+  const std::vector<GraspCandidate> a = plan_grasps(c.points, c.normals, o);
+  const std::vector<GraspCandidate> b = plan_grasps(c.points, c.normals, o);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(testing::PoseNear(a[k].X_WG, b[k].X_WG, 0.0));
+  o.seed = 99;
+  const std::vector<GraspCandidate> c2 = plan_grasps(c.points, c.normals, o);
+  EXPECT_FALSE(c2.empty());
+  expect_collision_free(c2, c.points, o);
+}
+
+TEST(GraspPlanner, ObjectWiderThanTheStrokeHasNoGrasp) {
+  const OrientedCloud c = box_cloud(0.12, 0.10, 0.09, 3000);
+  const GraspPlan plan = plan_grasps_report(c.points, c.normals);
+  EXPECT_TRUE(plan.grasps.empty());
+  EXPECT_NE(plan.message.find("wider than the gripper's stroke"), std::string::npos) << plan.message;
+}
+
+TEST(GraspPlanner, EveryGraspIsCollisionFreeOnCategoryObjects) {
+  for (ObjectCategory cat : {ObjectCategory::kCups, ObjectCategory::kMarkers, ObjectCategory::kBlocks}) {
+    const GeneratedObject obj = generate_demo_object(cat);
+    const OrientedCloud c = sample_surface(obj.mesh, 2500, 7);
+    GraspPlannerOptions o;
+    const GraspPlan plan = plan_grasps_report(c.points, c.normals, o);
+    EXPECT_FALSE(plan.grasps.empty()) << obj.name << ": " << plan.message;
+    expect_collision_free(plan.grasps, c.points, o);
+    for (const GraspCandidate& g : plan.grasps) {
+      EXPECT_LE(g.opening_m, o.gripper.max_opening_m - 2 * o.clearance_m);
+      EXPECT_TRUE(g.X_WG.is_unit(1e-9));
+    }
+  }
+}
+
+TEST(GraspPlanner, RegionRestrictsBothContacts) {
+  const GeneratedObject bottle = generate_demo_object(ObjectCategory::kBottles);
+  const OrientedCloud c = sample_surface(bottle.mesh, 3000, 9);
+  // Region: the upper part of the bottle (the neck and shoulder).
+  const double z_max = c.points.row(2).maxCoeff(), z_min = c.points.row(2).minCoeff();
+  const double z_cut = z_min + 0.6 * (z_max - z_min);
+  Eigen::VectorXd w(c.points.cols());
+  for (int i = 0; i < w.size(); ++i) w[i] = c.points(2, i) > z_cut ? 0.9 : 0.1;
+  GraspPlannerOptions o;
+  o.region_weights = w;
+  o.region_threshold = 0.5;
+  const std::vector<GraspCandidate> in_region = plan_grasps(c.points, c.normals, o);
+  ASSERT_FALSE(in_region.empty());
+  // The region filter agrees: every planned contact is within 4 mm of the region.
+  EXPECT_EQ(filter_by_region(in_region, c.points, w, 0.5, 0.004).size(), in_region.size());
+  for (const GraspCandidate& g : in_region) {
+    EXPECT_GT(g.contact_a_W.z(), z_cut - 0.004);
+    EXPECT_GT(g.contact_b_W.z(), z_cut - 0.004);
+  }
+  // On an unrestricted plan the filter keeps exactly the grasps whose two
+  // contacts are near region points (brute force).
+  const std::vector<GraspCandidate> all = plan_grasps(c.points, c.normals);
+  const std::vector<GraspCandidate> kept = filter_by_region(all, c.points, w, 0.5, 0.004);
+  size_t expected = 0;
+  for (const GraspCandidate& g : all) {
+    auto near_region = [&](const Eigen::Vector3d& p) {
+      for (int i = 0; i < w.size(); ++i)
+        if (w[i] >= 0.5 && (c.points.col(i) - p).norm() <= 0.004) return true;
+      return false;
+    };
+    expected += near_region(g.contact_a_W) && near_region(g.contact_b_W);
+  }
+  EXPECT_EQ(kept.size(), expected);
+  EXPECT_LT(kept.size(), all.size());  // the bottle's lower body grasps are dropped
+}
+
+TEST(GraspPlanner, BadInputNamesTheInput) {
+  using testing::input_error_message;
+  const OrientedCloud c = box_cloud(0.05, 0.04, 0.1, 200);
+  EXPECT_NE(input_error_message([] { plan_grasps(Eigen::Matrix3Xd(3, 0), Eigen::Matrix3Xd(3, 0)); })
+                .find("points_W: is empty"),
+            std::string::npos);
+  EXPECT_NE(input_error_message([&] { plan_grasps(c.points.leftCols(1), c.normals.leftCols(1)); })
+                .find("points_W: has 1 point"),
+            std::string::npos);
+  EXPECT_NE(input_error_message([&] { plan_grasps(c.points, Eigen::Matrix3Xd(3, 0)); })
+                .find("normals_W: missing"),
+            std::string::npos);
+  EXPECT_NE(input_error_message([&] { plan_grasps(c.points, c.normals.leftCols(10)); })
+                .find("normals_W: has 10 normals for 200 points"),
+            std::string::npos);
+  Eigen::Matrix3Xd nan_points = c.points;
+  nan_points(1, 17) = std::nan("");
+  EXPECT_NE(input_error_message([&] { plan_grasps(nan_points, c.normals); }).find("points_W: point 17 is NaN"),
+            std::string::npos);
+  Eigen::Matrix3Xd zero_normals = c.normals;
+  zero_normals.col(3).setZero();
+  EXPECT_NE(input_error_message([&] { plan_grasps(c.points, zero_normals); }).find("normal 3 is zero"),
+            std::string::npos);
+  GraspPlannerOptions o;
+  o.friction_coefficient = -1;
+  EXPECT_NE(input_error_message([&] { plan_grasps(c.points, c.normals, o); }).find("options.friction_coefficient"),
+            std::string::npos);
+  o = {};
+  o.region_weights = Eigen::VectorXd::Ones(5);
+  EXPECT_NE(input_error_message([&] { plan_grasps(c.points, c.normals, o); }).find("options.region_weights"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace gift
