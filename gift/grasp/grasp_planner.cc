@@ -138,6 +138,16 @@ struct PairCoords {
   int index;
 };
 
+// R_WG for the unflipped pose at rotation (c, s) = (cos, sin) about u.
+Eigen::Matrix3d R_of(const Eigen::Vector3d& u, const Eigen::Vector3d& e0, const Eigen::Vector3d& e1, double c,
+                     double s) {
+  Eigen::Matrix3d R;
+  R.col(0) = c * e1 - s * e0;
+  R.col(1) = u;
+  R.col(2) = c * e0 + s * e1;
+  return R;
+}
+
 bool in_box(const GripperBox& box, double x, double y, double z) {
   return x >= box.min_G.x() && x <= box.max_G.x() && y >= box.min_G.y() && y <= box.max_G.y() &&
          z >= box.min_G.z() && z <= box.max_G.z();
@@ -214,7 +224,7 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
   for (int s = 0; s < m; ++s) {
     const Eigen::Vector3d p = P.col(samples[s]);
     const Eigen::Vector3d nrm = N.col(samples[s]);
-    index.radius(p, o.surface_radius_m, nb);
+    index.radius(p, o.surface_radius_m, nb, false);
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (int j : nb) mean += P.col(j);
     mean /= double(nb.size());
@@ -265,11 +275,31 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
   }
   std::stable_sort(pairs.begin(), pairs.end(),
                    [](const Pair& x, const Pair& y) { return x.pre_score > y.pre_score; });
-  if (int(pairs.size()) > o.max_pairs) pairs.resize(o.max_pairs);
+  // Pair-level suppression: a pair whose midpoint is within a sample spacing
+  // of a better pair's, with a nearly parallel axis, adds nothing new.
+  {
+    std::vector<Pair> kept;
+    std::vector<Eigen::Vector3d> kept_mid, kept_axis;
+    const double cos_axis = std::cos(0.15);
+    for (const Pair& pr : pairs) {
+      if (int(kept.size()) >= o.max_pairs) break;
+      const Eigen::Vector3d mid = 0.5 * (S.col(pr.a) + S.col(pr.b));
+      const Eigen::Vector3d axis = (S.col(pr.a) - S.col(pr.b)).normalized();
+      bool dup = false;
+      for (size_t k = 0; k < kept.size() && !dup; ++k)
+        dup = (kept_mid[k] - mid).squaredNorm() < o.sample_spacing_m * o.sample_spacing_m &&
+              std::abs(kept_axis[k].dot(axis)) > cos_axis;
+      if (dup) continue;
+      kept.push_back(pr);
+      kept_mid.push_back(mid);
+      kept_axis.push_back(axis);
+    }
+    pairs.swap(kept);
+  }
 
-  // Collision cloud: the full cloud thinned to a fraction of the thinnest
-  // gripper part, for a quick rejection; survivors are checked exactly.
-  const double coll_spacing = std::min(0.003, 0.25 * (g.pad_thickness_m + g.finger_thickness_m));
+  // Collision cloud: the full cloud thinned (in index order) for a quick
+  // rejection; the ranked survivors are checked against every point.
+  const double coll_spacing = 0.5 * (g.pad_thickness_m + g.finger_thickness_m);
   std::vector<int> all(n);
   std::iota(all.begin(), all.end(), 0);
   const std::vector<int> coll_ids = thin(P, all, coll_spacing, n);
@@ -281,7 +311,11 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
   const double r_bound = gripper_bounding_radius(g, pregrasp, o.approach_clearance_m);
   const double z_face = -g.tcp_offset_m + g.palm_size_m.z();  // palm face in G
   const double hw = 0.5 * g.pad_width_m, hl = 0.5 * g.pad_length_m;
-  const double r_fp = std::sqrt(q_open * q_open + hw * hw + z_face * z_face) + 1e-9;
+  const double rho_fp2 = hw * hw + z_face * z_face;  // footprint corner distance from the axis, squared
+  const double r_fp = std::sqrt(4.0 * q_open * q_open + rho_fp2) + 1e-9;
+  // The gripper's extent along y_G (for skipping collision points).
+  double y_reach = 0.0;
+  for (const GripperBox& b : boxes) y_reach = std::max({y_reach, std::abs(b.min_G.y()), std::abs(b.max_G.y())});
 
   const Eigen::Vector3d centroid = P.rowwise().mean();
   // Principal axes of the cloud: the fallback reference for the rotation
@@ -290,9 +324,13 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
   for (int i = 0; i < n; ++i) cov += (P.col(i) - centroid) * (P.col(i) - centroid).transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(cov);
 
+  struct FootPoint {
+    double x, y, z;
+    int index;
+  };
   std::vector<Pose> poses;
   std::vector<PairCoords> fp_pts, coll_pts;
-  std::vector<char> footprint_kind;  // 1 pad, 2 plate
+  std::vector<FootPoint> foot;
   for (const Pair& pr : pairs) {
     const Eigen::Vector3d pa = S.col(pr.a), pb = S.col(pr.b);
     const Eigen::Vector3d u = (pa - pb).normalized();
@@ -310,39 +348,43 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
     e0.normalize();
     const Eigen::Vector3d e1 = u.cross(e0);
 
-    index.radius(mid, r_fp, nb);
+    // Points that can fall in a pad's or plate's footprint at some rotation.
+    index.radius(mid, r_fp, nb, false);
     fp_pts.clear();
     for (int j : nb) {
       const Eigen::Vector3d d = P.col(j) - mid;
-      fp_pts.push_back({d.dot(u), d.dot(e0), d.dot(e1), j});
+      const PairCoords q{d.dot(u), d.dot(e0), d.dot(e1), j};
+      if (q.a * q.a + q.b * q.b <= rho_fp2 && std::abs(q.y) < 2.0 * q_open) fp_pts.push_back(q);
     }
-    coll_index.radius(mid, r_bound + q_open, nb);
+    // Points that can be inside the gripper at some rotation.
+    coll_index.radius(mid, r_bound + q_open, nb, false);
     coll_pts.clear();
     for (int j : nb) {
       const Eigen::Vector3d d = Pc.col(j) - mid;
-      coll_pts.push_back({d.dot(u), d.dot(e0), d.dot(e1), j});
+      const PairCoords q{d.dot(u), d.dot(e0), d.dot(e1), j};
+      if (std::abs(q.y) <= y_reach + q_open) coll_pts.push_back(q);
     }
+    int last_hit = 0;  // the last colliding point is tried first (collisions cluster)
 
     for (int k = 0; k < o.num_rotations; ++k) {
       const double th = 2.0 * kPi * k / o.num_rotations;
       const double c = std::cos(th), s = std::sin(th);
       // G axes for the unflipped pose: y = u, z = c e0 + s e1, x = y x z = c e1 - s e0.
-      auto xz = [&](const PairCoords& q, double& x, double& z) {
-        x = -q.a * s + q.b * c;
-        z = q.a * c + q.b * s;
-      };
+      foot.clear();
+      for (const PairCoords& q : fp_pts) {
+        const double x = -q.a * s + q.b * c, z = q.a * c + q.b * s;
+        if (std::abs(x) <= hw && z <= hl && z >= z_face) foot.push_back({x, q.y, z, q.index});
+      }
       // Pad stops, re-centred twice (the jaws stop at the extreme points of
       // the footprint; G goes midway between them).
       double centre = 0.0, y_max = 0.0, y_min = 0.0;
       bool ok = false, plate_hit = false;
       for (int iter = 0; iter < 2; ++iter) {
         double pad_max = -1e9, pad_min = 1e9, plate_max = -1e9, plate_min = 1e9;
-        for (const PairCoords& q : fp_pts) {
-          double x, z;
-          xz(q, x, z);
-          const double y = q.y - centre;
-          if (std::abs(x) > hw || std::abs(y) >= q_open || z > hl || z < z_face) continue;
-          if (z >= -hl) {
+        for (const FootPoint& f : foot) {
+          const double y = f.y - centre;
+          if (std::abs(y) >= q_open) continue;
+          if (f.z >= -hl) {
             pad_max = std::max(pad_max, y);
             pad_min = std::min(pad_min, y);
           } else {
@@ -369,23 +411,23 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
       Eigen::Vector3d sum_a = Eigen::Vector3d::Zero(), sum_b = Eigen::Vector3d::Zero();
       Eigen::Vector3d nrm_a = Eigen::Vector3d::Zero(), nrm_b = Eigen::Vector3d::Zero();
       int cnt_a = 0, cnt_b = 0;
-      unsigned cells_a = 0, cells_b = 0;  // 3 x 4 pad grid occupancy bits
-      for (const PairCoords& q : fp_pts) {
-        double x, z;
-        xz(q, x, z);
-        const double y = q.y - centre;
-        if (std::abs(x) > hw || std::abs(y) >= q_open || z > hl || z < -hl) continue;
-        const int cx = std::clamp(int((x + hw) / g.pad_width_m * 3.0), 0, 2);
-        const int cz = std::clamp(int((z + hl) / g.pad_length_m * 4.0), 0, 3);
+      // Pad grid occupancy bits, 3 (x) x 5 (z) cells: odd counts, so the pad
+      // centre (where the sampled contacts lie) is inside a cell, not on a border.
+      unsigned cells_a = 0, cells_b = 0;
+      for (const FootPoint& f : foot) {
+        const double y = f.y - centre;
+        if (std::abs(y) >= q_open || f.z < -hl) continue;
+        const int cx = std::clamp(int((f.x + hw) / g.pad_width_m * 3.0), 0, 2);
+        const int cz = std::clamp(int((f.z + hl) / g.pad_length_m * 5.0), 0, 4);
         if (y >= y_max - centre - o.patch_depth_m) {
-          sum_a += Eigen::Vector3d(x, y, z);
-          nrm_a += N.col(q.index);
+          sum_a += Eigen::Vector3d(f.x, y, f.z);
+          nrm_a += N.col(f.index);
           ++cnt_a;
           cells_a |= 1u << (cz * 3 + cx);
         }
         if (y <= y_min - centre + o.patch_depth_m) {
-          sum_b += Eigen::Vector3d(x, y, z);
-          nrm_b += N.col(q.index);
+          sum_b += Eigen::Vector3d(f.x, y, f.z);
+          nrm_b += N.col(f.index);
           ++cnt_b;
           cells_b |= 1u << (cz * 3 + cx);
         }
@@ -403,29 +445,39 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
         continue;
       }
       const Eigen::Vector3d ca_G = sum_a / cnt_a, cb_G = sum_b / cnt_b;
+      if (o.region_weights.size() != 0) {
+        // Both contacts in the region: the cloud point nearest to each patch
+        // centroid must carry a weight >= delta.
+        const int na = index.nearest(mid + R_of(u, e0, e1, c, s) * Eigen::Vector3d(ca_G.x(), ca_G.y() + centre, ca_G.z()));
+        const int nb_ = index.nearest(mid + R_of(u, e0, e1, c, s) * Eigen::Vector3d(cb_G.x(), cb_G.y() + centre, cb_G.z()));
+        if (o.region_weights[na] < o.region_threshold || o.region_weights[nb_] < o.region_threshold) {
+          ++st.pad_rejected;
+          continue;
+        }
+      }
       // Zero-moment shift of each pad: the patch centroid off the pad centre.
       const double shift2 = Eigen::Vector2d(ca_G.x(), ca_G.z()).squaredNorm() +
                             Eigen::Vector2d(cb_G.x(), cb_G.z()).squaredNorm();
-      const double coverage = 0.5 * (__builtin_popcount(cells_a) + __builtin_popcount(cells_b)) / 12.0;
+      const double coverage = 0.5 * (__builtin_popcount(cells_a) + __builtin_popcount(cells_b)) / 15.0;
       const double score = std::exp(-shift2 / (2.0 * two_s2)) * (0.5 + 0.5 * coverage) *
                            (1.0 - 0.5 * std::max(ang_a, ang_b) / cone);
 
       // Gripper collision (thinned cloud), both flips about z_G (the camera
       // housing makes them differ).
       for (int flip : {1, -1}) {
-        bool hit = false;
-        for (const PairCoords& q : coll_pts) {
-          double x, z;
-          xz(q, x, z);
+        auto collides = [&](const PairCoords& q) {
+          const double x = flip * (-q.a * s + q.b * c), z = q.a * c + q.b * s;
           const double y = flip * (q.y - centre);
-          x *= flip;
           for (const GripperBox& bx : boxes)
-            if (in_box(bx, x, y, z)) {
-              hit = true;
-              break;
-            }
-          if (hit) break;
-        }
+            if (in_box(bx, x, y, z)) return true;
+          return false;
+        };
+        bool hit = !coll_pts.empty() && last_hit < int(coll_pts.size()) && collides(coll_pts[last_hit]);
+        for (int i = 0; i < int(coll_pts.size()) && !hit; ++i)
+          if (collides(coll_pts[i])) {
+            hit = true;
+            last_hit = i;
+          }
         if (hit) {
           ++st.collisions;
           continue;
@@ -446,7 +498,6 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
       }
     }
   }
-
   // Rank, suppress near-duplicates, check the survivors against every point.
   std::vector<int> order(poses.size());
   std::iota(order.begin(), order.end(), 0);
@@ -466,7 +517,7 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
       }
     }
     if (dup) continue;
-    index.radius(ps.p_WG, r_bound, nb);
+    index.radius(ps.p_WG, r_bound, nb, false);
     bool hit = false;
     for (int j : nb) {
       const Eigen::Vector3d p_G = ps.R_WG.transpose() * (P.col(j) - ps.p_WG);

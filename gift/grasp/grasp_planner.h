@@ -15,11 +15,14 @@
 //  4. the best pairs (by profile scores) are expanded into num_rotations
 //     poses about the contact axis (y_G along the axis, z_G the approach);
 //     for each pose the pads' footprint (30 x 40 mm) is intersected with the
-//     cloud: the extreme points along ±y_G are where the pads stop, the
-//     points within patch_depth_m of them are the contact patches; G is
-//     re-centred between the patches, the patches' mean normals must lie
-//     in the friction cone, and the score is the pads' zero-moment term
-//     times the pad coverage times the friction margin;
+//     cloud: the extreme points along ±y_G are where the pads stop (the
+//     finger plate behind a pad must not touch first), the points within
+//     patch_depth_m of them are the contact patches; G is re-centred between
+//     the patches, the patches' mean normals must lie in the friction cone,
+//     and score = exp(-(|s_a|^2 + |s_b|^2) / (4 sigma^2))      (zero-moment
+//     shifts s of the patch centroids from the pad centres, geometric mean)
+//               x (0.5 + 0.5 coverage)   (share of a 3 x 5 pad grid touched)
+//               x (1 - 0.5 max cone angle / cone half-angle);
 //  5. the gripper (palm, camera housing, fingers open at the pre-grasp
 //     opening, swept back along -z_G by approach_clearance_m) must not
 //     contain a cloud point; near-duplicates are suppressed; best first.
@@ -66,8 +69,10 @@ struct GraspPlannerOptions {
   double nms_angle_rad = 0.26;            // ... and this rotation of a better one is dropped
   std::uint64_t seed = 1;                 // sampling order (same seed -> same grasps)
   // Optional region (e.g. the transferred RIF): one weight per point; only
-  // points with weight >= region_threshold (delta) may be contact samples.
-  // Empty = every point. The whole cloud still counts for pads and collisions.
+  // points with weight >= region_threshold (delta) may be contact samples,
+  // and the cloud point nearest to each reported contact (patch centroid)
+  // must be one of them. Empty = every point. The whole cloud still counts
+  // for the pads and the collisions.
   Eigen::VectorXd region_weights;         // n or empty
   double region_threshold = 0.5;          // delta
 };

@@ -41,7 +41,7 @@ PointIndex& PointIndex::operator=(PointIndex&&) noexcept = default;
 
 int PointIndex::size() const { return int(impl_->cloud.points->cols()); }
 
-void PointIndex::radius(const Eigen::Vector3d& q, double radius, std::vector<int>& out) const {
+void PointIndex::radius(const Eigen::Vector3d& q, double radius, std::vector<int>& out, bool sorted) const {
   out.clear();
   if (size() == 0) return;
   thread_local std::vector<std::pair<uint32_t, double>> matches;
@@ -50,7 +50,7 @@ void PointIndex::radius(const Eigen::Vector3d& q, double radius, std::vector<int
   impl_->tree.radiusSearch(q.data(), radius * radius, matches, params);
   out.reserve(matches.size());
   for (const auto& m : matches) out.push_back(int(m.first));
-  std::sort(out.begin(), out.end());
+  if (sorted) std::sort(out.begin(), out.end());
 }
 
 int PointIndex::nearest(const Eigen::Vector3d& q, double* dist_sq) const {

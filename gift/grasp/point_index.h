@@ -17,9 +17,9 @@ class PointIndex {
   PointIndex(PointIndex&&) noexcept;
   PointIndex& operator=(PointIndex&&) noexcept;
 
-  // Indices of the points within radius (m) of q, in increasing index order
-  // (so results do not depend on the tree's layout).
-  void radius(const Eigen::Vector3d& q, double radius, std::vector<int>& out) const;
+  // Indices of the points within radius (m) of q; sorted = in increasing
+  // index order (so the order does not depend on the tree's layout).
+  void radius(const Eigen::Vector3d& q, double radius, std::vector<int>& out, bool sorted = true) const;
   // Index of the nearest point and its squared distance; -1 when empty.
   int nearest(const Eigen::Vector3d& q, double* dist_sq = nullptr) const;
   int size() const;

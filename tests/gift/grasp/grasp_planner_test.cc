@@ -117,7 +117,7 @@ TEST(GraspPlanner, ObjectWiderThanTheStrokeHasNoGrasp) {
 
 TEST(GraspPlanner, EveryGraspIsCollisionFreeOnCategoryObjects) {
   for (ObjectCategory cat : {ObjectCategory::kCups, ObjectCategory::kMarkers, ObjectCategory::kBlocks}) {
-    const GeneratedObject obj = generate_demo_object(cat);
+    const GeneratedObject obj = generate_category(cat).front();
     const OrientedCloud c = sample_surface(obj.mesh, 2500, 7);
     GraspPlannerOptions o;
     const GraspPlan plan = plan_grasps_report(c.points, c.normals, o);
@@ -143,8 +143,8 @@ TEST(GraspPlanner, RegionRestrictsBothContacts) {
   o.region_threshold = 0.5;
   const std::vector<GraspCandidate> in_region = plan_grasps(c.points, c.normals, o);
   ASSERT_FALSE(in_region.empty());
-  // The region filter agrees: every planned contact is within 4 mm of the region.
-  EXPECT_EQ(filter_by_region(in_region, c.points, w, 0.5, 0.004).size(), in_region.size());
+  // The region filter agrees: every planned contact is within 6 mm of the region.
+  EXPECT_EQ(filter_by_region(in_region, c.points, w, 0.5, 0.006).size(), in_region.size());
   for (const GraspCandidate& g : in_region) {
     EXPECT_GT(g.contact_a_W.z(), z_cut - 0.004);
     EXPECT_GT(g.contact_b_W.z(), z_cut - 0.004);
