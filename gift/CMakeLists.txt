@@ -45,6 +45,7 @@ add_library(gift STATIC
   grasp/grasp_planner.cc
   grasp/grasp_filters.cc
   grasp/reachability.cc
+  align/rigid_alignment.cc
 )
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gift PUBLIC Eigen3::Eigen)

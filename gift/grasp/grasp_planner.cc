@@ -47,6 +47,9 @@ void check_options(const GraspPlannerOptions& o, int n) {
   if (o.pregrasp_opening_m > o.gripper.max_opening_m)
     throw InputError("options.pregrasp_opening_m",
                      "exceeds the gripper's maximum opening " + fmt_m(o.gripper.max_opening_m) + " m");
+  if (!o.approach_W.allFinite()) throw InputError("options.approach_W", "contains NaN or Inf");
+  if (!(o.approach_max_angle_rad >= 0.0))
+    throw InputError("options.approach_max_angle_rad", "must be an angle >= 0 (rad)");
   if (o.region_weights.size() != 0) {
     if (o.region_weights.size() != n)
       throw InputError("options.region_weights",
@@ -203,6 +206,13 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
   const double cone = std::atan(o.friction_coefficient);
   const double two_s2 = 2.0 * o.zero_moment_sigma_m * o.zero_moment_sigma_m;
 
+  const bool use_cone = o.approach_W.norm() > 0.0;
+  const Eigen::Vector3d approach_ref = use_cone ? Eigen::Vector3d(o.approach_W.normalized()) : Eigen::Vector3d::Zero();
+  const double cos_approach = std::cos(std::min(o.approach_max_angle_rad, kPi));
+  // z_G is normal to the contact axis u, so the best approach of a pair is
+  // asin(|u . ref|) off the reference: pairs beyond the cone are skipped.
+  const double max_axis_dot = std::sin(std::min(o.approach_max_angle_rad, 0.5 * kPi)) + 1e-12;
+
   // 1. Contact samples.
   std::vector<int> eligible;
   eligible.reserve(n);
@@ -245,6 +255,7 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
   for (int s = 0; s < m; ++s) S.col(s) = P.col(samples[s]);
   const PointIndex sample_index(S);
   std::vector<Pair> pairs;
+  int pairs_outside_cone = 0;
   for (int a = 0; a < m; ++a) {
     sample_index.radius(S.col(a), max_pair, nb);
     for (int b : nb) {
@@ -255,6 +266,10 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
       const Eigen::Vector3d u = d / len;
       const double ca = N.col(samples[a]).dot(u), cb = -N.col(samples[b]).dot(u);
       if (ca < cos_cone || cb < cos_cone) continue;  // outside a friction cone
+      if (use_cone && std::abs(u.dot(approach_ref)) > max_axis_dot) {  // no approach in the cone
+        ++pairs_outside_cone;
+        continue;
+      }
       const double margin = 1.0 - std::max(std::acos(std::min(1.0, ca)), std::acos(std::min(1.0, cb))) / cone;
       Pair pr{a, b, 0.0};
       pr.pre_score = profile[a].zms_score * profile[b].zms_score *
@@ -269,7 +284,11 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
         << " m after clearance) and the friction cone (mu = " << o.friction_coefficient << ", "
         << fmt_m(cone * 180.0 / kPi) << " deg) among " << m << " contact samples; the cloud spans "
         << fmt_m(st.extent_m) << " m";
-    if (st.extent_m > max_pair) msg << " (wider than the gripper's stroke?)";
+    if (pairs_outside_cone > 0)
+      msg << "; " << pairs_outside_cone << " antipodal pairs have no approach within "
+          << fmt_m(o.approach_max_angle_rad * 180.0 / kPi) << " deg of the reference approach";
+    else if (st.extent_m > max_pair)
+      msg << " (wider than the gripper's stroke?)";
     plan.message = msg.str();
     return plan;
   }
@@ -335,9 +354,11 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
     const Eigen::Vector3d pa = S.col(pr.a), pb = S.col(pr.b);
     const Eigen::Vector3d u = (pa - pb).normalized();
     const Eigen::Vector3d mid = 0.5 * (pa + pb);
-    // Rotation origin e0: towards the cloud centroid, normal to u.
-    Eigen::Vector3d e0 = centroid - mid;
+    // Rotation origin e0: the approach nearest to the reference approach if
+    // one is given, else towards the cloud centroid; normal to u.
+    Eigen::Vector3d e0 = use_cone ? approach_ref : Eigen::Vector3d(centroid - mid);
     e0 -= e0.dot(u) * u;
+    if (use_cone && e0.norm() < 1e-9) e0 = centroid - mid - (centroid - mid).dot(u) * u;
     if (e0.norm() < 1e-6 * std::max(st.extent_m, 1e-9)) {
       for (int k = 2; k >= 0; --k) {
         e0 = pca.eigenvectors().col(k) - pca.eigenvectors().col(k).dot(u) * u;
@@ -370,6 +391,10 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
       const double th = 2.0 * kPi * k / o.num_rotations;
       const double c = std::cos(th), s = std::sin(th);
       // G axes for the unflipped pose: y = u, z = c e0 + s e1, x = y x z = c e1 - s e0.
+      if (use_cone && (c * e0 + s * e1).dot(approach_ref) < cos_approach - 1e-12) {
+        ++st.outside_cone;
+        continue;
+      }
       foot.clear();
       for (const PairCoords& q : fp_pts) {
         const double x = -q.a * s + q.b * c, z = q.a * c + q.b * s;
@@ -543,8 +568,9 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
   }
   if (plan.grasps.empty()) {
     std::ostringstream msg;
-    msg << "no collision-free grasp: " << st.pairs << " antipodal pairs, " << st.poses
-        << " poses, " << st.pad_rejected << " rejected at the pads (missing contact, friction cone, "
+    msg << "no collision-free grasp: " << st.pairs << " antipodal pairs, " << st.poses << " poses";
+    if (use_cone) msg << " within the approach cone (" << st.outside_cone << " outside)";
+    msg << ", " << st.pad_rejected << " rejected at the pads (missing contact, friction cone, "
         << "finger plate touching first), " << st.collisions << " colliding with the cloud";
     plan.message = msg.str();
   }

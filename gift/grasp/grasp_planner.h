@@ -75,6 +75,13 @@ struct GraspPlannerOptions {
   // for the pads and the collisions.
   Eigen::VectorXd region_weights;         // n or empty
   double region_threshold = 0.5;          // delta
+  // Optional approach cone (the demonstrated approach, theta): when
+  // approach_W is non-zero, the rotations about each contact axis start at
+  // the approach nearest to approach_W and only those within
+  // approach_max_angle_rad of it are kept (cheaper than filter_by_approach
+  // afterwards, and it always tries the best-aligned approach).
+  Eigen::Vector3d approach_W = Eigen::Vector3d::Zero();  // W, any length; zero = no cone
+  double approach_max_angle_rad = 3.14159265358979323846;
 };
 
 // What the planner saw, for messages and benchmarks.
@@ -84,6 +91,7 @@ struct GraspPlanStats {
   int pairs = 0;             // antipodal pairs within the opening
   int poses = 0;             // poses evaluated (pairs x rotations, after early stop)
   int pad_rejected = 0;      // poses whose pad patches failed (missing side, cone, opening)
+  int outside_cone = 0;      // poses outside the approach cone (when one is given)
   int collisions = 0;        // poses whose gripper contained a cloud point
   int accepted = 0;          // collision-free poses before suppression
   double extent_m = 0.0;     // largest side of the cloud's bounding box (m)

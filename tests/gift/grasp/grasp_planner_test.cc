@@ -95,6 +95,31 @@ TEST(GraspPlanner, RigidMotionMovesEveryGraspByTheSameMotion) {
   }
 }
 
+TEST(GraspPlanner, ApproachConeKeepsGraspsNearTheReferenceAndMovesWithTheCloud) {
+  const GeneratedObject bottle = generate_demo_object(ObjectCategory::kBottles);
+  const OrientedCloud c = sample_surface(bottle.mesh, 3000, 5);
+  GraspPlannerOptions o;
+  o.approach_W = Eigen::Vector3d(0.1, 0.0, -1.0);  // from above, slightly tilted
+  o.approach_max_angle_rad = 0.35;
+  const GraspPlan plan = plan_grasps_report(c.points, c.normals, o);
+  ASSERT_FALSE(plan.grasps.empty()) << plan.message;
+  EXPECT_GT(plan.stats.outside_cone, 0);
+  for (const GraspCandidate& g : plan.grasps) {
+    const Eigen::Vector3d z_G = g.X_WG.transform_vector(Eigen::Vector3d::UnitZ());
+    EXPECT_LE(std::acos(z_G.dot(o.approach_W.normalized())), 0.35 + 1e-9);
+  }
+  expect_collision_free(plan.grasps, c.points, o);
+  // The same after a rigid motion of the cloud and of the reference.
+  std::mt19937_64 rng(4);
+  const DualQuaternion X = testing::random_pose(rng, 0.3);
+  GraspPlannerOptions om = o;
+  om.approach_W = X.transform_vector(o.approach_W);
+  const OrientedCloud cm = moved(c, X);
+  const std::vector<GraspCandidate> b = plan_grasps(cm.points, cm.normals, om);
+  ASSERT_EQ(b.size(), plan.grasps.size());
+  for (size_t k = 0; k < b.size(); ++k) EXPECT_TRUE(testing::PoseNear(X * plan.grasps[k].X_WG, b[k].X_WG, 1e-7));
+}
+
 TEST(GraspPlanner, SameSeedSameGraspsOtherSeedStillValid) {
   const OrientedCloud c = box_cloud(0.05, 0.03, 0.08, 2000);
   GraspPlannerOptions o;
