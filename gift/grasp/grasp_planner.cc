@@ -47,6 +47,9 @@ void check_options(const GraspPlannerOptions& o, int n) {
   if (o.pregrasp_opening_m > o.gripper.max_opening_m)
     throw InputError("options.pregrasp_opening_m",
                      "exceeds the gripper's maximum opening " + fmt_m(o.gripper.max_opening_m) + " m");
+  if (!o.table_plane_W.allFinite()) throw InputError("options.table_plane_W", "contains NaN or Inf");
+  if (o.table_plane_W.head<3>().norm() == 0.0 && o.table_plane_W[3] != 0.0)
+    throw InputError("options.table_plane_W", "has a zero normal", "give (nx, ny, nz, d) with n != 0, or all zero");
   if (!o.approach_W.allFinite()) throw InputError("options.approach_W", "contains NaN or Inf");
   if (!(o.approach_max_angle_rad >= 0.0))
     throw InputError("options.approach_max_angle_rad", "must be an angle >= 0 (rad)");
@@ -206,6 +209,9 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
   const double cone = std::atan(o.friction_coefficient);
   const double two_s2 = 2.0 * o.zero_moment_sigma_m * o.zero_moment_sigma_m;
 
+  const bool use_table = o.table_plane_W.head<3>().norm() > 0.0;
+  const Eigen::Vector3d table_n = use_table ? Eigen::Vector3d(o.table_plane_W.head<3>().normalized()) : Eigen::Vector3d::UnitZ();
+  const double table_d = use_table ? o.table_plane_W[3] / o.table_plane_W.head<3>().norm() : 0.0;
   const bool use_cone = o.approach_W.norm() > 0.0;
   const Eigen::Vector3d approach_ref = use_cone ? Eigen::Vector3d(o.approach_W.normalized()) : Eigen::Vector3d::Zero();
   const double cos_approach = std::cos(std::min(o.approach_max_angle_rad, kPi));
@@ -497,6 +503,22 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
             if (in_box(bx, x, y, z)) return true;
           return false;
         };
+        const Eigen::Vector3d p_WG = mid + centre * u;
+        if (use_table) {
+          // Box corners against the plane: x_G, y_G flip with the pose.
+          bool below = false;
+          for (const GripperBox& bx : boxes)
+            for (int cn = 0; cn < 8 && !below; ++cn) {
+              const double x = (cn & 1) ? bx.max_G.x() : bx.min_G.x(), y = (cn & 2) ? bx.max_G.y() : bx.min_G.y(),
+                           z = (cn & 4) ? bx.max_G.z() : bx.min_G.z();
+              const Eigen::Vector3d p = p_WG + flip * x * xG + flip * y * u + z * zG;
+              below = table_n.dot(p) + table_d < 0.0;
+            }
+          if (below) {
+            ++st.below_table;
+            continue;
+          }
+        }
         bool hit = !coll_pts.empty() && last_hit < int(coll_pts.size()) && collides(coll_pts[last_hit]);
         for (int i = 0; i < int(coll_pts.size()) && !hit; ++i)
           if (collides(coll_pts[i])) {
@@ -536,7 +558,11 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
     bool dup = false;
     for (const GraspCandidate& kept : plan.grasps) {
       if ((kept.X_WG.translation() - ps.p_WG).norm() > o.nms_distance_m) continue;
-      if (std::abs(kept.X_WG.rotation().dot(q)) >= cos_half_nms) {
+      // The same grasp turned by pi about z_G (pads swapped; only the camera
+      // housing moves) counts as a duplicate too.
+      const Eigen::Quaterniond q_flip = q * Eigen::Quaterniond(0.0, 0.0, 0.0, 1.0);
+      if (std::abs(kept.X_WG.rotation().dot(q)) >= cos_half_nms ||
+          std::abs(kept.X_WG.rotation().dot(q_flip)) >= cos_half_nms) {
         dup = true;
         break;
       }
@@ -570,6 +596,7 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
     std::ostringstream msg;
     msg << "no collision-free grasp: " << st.pairs << " antipodal pairs, " << st.poses << " poses";
     if (use_cone) msg << " within the approach cone (" << st.outside_cone << " outside)";
+    if (use_table) msg << ", " << st.below_table << " reaching below the table";
     msg << ", " << st.pad_rejected << " rejected at the pads (missing contact, friction cone, "
         << "finger plate touching first), " << st.collisions << " colliding with the cloud";
     plan.message = msg.str();

@@ -66,7 +66,8 @@ struct GraspPlannerOptions {
   double patch_depth_m = 0.002;           // points within this of a pad's stop belong to its patch
   double approach_clearance_m = 0.02;     // gripper swept back along -z_G for the approach (m)
   double nms_distance_m = 0.005;          // a grasp within this distance ...
-  double nms_angle_rad = 0.26;            // ... and this rotation of a better one is dropped
+  double nms_angle_rad = 0.26;            // ... and this rotation of a better one (or of it turned
+                                          // by pi about z_G, pads swapped) is dropped
   std::uint64_t seed = 1;                 // sampling order (same seed -> same grasps)
   // Optional region (e.g. the transferred RIF): one weight per point; only
   // points with weight >= region_threshold (delta) may be contact samples,
@@ -82,6 +83,10 @@ struct GraspPlannerOptions {
   // afterwards, and it always tries the best-aligned approach).
   Eigen::Vector3d approach_W = Eigen::Vector3d::Zero();  // W, any length; zero = no cone
   double approach_max_angle_rad = 3.14159265358979323846;
+  // Optional support plane (the table) n.p + d = 0, n towards the free side:
+  // poses whose gripper boxes (as for the cloud) reach below it are
+  // dropped during planning. Zero = none. Same test as filter_by_plane.
+  Eigen::Vector4d table_plane_W = Eigen::Vector4d::Zero();
 };
 
 // What the planner saw, for messages and benchmarks.
@@ -92,6 +97,7 @@ struct GraspPlanStats {
   int poses = 0;             // poses evaluated (pairs x rotations, after early stop)
   int pad_rejected = 0;      // poses whose pad patches failed (missing side, cone, opening)
   int outside_cone = 0;      // poses outside the approach cone (when one is given)
+  int below_table = 0;       // poses whose gripper reached below table_plane_W
   int collisions = 0;        // poses whose gripper contained a cloud point
   int accepted = 0;          // collision-free poses before suppression
   double extent_m = 0.0;     // largest side of the cloud's bounding box (m)

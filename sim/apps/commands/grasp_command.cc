@@ -38,9 +38,26 @@ void run_grasp(const GraspArgs& a) {
   using Clock = std::chrono::steady_clock;
   const gift::OrientedCloud cloud = gift::read_oriented_cloud(a.cloud);
   const auto t0 = Clock::now();
+  gift::GraspPlannerOptions po = a.planner;
+  if (!a.approach.empty()) {
+    // The approach cone is part of planning: the rotations about each
+    // contact axis start at the approach nearest to the reference.
+    if (!(a.theta_deg >= 0.0)) throw gift::InputError("--theta-deg", "must be >= 0");
+    po.approach_W = parse_vector(a.approach, "--approach");
+    if (!(po.approach_W.norm() > 0.0)) throw gift::InputError("--approach", "must be a non-zero direction");
+    po.approach_max_angle_rad = a.theta_deg * M_PI / 180.0;
+  }
+  if (!a.table.empty()) {
+    const std::vector<double> v = gift::parse_numbers(a.table, "--table");
+    if (v.size() != 4) throw gift::InputError("--table", "needs 4 numbers \"nx ny nz d\"");
+    po.table_plane_W = Eigen::Vector4d(v[0], v[1], v[2], v[3]);
+    if (!(po.table_plane_W.head<3>().norm() > 0.0)) throw gift::InputError("--table", "needs a non-zero normal");
+  }
+  // Reachability after planning removes grasps: plan more, keep --max-grasps.
+  if (a.reach) po.max_grasps = 5 * a.planner.max_grasps;
   gift::GraspPlan plan;
   try {
-    plan = gift::plan_grasps_report(cloud.points, cloud.normals, a.planner);
+    plan = gift::plan_grasps_report(cloud.points, cloud.normals, po);
   } catch (const gift::InputError& e) {
     // Name the file, not the function argument.
     throw gift::InputError("cloud '" + a.cloud + "' (" + e.input() + ")", e.problem(), e.hint());
@@ -48,22 +65,6 @@ void run_grasp(const GraspArgs& a) {
   std::vector<gift::GraspCandidate> grasps = plan.grasps;
   const size_t planned = grasps.size();
   std::string filter_note;
-  if (!a.approach.empty()) {
-    if (!(a.theta_deg >= 0.0)) throw gift::InputError("--theta-deg", "must be >= 0");
-    grasps = gift::filter_by_approach(grasps, parse_vector(a.approach, "--approach"),
-                                      a.theta_deg * M_PI / 180.0);
-    filter_note += " approach " + std::to_string(grasps.size()) + ";";
-  }
-  if (!a.table.empty()) {
-    const std::vector<double> v = gift::parse_numbers(a.table, "--table");
-    if (v.size() != 4) throw gift::InputError("--table", "needs 4 numbers \"nx ny nz d\"");
-    gift::SceneCollisionOptions so;
-    so.gripper = a.planner.gripper;
-    so.pregrasp_opening_m = a.planner.pregrasp_opening_m;
-    so.approach_clearance_m = a.planner.approach_clearance_m;
-    grasps = gift::filter_by_plane(grasps, Eigen::Vector4d(v[0], v[1], v[2], v[3]), so);
-    filter_note += " table " + std::to_string(grasps.size()) + ";";
-  }
   if (a.reach) {
     const gift::UrdfKinematics kin = gift::UrdfKinematics::from_file(
         std::string(GIFT_SOURCE_DIR) + "/models/iiwa14_pg70.urdf", "iiwa_link0", "pg70_tcp");
@@ -73,11 +74,14 @@ void run_grasp(const GraspArgs& a) {
     grasps = gift::filter_by_reachability(grasps, kin, ro);
     filter_note += " reachable " + std::to_string(grasps.size()) + ";";
   }
+  if (int(grasps.size()) > a.planner.max_grasps) grasps.resize(a.planner.max_grasps);
   const double time_s = std::chrono::duration<double>(Clock::now() - t0).count();
 
   const gift::GraspPlanStats& s = plan.stats;
   std::printf("grasp %s: %d points, %d samples, %d antipodal pairs, %d poses, %zu grasps", a.cloud.c_str(),
               s.points, s.samples, s.pairs, s.poses, planned);
+  if (!a.approach.empty()) std::printf(" within %g deg of the approach", a.theta_deg);
+  if (!a.table.empty()) std::printf(" above the table");
   if (!filter_note.empty()) std::printf(" (after filters:%s)", filter_note.c_str());
   std::printf(", %.3f s\n", time_s);
   if (grasps.empty()) {
@@ -143,14 +147,14 @@ void add_grasp_command(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--seed", p.seed, "sampling seed (same seed, same grasps)")->capture_default_str();
   cmd->add_option("--approach", args->approach,
-                  "keep grasps whose approach z_G is within --theta-deg of this direction \"x y z\"");
+                  "plan only grasps whose approach z_G is within --theta-deg of this direction \"x y z\"");
   cmd->add_option("--theta-deg", args->theta_deg, "cone half-angle for --approach (degrees)")
       ->capture_default_str();
   cmd->add_option("--table", args->table,
-                  "drop grasps whose gripper reaches below the plane \"nx ny nz d\" (n.p + d = 0, n up)");
+                  "plan only grasps whose gripper stays above the plane \"nx ny nz d\" (n.p + d = 0, n up)");
   cmd->add_flag("--reach", args->reach,
                 "keep grasps the iiwa 14 can reach (models/iiwa14_pg70.urdf, base = cloud frame,\n"
-                "grasp and 0.08 m pre-grasp stand-off)");
+                "grasp and 0.08 m pre-grasp stand-off; 5 x --max-grasps are planned, then filtered)");
   cmd->callback([args] { run_grasp(*args); });
 }
 

@@ -58,7 +58,9 @@ TEST(GraspPlanner, BoxGraspsAreAntipodalAcrossParallelFaces) {
     EXPECT_LT(g.opening_m, 0.07);
     EXPECT_GT(g.score, 0.0);
     EXPECT_LE(g.score, 1.0);
-    if (k > 0) EXPECT_LE(g.score, grasps[k - 1].score);
+    if (k > 0) {
+      EXPECT_LE(g.score, grasps[k - 1].score);
+    }
     const Eigen::Vector3d y_G = g.X_WG.transform_vector(Eigen::Vector3d::UnitY());
     // The jaw axis is along x or y of the box (z is 0.1 m, beyond the stroke).
     const int axis = std::abs(y_G.x()) > std::abs(y_G.y()) ? 0 : 1;
@@ -118,6 +120,27 @@ TEST(GraspPlanner, ApproachConeKeepsGraspsNearTheReferenceAndMovesWithTheCloud) 
   const std::vector<GraspCandidate> b = plan_grasps(cm.points, cm.normals, om);
   ASSERT_EQ(b.size(), plan.grasps.size());
   for (size_t k = 0; k < b.size(); ++k) EXPECT_TRUE(testing::PoseNear(X * plan.grasps[k].X_WG, b[k].X_WG, 1e-7));
+}
+
+TEST(GraspPlanner, TablePlaneKeepsTheGripperAboveTheTable) {
+  // A flat sponge on the table (object frame: bottom at z = 0).
+  const GeneratedObject block = generate_demo_object(ObjectCategory::kBlocks);
+  const OrientedCloud c = sample_surface(block.mesh, 3000, 8);
+  GraspPlannerOptions o;
+  o.max_grasps = 40;
+  const std::vector<GraspCandidate> free_grasps = plan_grasps(c.points, c.normals, o);
+  const Eigen::Vector4d table(0, 0, 1, 0);
+  SceneCollisionOptions so;
+  so.approach_clearance_m = o.approach_clearance_m;
+  // Unconstrained, some grasps put the palm or fingers through the table ...
+  EXPECT_LT(filter_by_plane(free_grasps, table, so).size(), free_grasps.size());
+  // ... with the plane, none does, and grasps remain.
+  o.table_plane_W = table;
+  const GraspPlan plan = plan_grasps_report(c.points, c.normals, o);
+  ASSERT_FALSE(plan.grasps.empty()) << plan.message;
+  EXPECT_GT(plan.stats.below_table, 0);
+  EXPECT_EQ(filter_by_plane(plan.grasps, table, so).size(), plan.grasps.size());
+  expect_collision_free(plan.grasps, c.points, o);
 }
 
 TEST(GraspPlanner, SameSeedSameGraspsOtherSeedStillValid) {
