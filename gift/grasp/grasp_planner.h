@@ -57,7 +57,9 @@ struct GraspPlannerOptions {
   double sample_spacing_m = 0.004;        // minimum distance between contact samples (m)
   double surface_radius_m = 0.015;        // contact-profile sphere radius (m)
   double zero_moment_sigma_m = 0.01;      // sigma of exp(-|z|^2 / (2 sigma^2)) (m)
-  int num_rotations = 12;                 // poses about the contact axis (even: +-z_G both tried)
+  int num_rotations = 12;                 // approaches about each contact axis, 2 pi / n apart, from the
+                                          // one towards the cloud centroid (or approach_W); each is
+                                          // also tried turned by pi about z_G (pads swapped)
   int max_pairs = 400;                    // contact pairs expanded into poses (best first)
   int max_grasps = 20;                    // grasps returned (at most)
   double min_opening_m = 0.002;           // thinner contact pairs are ignored (m)

@@ -132,7 +132,7 @@ void add_grasp_command(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--spacing", p.sample_spacing_m, "minimum distance between contact samples (m)")
       ->capture_default_str();
-  cmd->add_option("--rotations", p.num_rotations, "approach directions tried about each contact axis")
+  cmd->add_option("--rotations", p.num_rotations, "approach directions tried about each contact axis (each also with the pads swapped)")
       ->capture_default_str();
   cmd->add_option("--max-pairs", p.max_pairs, "contact pairs expanded into poses (best first)")
       ->capture_default_str();
