@@ -39,6 +39,9 @@ add_library(gift STATIC
   robot/status.cc
   robot/move_to.cc
   robot/urdf_kinematics.cc
+  remote/protocol.cc
+  remote/curve_keys.cc
+  remote/remote_robot.cc
 )
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gift PUBLIC Eigen3::Eigen)
@@ -60,3 +63,8 @@ target_link_libraries(gift PUBLIC Threads::Threads)
 find_package(urdfdom REQUIRED)
 target_include_directories(gift PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(gift PRIVATE ${urdfdom_LIBRARIES})
+# Remote robot backend (gift/remote): ZeroMQ (libzmq with CURVE) from pkg-config;
+# nlohmann-json for the message headers (protocol.h, public).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GIFT_ZMQ REQUIRED IMPORTED_TARGET libzmq>=4.3)
+target_link_libraries(gift PUBLIC PkgConfig::GIFT_ZMQ nlohmann_json::nlohmann_json)

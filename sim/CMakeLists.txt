@@ -14,6 +14,9 @@ add_library(sim STATIC
   camera/depth_noise.cc
   camera/point_cloud.cc
   scenario/table1.cc
+  remote/robot_server.cc
+  remote/robot_factory.cc
+  remote/server_process.cc
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC gift mujoco::mujoco)
@@ -41,6 +44,8 @@ add_executable(gift_cli
   apps/commands/fmap_command.cc
   apps/commands/transfer_command.cc
   apps/commands/bench_fmap_command.cc
+  apps/commands/sim_serve_command.cc
+  apps/commands/bench_backend_command.cc
 )
 set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)
 target_link_libraries(gift_cli PRIVATE sim gift CLI11::CLI11 nlohmann_json::nlohmann_json)

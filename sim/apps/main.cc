@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   gift_cli::add_bench_motion_command(*bench);
   gift_cli::add_bench_fmap_command(*bench);
   gift_cli::add_bench_mesh_command(*bench);
+  gift_cli::add_bench_backend_command(*bench);
 
   CLI::App* sim_cmd = app.add_subcommand("sim", "The MuJoCo bench: render, bench, teach, replay");
   sim_cmd->require_subcommand(1);
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
   gift_cli::add_sim_bench_command(*sim_cmd);
   gift_cli::add_sim_teach_command(*sim_cmd);
   gift_cli::add_sim_replay_command(*sim_cmd);
+  gift_cli::add_sim_serve_command(*sim_cmd);
+  gift_cli::add_sim_keys_command(*sim_cmd);
 
   return gift_cli::run(app, argc, argv);
 }

@@ -16,6 +16,9 @@ void add_sim_render_command(CLI::App& sim);       // gift sim render
 void add_sim_bench_command(CLI::App& sim);        // gift sim bench
 void add_sim_teach_command(CLI::App& sim);        // gift sim teach
 void add_sim_replay_command(CLI::App& sim);       // gift sim replay
+void add_sim_serve_command(CLI::App& sim);        // gift sim serve
+void add_sim_keys_command(CLI::App& sim);         // gift sim keys
+void add_bench_backend_command(CLI::App& bench);  // gift bench backend
 void add_fmap_command(CLI::App& root);          // gift fmap
 void add_transfer_command(CLI::App& root);      // gift transfer
 void add_bench_fmap_command(CLI::App& bench);   // gift bench fmap

@@ -7,6 +7,7 @@
 #include "sim/apps/cli_util.h"
 #include "sim/apps/commands/commands.h"
 #include "sim/demo/kinesthetic_teacher.h"
+#include "sim/remote/robot_factory.h"
 
 namespace gift_cli {
 namespace {
@@ -16,9 +17,12 @@ struct SimTeachArgs {
   std::string waypoints;
   std::string out;
   sim::TeachOptions options;
+  std::string backend = "sim";
 };
 
 void run_sim_teach(const SimTeachArgs& args) {
+  // The teaching hand is a MuJoCo mocap body: not possible through a remote robot.
+  sim::require_sim_backend(args.backend, "gift sim teach (kinesthetic teaching with a simulated hand)");
   const std::vector<sim::Waypoint> waypoints = sim::read_waypoints(args.waypoints);
   sim::TeachOptions options = args.options;
   options.progress = [](double t, double total) {
@@ -55,6 +59,10 @@ void add_sim_teach_command(CLI::App& sim) {
   cmd->add_option("--out", args->out, "demonstration file to write")->required();
   cmd->add_option("--rate-hz", args->options.rate_hz, "recording rate")->capture_default_str();
   cmd->add_option("--grasp-force", args->options.grasp_force_n, "closing force per finger (N)")
+      ->capture_default_str();
+  cmd->add_option("--backend", args->backend,
+                  "only sim: the teaching hand is a MuJoCo mocap body (record on a real robot with its own "
+                  "hand-guiding mode)")
       ->capture_default_str();
   cmd->callback([args] { run_sim_teach(*args); });
 }

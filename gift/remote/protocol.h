@@ -1,0 +1,138 @@
+// The GIFT remote robot protocol, version 1: one ZeroMQ frame per message.
+//
+// Every message (docs/remote-protocol.md is the reference for bridge writers):
+//   offset size  field (little-endian)
+//   0      4     magic "GIFT"
+//   4      2     protocol version (uint16, kProtocolVersion)
+//   6      2     message type (uint16, MessageType; replies: request | 0x8000)
+//   8      8     sequence number (uint64; strictly increasing per connection)
+//   16     4     J: JSON header length (uint32, <= kMaxJsonBytes)
+//   20     4     B: binary payload length (uint32)
+//   24     J     JSON header (UTF-8, one object)
+//   24+J   B     binary payload (trajectories: float64 rows; depth: float32 pixels)
+// The frame is exactly 24 + J + B bytes; anything else is malformed.
+//
+// Decoding never throws on bytes from the network: it returns a
+// ProtocolError that names what is wrong. The payload codecs below throw
+// ProtocolError (a std::runtime_error) for a shape or a value outside the
+// schema (wrong row count, NaN, a non-unit quaternion).
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "gift/robot/robot_interface.h"
+
+namespace gift::remote {
+
+constexpr uint16_t kProtocolVersion = 1;
+constexpr size_t kFrameHeaderBytes = 24;
+constexpr uint32_t kMaxJsonBytes = 64 * 1024;
+constexpr uint16_t kReplyBit = 0x8000;
+
+enum class MessageType : uint16_t {
+  kHello = 1,
+  kHeartbeat = 2,
+  kStart = 10,
+  kStop = 11,
+  kReadState = 12,
+  kFollowPoseTrajectory = 13,
+  kFollowJointTrajectory = 14,
+  kWait = 15,
+  kMoveGripper = 16,
+  kGrasp = 17,
+  kCaptureDepth = 18,
+  kError = 0x7FFF,  // server -> client only, as kError | kReplyBit: a refused message
+};
+
+// "hello", "heartbeat", "start", ... "error"; "unknown" otherwise.
+const char* to_string(MessageType type);
+// True for the request types a client may send (everything but kError).
+bool is_request_type(uint16_t type);
+
+struct Message {
+  uint16_t version = kProtocolVersion;
+  uint16_t type = 0;  // MessageType, | kReplyBit on replies
+  uint64_t seq = 0;
+  nlohmann::json header = nlohmann::json::object();
+  std::string payload;  // raw bytes
+};
+
+// Why a frame was refused. The names (to_string) are the "error" field of
+// an error reply.
+enum class ProtocolErrorCode {
+  kNone = 0,
+  kTooShort,         // fewer than 24 bytes
+  kBadMagic,         // not "GIFT"
+  kVersionMismatch,  // another protocol version
+  kOversized,        // larger than the receiver's limit
+  kLengthMismatch,   // 24 + J + B != frame size, or J > kMaxJsonBytes
+  kBadJson,          // header is not a JSON object
+  kUnknownType,      // not a request type of this version
+  kStaleSequence,    // sequence number not above the last one of this connection
+  kBadField,         // a header field or the payload does not fit the schema
+  kBusy,             // a motion is running; only heartbeat and stop are served
+};
+const char* to_string(ProtocolErrorCode code);
+
+struct DecodeResult {
+  ProtocolErrorCode code = ProtocolErrorCode::kNone;
+  std::string reason;  // for people: "frame of 12 bytes, the header alone is 24"
+  bool ok() const { return code == ProtocolErrorCode::kNone; }
+};
+
+class ProtocolError : public std::runtime_error {
+ public:
+  ProtocolError(ProtocolErrorCode code, const std::string& reason)
+      : std::runtime_error(reason), code_(code) {}
+  ProtocolErrorCode code() const { return code_; }
+
+ private:
+  ProtocolErrorCode code_;
+};
+
+std::string encode(const Message& message);
+// Parses one frame of `size` bytes; max_bytes is the receiver's size limit.
+// On a version mismatch, out.version and out.type/seq are still filled.
+DecodeResult decode(const void* data, size_t size, size_t max_bytes, Message& out);
+
+// ---- Values in JSON headers ----
+// A pose is [x, y, z, qw, qx, qy, qz] (m, unit quaternion, Hamilton).
+nlohmann::json pose_to_json(const DualQuaternion& X);
+// Throws ProtocolError(kBadField) naming `field` unless 7 finite numbers
+// with |q| within 1e-6 of 1.
+DualQuaternion pose_from_json(const nlohmann::json& value, const std::string& field);
+nlohmann::json vector_to_json(const Eigen::VectorXd& v);
+Eigen::VectorXd vector_from_json(const nlohmann::json& value, const std::string& field);
+double number_from_json(const nlohmann::json& header, const std::string& field);
+
+// Status in a reply: "status" (to_string(StatusCode)) and "reason".
+void put_status(nlohmann::json& header, const Status& status);
+// kFailed with a reason if the fields are missing or unknown.
+Status get_status(const nlohmann::json& header);
+
+nlohmann::json tracking_report_to_json(const TrackingReport& r);
+TrackingReport tracking_report_from_json(const nlohmann::json& value);
+
+nlohmann::json robot_state_to_json(const RobotState& s);  // t_s, q, qd, X_WG, gripper_width_m, object_held
+RobotState robot_state_from_json(const nlohmann::json& header);
+
+// ---- Binary payloads ----
+// Pose trajectory: header {"poses": N}; payload N rows of 8 float64
+// (t_s, x, y, z, qw, qx, qy, qz).
+void put_pose_trajectory(Message& m, const PoseTrajectory& trajectory);
+PoseTrajectory get_pose_trajectory(const Message& m);
+// Joint trajectory: header {"points": N, "joints": n}; payload N rows of
+// 1 + n float64 (t_s, q_1 .. q_n).
+void put_joint_trajectory(Message& m, const JointTrajectory& trajectory);
+JointTrajectory get_joint_trajectory(const Message& m);
+// Depth frame: header {"width", "height", "fx", "fy", "cx", "cy", "X_WC",
+// "t_s", "encoding": "float32_le_m"}; payload height x width float32
+// (m, row-major, row 0 at the top, 0 = invalid).
+void put_depth_image(Message& m, const DepthImage& image);
+DepthImage get_depth_image(const Message& m);
+
+}  // namespace gift::remote

@@ -1,0 +1,101 @@
+// A gift::RobotInterface in another process: the client end of the GIFT
+// remote robot protocol (protocol.h, docs/remote-protocol.md) over ZeroMQ.
+//
+// Transport: one DEALER socket to the server's ROUTER, CURVE-encrypted and
+// authenticated (curve_keys.h: the client's key pair and the server's public
+// key). Every call sends one request and blocks until its reply; while it
+// waits it sends a heartbeat every heartbeat_interval_s and counts any
+// message from the server (heartbeat replies, the reply) as a sign of life.
+// Silence for link_timeout_s, a closed connection, or a refused CURVE
+// handshake ends the call with kFailed and a reason. After such a loss the
+// socket is dropped (nothing queued is delivered later) and motion calls
+// refuse (kFailed) until start() succeeds again: the client stops
+// commanding a robot whose state it no longer knows. The server holds the
+// robot still once it stops hearing from the client (robot_server.h).
+//
+// Replies are matched by sequence number; a reply to an earlier request
+// (late, after a lost link) is discarded and counted in late_replies().
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "gift/remote/protocol.h"
+#include "gift/robot/robot_interface.h"
+
+namespace gift::remote {
+
+struct ClientOptions {
+  std::string keys_dir;                      // "": default_keys_dir(); needs <client_key>.key and server.pub
+  std::string client_key = "client";         // key pair file keys_dir/<client_key>.key
+  double heartbeat_interval_s = 0.02;        // heartbeat period while a call waits (s)
+  double link_timeout_s = 0.08;              // server silence that counts as a lost link (s)
+  double connect_timeout_s = 3.0;            // first answer (TCP + CURVE handshake + hello) (s)
+  size_t max_message_bytes = size_t(64) << 20;  // larger replies drop the connection (ZMQ_MAXMSGSIZE)
+};
+
+class RemoteRobot : public RobotInterface {
+ public:
+  // Connects and exchanges hello (version, joint count, limits). Throws
+  // gift::InputError naming the endpoint when the keys are missing, the
+  // server refuses our key, speaks another protocol version, or does not
+  // answer within connect_timeout_s.
+  explicit RemoteRobot(const std::string& endpoint, ClientOptions options = {});
+  ~RemoteRobot() override;
+  RemoteRobot(const RemoteRobot&) = delete;
+  RemoteRobot& operator=(const RemoteRobot&) = delete;
+
+  // gift::RobotInterface
+  Status start() override;
+  Status stop() override;
+  int num_joints() const override { return int(lower_.size()); }
+  Eigen::VectorXd lower_limits() const override { return lower_; }
+  Eigen::VectorXd upper_limits() const override { return upper_; }
+  Status read_state(RobotState& state) override;
+  Status follow_pose_trajectory(const PoseTrajectory& trajectory, TrackingReport* report = nullptr) override;
+  Status follow_joint_trajectory(const JointTrajectory& trajectory) override;
+  Status wait(double duration_s) override;
+  Status move_gripper(double width_m) override;
+  Status grasp(double force_n) override;
+  Status capture_depth(DepthImage& image) override;
+
+  const std::string& endpoint() const { return endpoint_; }
+  // The server's hello reply: "server", "robot", "scene", "num_joints", limits.
+  const nlohmann::json& welcome() const { return welcome_; }
+  uint64_t late_replies() const { return late_replies_; }
+  uint64_t heartbeats_sent() const { return heartbeats_sent_; }
+  bool link_lost() const { return link_lost_; }
+
+  // One request/reply round trip with the heartbeat and timeout rules above
+  // (the typed calls use it; also for benchmarks). request.seq is assigned
+  // here. An error reply of the server becomes a failed Status naming the
+  // refusal ("server refused follow_pose_trajectory: busy: ...").
+  Status call(Message& request, Message& reply, double silence_timeout_s);
+
+ private:
+  void open_socket();
+  void close_socket();
+  Status lost(const std::string& why);  // marks the link lost, drops the socket
+  Status motion_allowed() const;
+  Status simple(MessageType type, nlohmann::json header, Message* reply_out = nullptr);
+
+  std::string endpoint_;
+  ClientOptions options_;
+  std::string client_public_, client_secret_, server_public_;
+  void* context_ = nullptr;
+  void* socket_ = nullptr;
+  void* monitor_ = nullptr;
+  int socket_generation_ = 0;
+  uint64_t seq_ = 0;
+  uint64_t late_replies_ = 0;
+  uint64_t heartbeats_sent_ = 0;
+  bool link_lost_ = false;
+  std::string lost_reason_;
+  nlohmann::json welcome_;
+  Eigen::VectorXd lower_, upper_;
+};
+
+}  // namespace gift::remote

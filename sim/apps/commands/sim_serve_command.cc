@@ -1,0 +1,115 @@
+// gift sim serve SCENE [--bind ENDPOINT] [--keys DIR] ...   (the robot side of docs/remote-protocol.md)
+// gift sim keys --out DIR [--client NAME] [--force]          (CURVE key pairs for both sides)
+#include <csignal>
+#include <cstdio>
+#include <memory>
+
+#include "gift/core/error.h"
+#include "gift/remote/curve_keys.h"
+#include "gift/remote/protocol.h"
+#include "sim/apps/cli_util.h"
+#include "sim/apps/commands/commands.h"
+#include "sim/remote/robot_server.h"
+#include "sim/world/mjcf_model.h"
+
+namespace gift_cli {
+namespace {
+
+struct SimServeArgs {
+  std::string scene;
+  sim::RobotServerOptions options;
+  double max_message_mb = 16.0;
+};
+
+sim::RobotServer* g_server = nullptr;
+
+extern "C" void on_stop_signal(int) {
+  if (g_server) g_server->request_stop();
+}
+
+void run_sim_serve(const SimServeArgs& args) {
+  sim::RobotServerOptions options = args.options;
+  if (!(args.max_message_mb > 0.0 && args.max_message_mb <= 1024.0)) {
+    throw gift::InputError("--max-message-mb", "must be in (0, 1024]");
+  }
+  if (!(options.client_timeout_s > 0.0)) throw gift::InputError("--client-timeout", "must be > 0 s");
+  if (!(options.real_time_factor >= 0.0)) throw gift::InputError("--real-time", "must be >= 0 (0: unpaced)");
+  options.max_message_bytes = size_t(args.max_message_mb * (1 << 20));
+  options.hard_limit_bytes = 4 * options.max_message_bytes;
+  options.scene = args.scene;
+  auto robot = std::make_unique<sim::MujocoRobot>(sim::load_mjcf_file(args.scene));
+  sim::RobotServer server(std::move(robot), options);
+  g_server = &server;
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  std::printf("serving %s on %s (protocol %d)\n", args.scene.c_str(), server.endpoint().c_str(),
+              int(gift::remote::kProtocolVersion));
+  std::fflush(stdout);
+  server.run();
+  g_server = nullptr;
+  const sim::RobotServerStats s = server.stats();
+  std::printf("stopped: %llu commands, %llu heartbeats, %llu refused, %llu unauthenticated, %llu aborted\n",
+              (unsigned long long)s.commands, (unsigned long long)s.heartbeats, (unsigned long long)s.refused,
+              (unsigned long long)s.auth_refused, (unsigned long long)s.aborted);
+}
+
+struct SimKeysArgs {
+  std::string out;
+  std::string client = "client";
+  bool force = false;
+};
+
+void run_sim_keys(const SimKeysArgs& args) {
+  if (args.client.empty() || args.client.find('/') != std::string::npos || args.client == "server") {
+    throw gift::InputError("--client '" + args.client + "'", "must be a plain file name other than 'server'");
+  }
+  const std::vector<std::string> written = gift::remote::make_key_directory(args.out, args.client, args.force);
+  for (const std::string& f : written) std::printf("wrote %s\n", f.c_str());
+  if (written.empty()) std::printf("%s already holds the keys (--force makes new ones)\n", args.out.c_str());
+  std::printf("server side needs: server.key, authorized_clients/*.pub; client side: %s.key, server.pub\n",
+              args.client.c_str());
+}
+
+}  // namespace
+
+void add_sim_serve_command(CLI::App& sim) {
+  auto args = std::make_shared<SimServeArgs>();
+  CLI::App* cmd = sim.add_subcommand(
+      "serve",
+      "Serves the MuJoCo robot of SCENE over the GIFT remote protocol (docs/remote-protocol.md):\n"
+      "ZeroMQ ROUTER with CURVE; only keys in KEYS/authorized_clients/ are accepted. Prints\n"
+      "\"serving SCENE on ENDPOINT\" and runs until SIGINT/SIGTERM. Clients: --backend ENDPOINT.");
+  cmd->add_option("SCENE", args->scene, "MJCF scene (e.g. scenes/table.xml)")->required();
+  cmd->add_option("--bind", args->options.bind, "ZeroMQ endpoint; tcp://127.0.0.1:* picks a free port")
+      ->capture_default_str();
+  cmd->add_option("--keys", args->options.keys_dir,
+                  "key directory with server.key and authorized_clients/ (default $GIFT_KEYS_DIR or "
+                  "~/.config/gift/keys)");
+  cmd->add_flag("--allow-remote", args->options.allow_non_loopback,
+                "allow binding to a non-loopback address (CURVE still required)");
+  cmd->add_option("--real-time", args->options.real_time_factor,
+                  "pace robot time to wall time times this factor (0: as fast as possible)")
+      ->capture_default_str();
+  cmd->add_option("--client-timeout", args->options.client_timeout_s,
+                  "client silence (s) that aborts a running motion; the robot then holds still")
+      ->capture_default_str();
+  cmd->add_option("--max-message-mb", args->max_message_mb,
+                  "requests larger than this get an 'oversized' error; 4x this drops the connection")
+      ->capture_default_str();
+  cmd->callback([args] { run_sim_serve(*args); });
+}
+
+void add_sim_keys_command(CLI::App& sim) {
+  auto args = std::make_shared<SimKeysArgs>();
+  CLI::App* cmd = sim.add_subcommand(
+      "keys",
+      "Makes CURVE key pairs for `gift sim serve` and its clients in DIR: server.key/.pub,\n"
+      "CLIENT.key/.pub and authorized_clients/CLIENT.pub (secret files mode 0600). Existing keys\n"
+      "are kept unless --force. Copy server.pub and CLIENT.key to the client machine.");
+  cmd->add_option("--out", args->out, "key directory (e.g. ~/.config/gift/keys)")->required();
+  cmd->add_option("--client", args->client, "name of the client key pair")->capture_default_str();
+  cmd->add_flag("--force", args->force, "replace existing keys");
+  cmd->callback([args] { run_sim_keys(*args); });
+}
+
+}  // namespace gift_cli

@@ -1,0 +1,469 @@
+#include "sim/remote/robot_server.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <thread>
+#include <vector>
+
+#include <zmq.h>
+
+#include "gift/core/error.h"
+#include "gift/remote/curve_keys.h"
+#include "gift/remote/protocol.h"
+
+namespace sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using gift::Status;
+using gift::StatusCode;
+using gift::remote::Message;
+using gift::remote::MessageType;
+using gift::remote::ProtocolError;
+using gift::remote::ProtocolErrorCode;
+using gift::remote::kReplyBit;
+using nlohmann::json;
+
+enum AbortKind : int { kNoAbort = 0, kClientSilent = 1, kStopRequest = 2, kShutdown = 3 };
+
+// Thrown from the pre-step hook to end a running command between two steps.
+struct MotionAborted {
+  int kind;
+};
+
+struct Frame {
+  std::string data;
+  std::string user_id;  // ZAP user id (the authorized key's file name)
+};
+
+// All frames of one message; false if none was waiting.
+bool recv_multipart(void* socket, std::vector<Frame>& frames, int flags) {
+  frames.clear();
+  for (;;) {
+    zmq_msg_t msg;
+    zmq_msg_init(&msg);
+    if (zmq_msg_recv(&msg, socket, frames.empty() ? flags : 0) < 0) {
+      zmq_msg_close(&msg);
+      return !frames.empty();
+    }
+    Frame f;
+    f.data.assign(static_cast<const char*>(zmq_msg_data(&msg)), zmq_msg_size(&msg));
+    if (const char* u = zmq_msg_gets(&msg, "User-Id")) f.user_id = u;
+    const bool more = zmq_msg_more(&msg);
+    zmq_msg_close(&msg);
+    frames.push_back(std::move(f));
+    if (!more) return true;
+  }
+}
+
+void send_multipart(void* socket, const std::vector<std::string>& parts) {
+  for (size_t i = 0; i < parts.size(); ++i) {
+    zmq_send(socket, parts[i].data(), parts[i].size(), (i + 1 < parts.size() ? ZMQ_SNDMORE : 0) | ZMQ_DONTWAIT);
+  }
+}
+
+std::string hex_id(const std::string& identity) {
+  static const char* digits = "0123456789abcdef";
+  std::string s;
+  for (unsigned char c : identity) {
+    s += digits[c >> 4];
+    s += digits[c & 15];
+  }
+  return s;
+}
+
+}  // namespace
+
+bool is_loopback_endpoint(const std::string& endpoint) {
+  if (endpoint.rfind("ipc://", 0) == 0 || endpoint.rfind("inproc://", 0) == 0) return true;
+  if (endpoint.rfind("tcp://", 0) != 0) return false;
+  std::string host = endpoint.substr(6);
+  const size_t colon = host.rfind(':');
+  if (colon == std::string::npos) return false;
+  host.resize(colon);
+  if (host.size() >= 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
+  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+}
+
+struct RobotServer::Impl {
+  std::unique_ptr<MujocoRobot> robot;
+  RobotServerOptions options;
+  std::map<std::string, std::string> authorized;  // public key (Z85) -> name
+  void* ctx = nullptr;
+  void* router = nullptr;
+  void* zap = nullptr;
+  void* pair_io = nullptr;
+  void* pair_robot = nullptr;
+  std::thread robot_thread;
+  json welcome;
+
+  std::atomic<int> abort_kind{kNoAbort};
+  std::atomic<uint64_t> n_commands{0}, n_heartbeats{0}, n_refused{0}, n_auth_refused{0}, n_aborted{0};
+
+  // Network thread only.
+  struct Client {
+    uint64_t last_seq = 0;
+    Clock::time_point last_heard;
+    std::string user;
+  };
+  std::map<std::string, Client> clients;  // by ROUTER identity
+  bool busy = false;
+  std::string busy_identity;
+  uint16_t busy_type = 0;
+  Clock::time_point busy_since;
+
+  // Robot thread: pacing of robot time against wall time.
+  Clock::time_point job_wall0;
+  double job_sim0 = 0.0;
+
+  void log(const std::string& line) const {
+    if (options.log) {
+      options.log(line);
+    } else {
+      std::fprintf(stderr, "gift sim serve: %s\n", line.c_str());
+    }
+  }
+
+  void refuse(const std::string& identity, uint64_t seq, ProtocolErrorCode code, const std::string& reason,
+              StatusCode status = StatusCode::kInvalidArgument) {
+    Message r;
+    r.type = uint16_t(MessageType::kError) | kReplyBit;
+    r.seq = seq;
+    gift::remote::put_status(r.header, Status::Error(status, reason));
+    r.header["error"] = gift::remote::to_string(code);
+    send_multipart(router, {identity, gift::remote::encode(r)});
+    ++n_refused;
+    log(std::string("refused a message from ") + hex_id(identity) + ": " + gift::remote::to_string(code) + ": " +
+        reason);
+  }
+
+  void reply(const std::string& identity, Message& r) { send_multipart(router, {identity, gift::remote::encode(r)}); }
+
+  // ZAP (RFC 27): only the authorized CURVE public keys pass.
+  void handle_zap() {
+    std::vector<Frame> f;
+    if (!recv_multipart(zap, f, ZMQ_DONTWAIT)) return;
+    std::string status = "400", text = "CURVE key required", user;
+    if (f.size() >= 7 && f[5].data == "CURVE" && f[6].data.size() == 32) {
+      char z85[41];
+      zmq_z85_encode(z85, reinterpret_cast<const uint8_t*>(f[6].data.data()), 32);
+      const auto it = authorized.find(z85);
+      if (it != authorized.end()) {
+        status = "200";
+        text = "OK";
+        user = it->second;
+      } else {
+        text = "key not authorized";
+        ++n_auth_refused;
+        log(std::string("refused CURVE key ") + z85 + " from " + (f.size() > 3 ? f[3].data : "?") +
+            " (not in authorized_clients/)");
+      }
+    } else {
+      ++n_auth_refused;
+      log("refused a connection without a CURVE key");
+    }
+    send_multipart(zap, {"1.0", f.size() > 1 ? f[1].data : "", status, text, user, ""});
+  }
+
+  void handle_request(const std::vector<Frame>& frames) {
+    const std::string& identity = frames[0].data;
+    Client& c = clients[identity];
+    const Clock::time_point now = Clock::now();
+    c.last_heard = now;
+    for (const Frame& f : frames) {
+      if (!f.user_id.empty()) c.user = f.user_id;  // ZAP's user id rides on the data frames
+    }
+    if (frames.size() != 2) {
+      refuse(identity, 0, ProtocolErrorCode::kLengthMismatch,
+             "a message is one frame; got " + std::to_string(frames.size() - 1));
+      return;
+    }
+    const std::string& bytes = frames[1].data;
+    Message m;
+    const gift::remote::DecodeResult d =
+        gift::remote::decode(bytes.data(), bytes.size(), options.max_message_bytes, m);
+    if (!d.ok()) {
+      refuse(identity, d.code == ProtocolErrorCode::kVersionMismatch ? m.seq : 0, d.code, d.reason,
+             d.code == ProtocolErrorCode::kVersionMismatch ? StatusCode::kFailed : StatusCode::kInvalidArgument);
+      return;
+    }
+    if (!gift::remote::is_request_type(m.type)) {
+      refuse(identity, m.seq, ProtocolErrorCode::kUnknownType,
+             "message type " + std::to_string(m.type) + " is not a request of protocol version 1");
+      return;
+    }
+    if (m.seq <= c.last_seq) {
+      refuse(identity, m.seq, ProtocolErrorCode::kStaleSequence,
+             "sequence " + std::to_string(m.seq) + " after " + std::to_string(c.last_seq) +
+                 " on this connection (late, reordered or replayed)");
+      return;
+    }
+    c.last_seq = m.seq;
+    const MessageType type = MessageType(m.type);
+    Message r;
+    r.type = m.type | kReplyBit;
+    r.seq = m.seq;
+    if (type == MessageType::kHeartbeat) {
+      r.header = {{"status", "ok"}, {"busy", busy}};
+      if (busy) r.header["running"] = gift::remote::to_string(MessageType(busy_type));
+      ++n_heartbeats;
+      reply(identity, r);
+      return;
+    }
+    if (type == MessageType::kHello) {
+      r.header = welcome;
+      r.header["user"] = c.user;
+      reply(identity, r);
+      log("hello from " + (c.user.empty() ? hex_id(identity) : c.user));
+      return;
+    }
+    if (busy) {
+      if (type == MessageType::kStop) {
+        abort_kind = kStopRequest;
+        gift::remote::put_status(r.header, Status::Ok());
+        r.header["aborted"] = gift::remote::to_string(MessageType(busy_type));
+        reply(identity, r);
+        log(std::string("stop request: aborting ") + gift::remote::to_string(MessageType(busy_type)));
+        return;
+      }
+      refuse(identity, m.seq, ProtocolErrorCode::kBusy,
+             std::string("robot busy with ") + gift::remote::to_string(MessageType(busy_type)) +
+                 "; only heartbeat, hello and stop are served meanwhile",
+             StatusCode::kNotReady);
+      return;
+    }
+    abort_kind = kNoAbort;
+    busy = true;
+    busy_identity = identity;
+    busy_type = m.type;
+    busy_since = now;
+    send_multipart(pair_io, {identity, bytes});
+  }
+
+  // ---- Robot thread ----
+  void pre_step(const mjData* d) {
+    const int a = abort_kind.load();
+    if (a != kNoAbort) throw MotionAborted{a};
+    if (options.real_time_factor > 0.0) {
+      const auto target = job_wall0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                          (d->time - job_sim0) / options.real_time_factor));
+      if (Clock::now() < target) std::this_thread::sleep_until(target);
+    }
+  }
+
+  void execute(const Message& q, Message& r) {
+    MujocoRobot& R = *robot;
+    Status s;
+    switch (MessageType(q.type)) {
+      case MessageType::kStart: s = R.start(); break;
+      case MessageType::kStop: s = R.stop(); break;
+      case MessageType::kReadState: {
+        gift::RobotState state;
+        s = R.read_state(state);
+        if (s.ok()) r.header = gift::remote::robot_state_to_json(state);
+        break;
+      }
+      case MessageType::kFollowPoseTrajectory: {
+        const gift::PoseTrajectory t = gift::remote::get_pose_trajectory(q);
+        gift::TrackingReport report;
+        s = R.follow_pose_trajectory(t, &report);
+        r.header["report"] = gift::remote::tracking_report_to_json(report);
+        break;
+      }
+      case MessageType::kFollowJointTrajectory: s = R.follow_joint_trajectory(gift::remote::get_joint_trajectory(q)); break;
+      case MessageType::kWait: s = R.wait(gift::remote::number_from_json(q.header, "duration_s")); break;
+      case MessageType::kMoveGripper: s = R.move_gripper(gift::remote::number_from_json(q.header, "width_m")); break;
+      case MessageType::kGrasp: s = R.grasp(gift::remote::number_from_json(q.header, "force_n")); break;
+      case MessageType::kCaptureDepth: {
+        gift::DepthImage image;
+        s = R.capture_depth(image);
+        if (s.ok()) gift::remote::put_depth_image(r, image);
+        break;
+      }
+      default:
+        throw ProtocolError(ProtocolErrorCode::kUnknownType, "not a robot command");
+    }
+    gift::remote::put_status(r.header, s);
+  }
+
+  void robot_loop() {
+    std::vector<Frame> f;
+    for (;;) {
+      if (!recv_multipart(pair_robot, f, 0)) continue;
+      if (f.size() != 2) break;  // the quit message
+      Message q;
+      gift::remote::decode(f[1].data.data(), f[1].data.size(), f[1].data.size(), q);  // checked by the network thread
+      Message r;
+      r.type = q.type | kReplyBit;
+      r.seq = q.seq;
+      job_wall0 = Clock::now();
+      job_sim0 = robot->time_s();
+      try {
+        execute(q, r);
+      } catch (const ProtocolError& e) {
+        r = Message();
+        r.type = uint16_t(MessageType::kError) | kReplyBit;
+        r.seq = q.seq;
+        gift::remote::put_status(r.header, Status::Error(StatusCode::kInvalidArgument, e.what()));
+        r.header["error"] = gift::remote::to_string(e.code());
+        ++n_refused;
+      } catch (const MotionAborted& a) {
+        robot->hold_current();
+        ++n_aborted;
+        std::string why = a.kind == kClientSilent ? "the client went silent (no heartbeat)"
+                          : a.kind == kStopRequest ? "a stop request"
+                                                   : "the server shutting down";
+        if (a.kind == kStopRequest) robot->stop();
+        char buf[96];
+        std::snprintf(buf, sizeof buf, " at robot time %.3f s; the robot holds its pose", robot->time_s());
+        r.header = json::object();
+        gift::remote::put_status(r.header, Status::Error(StatusCode::kFailed,
+                                                         std::string(gift::remote::to_string(MessageType(q.type))) +
+                                                             " aborted by " + why + buf));
+        log(r.header["reason"].get<std::string>());
+      } catch (const std::exception& e) {
+        r.header = json::object();
+        gift::remote::put_status(r.header, Status::Error(StatusCode::kFailed, std::string("server: ") + e.what()));
+      }
+      ++n_commands;
+      send_multipart(pair_robot, {f[0].data, gift::remote::encode(r)});
+    }
+  }
+};
+
+RobotServer::RobotServer(std::unique_ptr<MujocoRobot> robot, RobotServerOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& I = *impl_;
+  I.robot = std::move(robot);
+  I.options = std::move(options);
+  const std::string name = "--bind '" + I.options.bind + "'";
+  if (!I.options.allow_non_loopback && !is_loopback_endpoint(I.options.bind)) {
+    throw gift::InputError(name, "is not a loopback address",
+                           "bind to 127.0.0.1, or pass --allow-remote on a network you trust (CURVE still applies)");
+  }
+  const std::string dir = I.options.keys_dir.empty() ? gift::remote::default_keys_dir() : I.options.keys_dir;
+  const gift::remote::CurveKeyPair server =
+      gift::remote::read_key_file((std::filesystem::path(dir) / "server.key").string(), true);
+  {
+    const std::vector<std::string> keys = gift::remote::read_authorized_keys(dir);
+    std::vector<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(dir) / "authorized_clients")) {
+      if (e.path().extension() == ".pub") files.push_back(e.path().stem().string());
+    }
+    std::sort(files.begin(), files.end());
+    for (size_t i = 0; i < keys.size(); ++i) I.authorized[keys[i]] = i < files.size() ? files[i] : "client";
+  }
+
+  I.ctx = zmq_ctx_new();
+  const int zero = 0, one = 1;
+  // The ZAP handler must be bound before any CURVE socket handshakes.
+  I.zap = zmq_socket(I.ctx, ZMQ_REP);
+  zmq_setsockopt(I.zap, ZMQ_LINGER, &zero, sizeof zero);
+  if (zmq_bind(I.zap, "inproc://zeromq.zap.01") != 0) throw std::runtime_error("ZAP handler bind failed");
+  I.router = zmq_socket(I.ctx, ZMQ_ROUTER);
+  const int64_t hard = int64_t(I.options.hard_limit_bytes);
+  const int handshake_ms = 2000;
+  zmq_setsockopt(I.router, ZMQ_LINGER, &zero, sizeof zero);
+  zmq_setsockopt(I.router, ZMQ_MAXMSGSIZE, &hard, sizeof hard);
+  zmq_setsockopt(I.router, ZMQ_HANDSHAKE_IVL, &handshake_ms, sizeof handshake_ms);
+  zmq_setsockopt(I.router, ZMQ_CURVE_SERVER, &one, sizeof one);
+  zmq_setsockopt(I.router, ZMQ_CURVE_SECRETKEY, server.secret_z85.c_str(), 40);
+  zmq_setsockopt(I.router, ZMQ_ZAP_DOMAIN, "gift", 4);
+  if (zmq_bind(I.router, I.options.bind.c_str()) != 0) {
+    const std::string err = zmq_strerror(zmq_errno());
+    zmq_close(I.router);
+    zmq_close(I.zap);
+    zmq_ctx_term(I.ctx);
+    I.ctx = nullptr;
+    throw gift::InputError(name, "cannot bind: " + err, "is another server on that port? try tcp://127.0.0.1:*");
+  }
+  char last[256];
+  size_t len = sizeof last;
+  zmq_getsockopt(I.router, ZMQ_LAST_ENDPOINT, last, &len);
+  endpoint_ = last;
+
+  const std::string pair = "inproc://gift-robot-" + std::to_string(reinterpret_cast<uintptr_t>(this));
+  I.pair_io = zmq_socket(I.ctx, ZMQ_PAIR);
+  I.pair_robot = zmq_socket(I.ctx, ZMQ_PAIR);
+  zmq_setsockopt(I.pair_io, ZMQ_LINGER, &zero, sizeof zero);
+  zmq_setsockopt(I.pair_robot, ZMQ_LINGER, &zero, sizeof zero);
+  zmq_bind(I.pair_io, pair.c_str());
+  zmq_connect(I.pair_robot, pair.c_str());
+
+  MujocoRobot& R = *I.robot;
+  I.welcome = {{"server", "gift sim serve 0.1.0"},
+               {"protocol", gift::remote::kProtocolVersion},
+               {"robot", I.options.robot_name},
+               {"scene", I.options.scene},
+               {"num_joints", R.num_joints()},
+               {"lower_limits", gift::remote::vector_to_json(R.lower_limits())},
+               {"upper_limits", gift::remote::vector_to_json(R.upper_limits())},
+               {"max_message_bytes", I.options.max_message_bytes},
+               {"client_timeout_s", I.options.client_timeout_s},
+               {"real_time_factor", I.options.real_time_factor}};
+  gift::remote::put_status(I.welcome, Status::Ok());
+  R.set_pre_step([impl = impl_.get()](const mjModel*, mjData* d) { impl->pre_step(d); });
+  I.robot_thread = std::thread([impl = impl_.get()] { impl->robot_loop(); });
+}
+
+RobotServer::~RobotServer() {
+  Impl& I = *impl_;
+  if (!I.ctx) return;
+  I.abort_kind = kShutdown;
+  send_multipart(I.pair_io, {"quit"});
+  if (I.robot_thread.joinable()) I.robot_thread.join();
+  zmq_close(I.pair_io);
+  zmq_close(I.pair_robot);
+  zmq_close(I.router);
+  zmq_close(I.zap);
+  zmq_ctx_term(I.ctx);
+}
+
+void RobotServer::run() {
+  Impl& I = *impl_;
+  std::vector<Frame> frames;
+  while (!stop_requested_) {
+    zmq_pollitem_t items[3] = {{I.router, 0, ZMQ_POLLIN, 0}, {I.zap, 0, ZMQ_POLLIN, 0}, {I.pair_io, 0, ZMQ_POLLIN, 0}};
+    zmq_poll(items, 3, 5);
+    if (items[1].revents & ZMQ_POLLIN) I.handle_zap();
+    if (items[2].revents & ZMQ_POLLIN) {
+      while (recv_multipart(I.pair_io, frames, ZMQ_DONTWAIT)) {
+        if (frames.size() == 2) send_multipart(I.router, {frames[0].data, frames[1].data});
+        I.busy = false;
+      }
+    }
+    if (items[0].revents & ZMQ_POLLIN) {
+      for (int k = 0; k < 64 && recv_multipart(I.router, frames, ZMQ_DONTWAIT); ++k) I.handle_request(frames);
+    }
+    if (I.busy && I.abort_kind == kNoAbort) {
+      const double silent =
+          std::chrono::duration<double>(Clock::now() - I.clients[I.busy_identity].last_heard).count();
+      if (silent > I.options.client_timeout_s) {
+        I.abort_kind = kClientSilent;
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "no heartbeat from the client for %.0f ms during %s: aborting, holding still",
+                      1e3 * silent, gift::remote::to_string(gift::remote::MessageType(I.busy_type)));
+        I.log(buf);
+      }
+    }
+    // Forget idle connections that said nothing for a minute (bounded memory).
+    if (I.clients.size() > 256) {
+      const Clock::time_point now = Clock::now();
+      for (auto it = I.clients.begin(); it != I.clients.end();) {
+        const bool old = now - it->second.last_heard > std::chrono::seconds(60);
+        it = old && !(I.busy && it->first == I.busy_identity) ? I.clients.erase(it) : std::next(it);
+      }
+    }
+  }
+}
+
+RobotServerStats RobotServer::stats() const {
+  const Impl& I = *impl_;
+  return {I.n_commands.load(), I.n_heartbeats.load(), I.n_refused.load(), I.n_auth_refused.load(),
+          I.n_aborted.load()};
+}
+
+}  // namespace sim
