@@ -74,3 +74,10 @@ gift_test(gift/spectral/descriptors_test.cc LABELS fast)
 gift_test(gift/spectral/basis_io_test.cc LABELS fast)
 gift_test(gift/fmap/fmap_cli_test.cc LABELS fast LIBS nlohmann_json::nlohmann_json)
 gift_test(sim/scenario/table1_test.cc LIBS sim nlohmann_json::nlohmann_json)
+# Remote backend (gift/remote, sim/remote): protocol and keys are pure; the server
+# tests run a RobotServer thread on 127.0.0.1 (MuJoCo, no OSMesa); the serve
+# CLI tests spawn `gift sim serve` processes (not fast).
+gift_test(gift/remote/protocol_test.cc LABELS fast)
+gift_test(gift/remote/curve_keys_test.cc LABELS fast)
+gift_test(sim/remote/robot_server_test.cc LABELS fast LIBS sim)
+gift_test(sim/remote/serve_cli_test.cc LIBS sim nlohmann_json::nlohmann_json)

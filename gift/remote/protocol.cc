@@ -41,7 +41,8 @@ std::vector<double> doubles_of(const Message& m, size_t rows, size_t cols, const
 }
 
 size_t count_field(const json& h, const std::string& field, size_t max) {
-  if (!h.contains(field) || !h[field].is_number_unsigned()) {
+  if (!h.contains(field) || !h[field].is_number_integer() ||
+      (!h[field].is_number_unsigned() && h[field].get<int64_t>() < 0)) {
     bad_field("header field '" + field + "' must be a non-negative integer");
   }
   const uint64_t n = h[field].get<uint64_t>();
