@@ -193,7 +193,8 @@ Status RemoteRobot::call(Message& request, Message& reply, double silence_timeou
         }
         return lost(std::string("malformed reply (") + to_string(d.code) + "): " + d.reason);
       }
-      if (m.type == (uint16_t(MessageType::kHeartbeat) | kReplyBit)) continue;
+      // Heartbeat replies are signs of life; one is the reply only to a heartbeat request.
+      if (m.type == (uint16_t(MessageType::kHeartbeat) | kReplyBit) && m.seq != request.seq) continue;
       if (m.seq != request.seq) {
         ++late_replies_;  // a reply to an earlier, abandoned request
         continue;

@@ -186,7 +186,8 @@ void run_bench_backend(const BenchBackendArgs& args) {
       server.send_signal(SIGKILL);
     }
     if (!detect.empty()) {
-      std::printf("detect_%-6s_ms      median %.1f  max %.1f  (%d runs; %s)\n", mode, 1e3 * median(detect),
+      const std::string name = std::string("detect_") + mode + "_ms";
+      std::printf("%-21s median %.1f  max %.1f  (%d runs; %s)\n", name.c_str(), 1e3 * median(detect),
                   1e3 * *std::max_element(detect.begin(), detect.end()), args.faults, reason.c_str());
       j[std::string("detect_") + mode + "_ms"] = {{"median", 1e3 * median(detect)},
                                                   {"max", 1e3 * *std::max_element(detect.begin(), detect.end())},

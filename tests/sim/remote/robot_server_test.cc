@@ -192,6 +192,12 @@ TEST(RobotServer, RemoteRunMatchesInProcess) {
   EXPECT_LT(gift::translation_distance(a.end.X_WG, b.end.X_WG), 1e-9);
   EXPECT_EQ(a.end.gripper_width_m == b.end.gripper_width_m || std::abs(a.end.gripper_width_m - b.end.gripper_width_m) < 1e-9, true);
   EXPECT_EQ(remote.late_replies(), 0u);
+  // A heartbeat request is answered by its own reply (the server is idle).
+  Message hb, reply;
+  hb.type = uint16_t(MessageType::kHeartbeat);
+  ASSERT_TRUE(remote.call(hb, reply, 1.0).ok());
+  EXPECT_EQ(reply.seq, hb.seq);
+  EXPECT_EQ(reply.header.value("busy", true), false);
 }
 
 TEST(RobotServer, DepthFrameCrossesWithIntrinsicsAndPose) {
