@@ -19,8 +19,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
 std::string ms(double s) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.0f ms", 1e3 * s);

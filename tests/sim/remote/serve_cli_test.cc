@@ -40,6 +40,18 @@ std::string keys_dir() {
   return dir;
 }
 
+// One taught demonstration for the replay tests (teaching takes seconds).
+std::string demo_file() {
+  static const std::string path = [] {
+    const std::string p = ::testing::TempDir() + "/serve_cli_demo_" + std::to_string(::getpid()) + ".txt";
+    const auto r = run_gift("sim teach " + kScene + " --waypoints " + kSource +
+                            "/scenarios/teach/table_pick_place.txt --out " + p);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return r.exit_code == 0 ? p : std::string();
+  }();
+  return path;
+}
+
 TEST(SimServeCli, KeysCommandWritesBothSidesWithSecretModes) {
   const std::string d = keys_dir();
   for (const char* f : {"server.key", "server.pub", "client.key", "client.pub", "authorized_clients/client.pub"}) {
@@ -54,11 +66,11 @@ TEST(SimServeCli, KeysCommandWritesBothSidesWithSecretModes) {
 }
 
 TEST(SimServeCli, ReplayThroughTheServerMatchesInProcess) {
-  const std::string demo = ::testing::TempDir() + "/serve_cli_demo.txt";
+  const std::string demo = demo_file();
   const std::string local_json = ::testing::TempDir() + "/serve_cli_local.json";
   const std::string remote_json = ::testing::TempDir() + "/serve_cli_remote.json";
-  auto r = run_gift("sim teach " + kScene + " --waypoints " + kSource + "/scenarios/teach/table_pick_place.txt --out " + demo);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_FALSE(demo.empty());
+  gift::testing::CommandResult r;
   r = run_gift("sim replay " + demo + " --json " + local_json);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ServerProcess server(GIFT_BIN, {kScene, "--bind", "tcp://127.0.0.1:*", "--keys", keys_dir()});
@@ -87,7 +99,6 @@ TEST(SimServeCli, ReplayThroughTheServerMatchesInProcess) {
   }
   server.send_signal(SIGTERM);
   EXPECT_EQ(server.wait_exit(), 0) << "SIGTERM stops the server cleanly";
-  std::remove(demo.c_str());
   std::remove(local_json.c_str());
   std::remove(remote_json.c_str());
 }
@@ -127,6 +138,38 @@ void fault_mid_trajectory(int sig, const char* expect) {
 
 TEST(SimServeCli, KilledServerFailsTheRunningCall) { fault_mid_trajectory(SIGKILL, "closed the connection"); }
 TEST(SimServeCli, FrozenServerFailsByHeartbeat) { fault_mid_trajectory(SIGSTOP, "no message from the server"); }
+
+// A replay whose server dies mid-way: the command records the failure
+// (JSON status and reason, exit 1) instead of hanging or crashing.
+TEST(SimServeCli, ReplayRecordsALostServer) {
+  const std::string demo = demo_file();
+  const std::string json = ::testing::TempDir() + "/serve_cli_lost.json";
+  ASSERT_FALSE(demo.empty());
+  gift::testing::CommandResult r;
+  const std::string log = ::testing::TempDir() + "/serve_cli_lost.log";
+  ServerProcess server(GIFT_BIN, {kScene, "--bind", "tcp://127.0.0.1:*", "--keys", keys_dir(), "--real-time", "1"},
+                       20.0, log);
+  std::thread killer([&] {
+    // Once the client said hello (the server logs it), let the replay run a while.
+    for (int k = 0; k < 2000 && read_file(log).find("hello from") == std::string::npos; ++k) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    server.send_signal(SIGKILL);
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  r = run_gift("sim replay " + demo + " --backend " + server.endpoint() + " --keys " + keys_dir() + " --json " + json);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  killer.join();
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_LT(took, 8.0) << "it stopped long before the replay's 16 s";
+  const auto j = nlohmann::json::parse(read_file(json));
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_NE(j["reason"].get<std::string>().find("lost"), std::string::npos) << j["reason"];
+  EXPECT_NE(r.out.find("failed: link to"), std::string::npos) << r.out;
+  std::remove(json.c_str());
+  std::remove(log.c_str());
+}
 
 TEST(SimServeCli, BadOptionsExitTwoNamingThem) {
   auto r = run_gift("sim serve " + kScene + " --bind tcp://0.0.0.0:5598 --keys " + keys_dir());
