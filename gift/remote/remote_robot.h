@@ -13,6 +13,9 @@
 // commanding a robot whose state it no longer knows. The server holds the
 // robot still once it stops hearing from the client (robot_server.h).
 //
+// One thread at a time per RemoteRobot (like a MujocoRobot); the calls run
+// in the caller's thread, no background thread.
+//
 // Replies are matched by sequence number; a reply to an earlier request
 // (late, after a lost link) is discarded and counted in late_replies().
 #pragma once

@@ -115,6 +115,10 @@ struct RobotServer::Impl {
   uint16_t busy_type = 0;
   Clock::time_point busy_since;
 
+  Clock::time_point log_window_start;
+  int log_window_count = 0;
+  uint64_t log_suppressed = 0;
+
   // Robot thread: pacing of robot time against wall time.
   Clock::time_point job_wall0;
   double job_sim0 = 0.0;
@@ -136,6 +140,18 @@ struct RobotServer::Impl {
     r.header["error"] = gift::remote::to_string(code);
     send_multipart(router, {identity, gift::remote::encode(r)});
     ++n_refused;
+    // At most 20 lines a second: a flood of garbage must not flood the log.
+    const Clock::time_point now = Clock::now();
+    if (now - log_window_start > std::chrono::seconds(1)) {
+      if (log_suppressed > 0) log(std::to_string(log_suppressed) + " more refused messages not logged");
+      log_window_start = now;
+      log_window_count = 0;
+      log_suppressed = 0;
+    }
+    if (++log_window_count > 20) {
+      ++log_suppressed;
+      return;
+    }
     log(std::string("refused a message from ") + hex_id(identity) + ": " + gift::remote::to_string(code) + ": " +
         reason);
   }
