@@ -136,7 +136,9 @@ void fault_mid_trajectory(int sig, const char* expect) {
   server.send_signal(SIGKILL);
 }
 
-TEST(SimServeCli, KilledServerFailsTheRunningCall) { fault_mid_trajectory(SIGKILL, "closed the connection"); }
+// A killed server closes the connection, but under load the heartbeat may
+// notice first: either reason names the lost link.
+TEST(SimServeCli, KilledServerFailsTheRunningCall) { fault_mid_trajectory(SIGKILL, " lost: "); }
 TEST(SimServeCli, FrozenServerFailsByHeartbeat) { fault_mid_trajectory(SIGSTOP, "no message from the server"); }
 
 // A replay whose server dies mid-way: the command records the failure
