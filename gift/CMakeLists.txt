@@ -47,6 +47,9 @@ add_library(gift STATIC
   grasp/grasp_filters.cc
   grasp/reachability.cc
   align/rigid_alignment.cc
+  remote/protocol.cc
+  remote/curve_keys.cc
+  remote/remote_robot.cc
 )
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gift PUBLIC Eigen3::Eigen)
@@ -68,6 +71,12 @@ target_link_libraries(gift PUBLIC Threads::Threads)
 find_package(urdfdom REQUIRED)
 target_include_directories(gift PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(gift PRIVATE ${urdfdom_LIBRARIES})
+
+# Remote robot backend (gift/remote): ZeroMQ (libzmq with CURVE) from pkg-config;
+# nlohmann-json for the message headers (protocol.h, public).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GIFT_ZMQ REQUIRED IMPORTED_TARGET libzmq>=4.3)
+target_link_libraries(gift PUBLIC PkgConfig::GIFT_ZMQ nlohmann_json::nlohmann_json)
 
 # Under GIFT_SANITIZE, translation units that are mostly CGAL/PCL template code
 # are compiled without instrumentation or debug info: mesh_repair.cc alone takes
