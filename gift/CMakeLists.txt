@@ -39,6 +39,9 @@ add_library(gift STATIC
   robot/status.cc
   robot/move_to.cc
   robot/urdf_kinematics.cc
+  perception/point_tree.cc
+  perception/surface_sampling.cc
+  perception/object_frame.cc
 )
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gift PUBLIC Eigen3::Eigen)

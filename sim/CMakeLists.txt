@@ -14,6 +14,7 @@ add_library(sim STATIC
   camera/depth_noise.cc
   camera/point_cloud.cc
   scenario/table1.cc
+  perception/oracle_scan.cc
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC gift mujoco::mujoco)

@@ -1,0 +1,164 @@
+// Perception: wrist depth views -> per-object meshes, clouds, poses, sizes.
+//
+// The paper's acquisition (NOTES.md, demonstration step 1): several scans
+// stitched with the camera poses from forward kinematics, the table plane
+// removed, the rest split with DBSCAN, each cluster meshed with screened
+// Poisson. Pipeline of process_views (every step an option below):
+//   1. each view's valid pixels -> p_W = X_WC p_C (depth_image.h), cropped
+//      to the workspace box;
+//   2. fusion: voxel filter (centroid per voxel; the voxel also keeps the
+//      mean position of the cameras that saw it), statistical outlier
+//      removal (PCL);
+//   3. table: RANSAC plane (PCL) near the expected normal; points within
+//      table_clearance_m above it and everything below are removed;
+//   4. normals (PCL, PCA over k neighbours), each flipped towards the mean
+//      camera position of its voxel (normals point out of the objects);
+//   5. DBSCAN (eps, min points; nanoflann radius search); clusters that
+//      split into several large parts at eps / 2 are split there (objects
+//      touching each other are kept apart where a narrow gap allows);
+//   6. per cluster: points on the table plane under its footprint are
+//      added (normal pointing down: the data never see the bottom; this
+//      closes the surface the way the paper's Dirichlet boundary does),
+//      screened Poisson (PCL), repair (largest component, closed, outward)
+//      and isotropic remeshing to target_vertices (gift/mesh), so each
+//      mesh is one watertight manifold component ready for a Laplace-
+//      Beltrami basis; pose frame and size from the mesh.
+// Nothing here knows MuJoCo: the same code runs on a real camera's frames.
+//
+// Frames: W world (z up, the table roughly horizontal), C a camera's optical
+// frame (depth_image.h), O an object's pose frame (below). Units: metres.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gift/core/dual_quaternion.h"
+#include "gift/mesh/triangle_mesh.h"
+#include "gift/robot/depth_image.h"
+#include "gift/robot/robot_interface.h"
+
+namespace gift {
+
+// One perceived object.
+struct PerceivedObject {
+  std::string label;                 // "object_<i>" (perception) or the body name (oracle)
+  TriangleMesh mesh_W;               // world frame, watertight, manifold, 1 component
+  Eigen::Matrix3Xd points_W;         // 3 x n, the fused cloud of this object (no table points)
+  Eigen::Matrix3Xd normals_W;        // 3 x n, unit, pointing out of the object (to the cameras)
+  // Pose frame O: origin at the centroid of the enclosed volume of mesh_W;
+  // axes the principal axes of the mesh surface (area-weighted covariance),
+  // z the one closest to the table normal (pointing up), x the remaining
+  // one of larger extent, y = z x x.
+  DualQuaternion X_WO;
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // extents of mesh_W along X_WO's x, y, z
+  // What is missing or doubtful about this object ("cut by the image border
+  // in every view that sees it: its far side is a guess"). Empty when fine.
+  std::vector<std::string> warnings;
+  bool cut_by_border = false;        // touches the image border in every view that sees it
+};
+
+struct SceneScan {
+  std::vector<PerceivedObject> objects;
+  // Table plane n . p_W + d = 0 as (n_x, n_y, n_z, d), |n| = 1, n pointing up
+  // (towards the cameras). (0, 0, 0, 0) when no plane was found.
+  Eigen::Vector4d table_plane_W = Eigen::Vector4d::Zero();
+  // What is missing: skipped views, dropped clusters, no plane, no objects.
+  std::vector<std::string> warnings;
+  int views_used = 0;     // views that contributed points
+  double render_s = 0.0;  // wall time capturing the views (scan_scene: incl. moving to them)
+  double process_s = 0.0; // wall time of process_views
+};
+
+struct PerceptionOptions {
+  // 1. Depth -> cloud.
+  double min_depth_m = 0.15;  // nearer pixels are ignored (the gripper's own fingers)
+  double max_depth_m = 1.5;   // farther pixels are ignored
+  int pixel_stride = 1;       // use every n-th row and column (1 = all pixels)
+  // Workspace crop box in W (m): points outside are dropped. The default is
+  // the bench's table area in front of the robot (scenes/README.md).
+  Eigen::Vector3d workspace_min_W{0.15, -0.45, -0.05};
+  Eigen::Vector3d workspace_max_W{0.95, 0.45, 0.40};
+  // Pixels within this many px of the image border count as "on the
+  // border" (an object whose points reach it in every view is cut).
+  int border_margin_px = 3;
+
+  // 2. Fusion.
+  double voxel_m = 0.002;            // voxel edge; one point (the centroid) per voxel
+  int outlier_neighbours = 16;       // statistical outlier removal: k
+  double outlier_std_ratio = 2.5;    // drop mean k-NN distance > mean + ratio * std
+
+  // 3. Table.
+  Eigen::Vector3d table_normal_hint_W{0.0, 0.0, 1.0};  // expected plane normal
+  double table_max_tilt_deg = 15.0;    // plane normal within this of the hint
+  double plane_distance_m = 0.003;     // RANSAC inlier distance
+  int plane_max_iterations = 300;
+  double table_clearance_m = 0.004;    // points lower than this above the plane are table
+
+  // 4. Normals.
+  int normal_neighbours = 20;          // k of the PCA normal estimate
+
+  // 5. Clustering (DBSCAN). A point with >= dbscan_min_points neighbours
+  // (itself included) within dbscan_eps_m is a core point; clusters are the
+  // connected core points plus their neighbours. eps 2.5 voxels joins a
+  // surface sampled at the voxel pitch and stays below the ~1 cm gaps
+  // between objects set close together.
+  double dbscan_eps_m = 0.005;
+  int dbscan_min_points = 6;
+  int min_cluster_points = 150;        // smaller clusters are dropped (warning)
+  bool split_touching = true;          // re-run DBSCAN at eps / 2 on each cluster
+  double split_min_fraction = 0.15;    // ... and split if >= 2 parts hold this fraction each
+
+  // 6. Meshing.
+  bool close_bottom = true;            // add table points under the footprint
+  double footprint_band_m = 0.012;     // points this low above the table give the footprint
+  int poisson_depth = 7;               // octree depth of the Poisson solve
+  double poisson_point_weight = 4.0;   // screening weight (0 = unscreened Poisson)
+  double poisson_samples_per_node = 2.0;
+  int target_vertices = 2200;          // remeshed vertex count (0 = keep the Poisson mesh)
+  int threads = 2;                     // objects meshed in parallel
+};
+
+// Views around and above a look-at point, for the wrist camera.
+struct ViewPlanOptions {
+  int views = 4;                        // number of views on the circle (>= 1)
+  double radius_m = 0.42;               // camera distance from the look-at point
+  double elevation_deg = 55.0;          // camera above the look-at point's horizontal plane
+  double azimuth_start_deg = 180.0;     // first view: camera on the robot side (-x of the centre)
+  Eigen::Vector3d look_at_W{0.55, 0.0, 0.04};  // m, the workspace centre
+  bool include_start_view = true;       // also capture where the robot is when the scan starts
+  double move_duration_s = 1.5;         // robot time per move between views
+  double settle_s = 0.1;                // robot time to hold before each capture
+};
+
+struct ScanOptions {
+  ViewPlanOptions views;
+  PerceptionOptions perception;
+  bool return_to_start = true;          // move back to the start pose after the scan
+};
+
+// Camera poses X_WC of the planned views (optical frame: z towards the
+// look-at point, x horizontal), in visiting order. Throws InputError on bad
+// options.
+std::vector<DualQuaternion> plan_views(const ViewPlanOptions& options);
+
+// Runs the pipeline on depth images (any number, any camera, each with its
+// intrinsics and X_WC). Throws InputError when the images are malformed
+// (size not matching the intrinsics, non-finite pose, no images at all);
+// an image with no valid pixel, a view of nothing or a scene without objects
+// is not an error: the result then has no objects and says why in warnings.
+// Objects whose mesh could not be made are left out, with a warning; no
+// object with an empty or invalid mesh is ever returned.
+SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOptions& options = {});
+
+// Plans the views, moves the camera to each through the robot (gift/robot/
+// move_to.h; the TCP goal is X_WC_goal * X_CG with X_CG measured from a
+// first capture at the start pose), captures, and runs process_views.
+// Views the robot cannot reach (any non-ok Status) are skipped with a
+// warning; so are failed captures. Throws InputError on bad options only: a
+// robot that gives no usable view yields a result without objects whose
+// warnings say so.
+SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options = {});
+
+}  // namespace gift
