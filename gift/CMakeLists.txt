@@ -42,6 +42,12 @@ add_library(gift STATIC
   perception/point_tree.cc
   perception/surface_sampling.cc
   perception/object_frame.cc
+  perception/view_fusion.cc
+  perception/dbscan.cc
+  perception/cloud_steps.cc
+  perception/poisson_mesher.cc
+  perception/cluster_mesher.cc
+  perception/scene_scan.cc
 )
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gift PUBLIC Eigen3::Eigen)
@@ -63,3 +69,20 @@ target_link_libraries(gift PUBLIC Threads::Threads)
 find_package(urdfdom REQUIRED)
 target_include_directories(gift PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(gift PRIVATE ${urdfdom_LIBRARIES})
+# PCL (perception/cloud_steps.cc, perception/poisson_mesher.cc only): filters,
+# RANSAC plane, normals, screened Poisson.
+# Only those two files see PCL's include directories, and only the PCL libraries
+# themselves are linked: PCL_LIBRARIES would bring VTK and its OpenGL/Qt, which
+# must not meet the OSMesa renderer in one process.
+find_package(PCL 1.10 REQUIRED COMPONENTS common search kdtree filters features sample_consensus
+                                          segmentation surface)
+set_source_files_properties(perception/cloud_steps.cc perception/poisson_mesher.cc PROPERTIES
+                            INCLUDE_DIRECTORIES "${PCL_INCLUDE_DIRS}")
+find_library(GIFT_FLANN_LIBRARY flann_cpp)
+foreach(lib common search kdtree octree filters features sample_consensus segmentation surface)
+  find_library(GIFT_PCL_${lib}_LIBRARY pcl_${lib} REQUIRED)
+  target_link_libraries(gift PRIVATE ${GIFT_PCL_${lib}_LIBRARY})
+endforeach()
+if(GIFT_FLANN_LIBRARY)
+  target_link_libraries(gift PRIVATE ${GIFT_FLANN_LIBRARY})
+endif()

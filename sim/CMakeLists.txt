@@ -15,6 +15,8 @@ add_library(sim STATIC
   camera/point_cloud.cc
   scenario/table1.cc
   perception/oracle_scan.cc
+  perception/scene_loader.cc
+  perception/scan_evaluation.cc
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC gift mujoco::mujoco)
@@ -42,11 +44,15 @@ add_executable(gift_cli
   apps/commands/fmap_command.cc
   apps/commands/transfer_command.cc
   apps/commands/bench_fmap_command.cc
+  apps/commands/perceive_command.cc
 )
 set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)
 target_link_libraries(gift_cli PRIVATE sim gift CLI11::CLI11 nlohmann_json::nlohmann_json)
 # `gift sim bench` finds its default scene in the source tree.
 target_compile_definitions(gift_cli PRIVATE GIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Scenes with generated objects (sim/perception/scene_loader.h) default to this build's objects.
+set_source_files_properties(perception/scene_loader.cc PROPERTIES
+  COMPILE_DEFINITIONS GIFT_OBJECTS_DIR="${CMAKE_BINARY_DIR}/objects")
 
 # The generated category objects (gift objects generate): built with
 # everything, into <build>/objects, regenerated when the program changes.

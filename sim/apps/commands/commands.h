@@ -20,5 +20,6 @@ void add_fmap_command(CLI::App& root);          // gift fmap
 void add_transfer_command(CLI::App& root);      // gift transfer
 void add_bench_fmap_command(CLI::App& bench);   // gift bench fmap
 void add_bench_mesh_command(CLI::App& bench);    // gift bench mesh
+void add_perceive_command(CLI::App& root);      // gift perceive
 
 }  // namespace gift_cli

@@ -1,0 +1,135 @@
+#include "gift/perception/cluster_mesher.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "gift/core/error.h"
+#include "gift/mesh/mesh_repair.h"
+#include "gift/mesh/mesh_validation.h"
+
+namespace gift {
+namespace {
+
+double cross2(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// Andrew's monotone chain: counter-clockwise hull, no repeated end point.
+std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> p) {
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  if (p.size() < 3) return p;
+  std::vector<Eigen::Vector2d> h(2 * p.size());
+  size_t k = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross2(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+bool inside_ccw(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& q) {
+  for (size_t i = 0; i < hull.size(); ++i)
+    if (cross2(hull[i], hull[(i + 1) % hull.size()], q) < 0) return false;
+  return true;
+}
+
+}  // namespace
+
+Eigen::Matrix3Xd footprint_points(const Eigen::Matrix3Xd& points_W, const Eigen::Vector4d& plane_W,
+                                  double clearance_m, double band_m, double spacing_m) {
+  const Eigen::Vector3d n = plane_W.head<3>();
+  // In-plane basis e1, e2 (any, right-handed with n).
+  const Eigen::Vector3d e1 = (std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY())
+                                 .cross(n)
+                                 .normalized();
+  const Eigen::Vector3d e2 = n.cross(e1);
+  const Eigen::Vector3d origin = -plane_W[3] * n;  // the plane point nearest the world origin
+  std::vector<Eigen::Vector2d> low, all;
+  for (Eigen::Index i = 0; i < points_W.cols(); ++i) {
+    const Eigen::Vector3d p = points_W.col(i);
+    const Eigen::Vector2d q((p - origin).dot(e1), (p - origin).dot(e2));
+    all.push_back(q);
+    if (n.dot(p) + plane_W[3] < clearance_m + band_m) low.push_back(q);
+  }
+  const std::vector<Eigen::Vector2d> hull = convex_hull(low.size() >= 3 ? low : all);
+  if (hull.size() < 3) return Eigen::Matrix3Xd(3, 0);
+  Eigen::Vector2d lo = hull[0], hi = hull[0];
+  for (const auto& h : hull) {
+    lo = lo.cwiseMin(h);
+    hi = hi.cwiseMax(h);
+  }
+  std::vector<Eigen::Vector3d> out;
+  for (double a = lo.x() + 0.5 * spacing_m; a < hi.x(); a += spacing_m)
+    for (double b = lo.y() + 0.5 * spacing_m; b < hi.y(); b += spacing_m)
+      if (inside_ccw(hull, Eigen::Vector2d(a, b))) out.push_back(origin + a * e1 + b * e2);
+  Eigen::Matrix3Xd m(3, Eigen::Index(out.size()));
+  for (size_t i = 0; i < out.size(); ++i) m.col(Eigen::Index(i)) = out[i];
+  return m;
+}
+
+ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3Xd& normals_W,
+                         const Eigen::Vector4d& plane_W, const ClusterMeshOptions& options) {
+  ClusterMesh out;
+  Eigen::Matrix3Xd P = points_W, N = normals_W;
+  const bool have_plane = plane_W.head<3>().norm() > 0.5;
+  if (options.close_bottom && have_plane) {
+    const Eigen::Matrix3Xd bottom = footprint_points(points_W, plane_W, options.table_clearance_m,
+                                                     options.footprint_band_m, options.bottom_spacing_m);
+    out.bottom_points = int(bottom.cols());
+    if (bottom.cols() > 0) {
+      P.conservativeResize(3, points_W.cols() + bottom.cols());
+      N.conservativeResize(3, points_W.cols() + bottom.cols());
+      P.rightCols(bottom.cols()) = bottom;
+      N.rightCols(bottom.cols()).colwise() = Eigen::Vector3d(-plane_W.head<3>());
+    }
+    out.notes.push_back("closed the bottom with " + std::to_string(bottom.cols()) +
+                        " table-plane points under the footprint");
+  } else if (options.close_bottom) {
+    out.notes.push_back("no table plane: the bottom is Poisson's guess");
+  }
+  try {
+    TriangleMesh raw = poisson_surface(P, N, options.poisson);
+    if (raw.num_faces() == 0) {
+      out.notes.push_back("failed: Poisson produced no surface");
+      return out;
+    }
+    out.notes.push_back("Poisson: " + std::to_string(raw.num_vertices()) + " vertices");
+    RepairOptions repair;
+    repair.keep_largest_component = true;
+    repair.fill_holes_max_edges = 200;
+    RepairResult repaired = repair_mesh(raw, repair);
+    TriangleMesh mesh = std::move(repaired.mesh);
+    if (options.target_vertices > 0) {
+      RemeshOptions remesh;
+      remesh.target_vertices = options.target_vertices;
+      remesh.sharp_edge_deg = 0.0;  // Poisson surfaces are smooth: no feature lines
+      RemeshResult r = remesh_to_vertex_count(mesh, remesh);
+      mesh = std::move(r.mesh);
+      out.notes.push_back("remeshed to " + std::to_string(mesh.num_vertices()) + " vertices");
+    }
+    const MeshReport report = validate_mesh(mesh);
+    if (!report.is_valid_for_spectral() || !report.is_closed()) {
+      std::string why;
+      for (const std::string& p : report.problems()) why += (why.empty() ? "" : ", ") + p;
+      if (!report.is_closed()) why += (why.empty() ? "" : ", ") + std::to_string(report.boundary_loops) + " boundary loops";
+      out.notes.push_back("failed: the mesh is not one watertight manifold component (" + why + ")");
+      return out;
+    }
+    out.mesh = std::move(mesh);
+  } catch (const std::exception& e) {
+    out.notes.push_back(std::string("failed: ") + e.what());
+    out.mesh = TriangleMesh();
+  }
+  return out;
+}
+
+}  // namespace gift

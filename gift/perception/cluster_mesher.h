@@ -1,0 +1,46 @@
+// One object's cloud -> one watertight manifold mesh (step 6 of
+// scene_scan.h): bottom closure on the table plane, screened Poisson,
+// repair, isotropic remeshing.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gift/mesh/triangle_mesh.h"
+#include "gift/perception/poisson_mesher.h"
+
+namespace gift {
+
+struct ClusterMeshOptions {
+  bool close_bottom = true;
+  double footprint_band_m = 0.012;  // points this low above the clearance give the footprint
+  double table_clearance_m = 0.004;
+  double bottom_spacing_m = 0.002;  // grid pitch of the added bottom points
+  PoissonOptions poisson;
+  int target_vertices = 2200;       // 0 = keep the repaired Poisson mesh
+};
+
+struct ClusterMesh {
+  TriangleMesh mesh;                // empty when it failed
+  std::vector<std::string> notes;   // what was done; failures start "failed:"
+  int bottom_points = 0;            // points added under the footprint
+  bool ok() const { return mesh.num_faces() > 0; }
+};
+
+// The footprint: the 2-D convex hull, in the plane, of the points lower
+// than clearance + band above it (all points if fewer than 3 are that low),
+// filled with a grid of points on the plane whose normals point down (-n).
+// Returns 3 x m points.
+Eigen::Matrix3Xd footprint_points(const Eigen::Matrix3Xd& points_W, const Eigen::Vector4d& plane_W,
+                                  double clearance_m, double band_m, double spacing_m);
+
+// points, normals: 3 x n (normals outward). plane_W: the table (n up);
+// (0, 0, 0, 0) = none (no bottom closure). Never throws on bad geometry: a
+// failure returns an empty mesh and says why in notes; the result is
+// otherwise closed, manifold, one component (gift::validate_mesh checked).
+ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3Xd& normals_W,
+                         const Eigen::Vector4d& plane_W, const ClusterMeshOptions& options);
+
+}  // namespace gift

@@ -1,0 +1,59 @@
+#include "gift/perception/poisson_mesher.h"
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/surface/poisson.h>
+
+#include "gift/core/error.h"
+
+namespace gift {
+
+TriangleMesh poisson_surface(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
+                             const PoissonOptions& options) {
+  if (points.cols() < 10 || normals.cols() != points.cols()) {
+    throw InputError("Poisson input", "needs >= 10 oriented points (got " +
+                                          std::to_string(points.cols()) + " points, " +
+                                          std::to_string(normals.cols()) + " normals)");
+  }
+  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointNormal>>();
+  cloud->resize(size_t(points.cols()));
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    pcl::PointNormal& p = (*cloud)[size_t(i)];
+    p.x = float(points(0, i));
+    p.y = float(points(1, i));
+    p.z = float(points(2, i));
+    p.normal_x = float(normals(0, i));
+    p.normal_y = float(normals(1, i));
+    p.normal_z = float(normals(2, i));
+  }
+  pcl::Poisson<pcl::PointNormal> poisson;
+  poisson.setDepth(options.depth);
+  poisson.setPointWeight(float(options.point_weight));
+  poisson.setSamplesPerNode(float(options.samples_per_node));
+  poisson.setScale(float(options.scale));
+  poisson.setManifold(true);
+  poisson.setOutputPolygons(false);
+  poisson.setThreads(std::max(1, options.threads));
+  poisson.setInputCloud(cloud);
+  pcl::PointCloud<pcl::PointNormal> vertices;
+  std::vector<pcl::Vertices> polygons;
+  poisson.reconstruct(vertices, polygons);
+
+  TriangleMesh mesh;
+  mesh.V.resize(Eigen::Index(vertices.size()), 3);
+  for (size_t i = 0; i < vertices.size(); ++i)
+    mesh.V.row(Eigen::Index(i)) << vertices[i].x, vertices[i].y, vertices[i].z;
+  std::vector<Eigen::Vector3i> faces;
+  faces.reserve(polygons.size());
+  for (const pcl::Vertices& poly : polygons) {
+    // Fan-split anything larger than a triangle.
+    for (size_t k = 2; k < poly.vertices.size(); ++k)
+      faces.emplace_back(int(poly.vertices[0]), int(poly.vertices[k - 1]), int(poly.vertices[k]));
+  }
+  mesh.F.resize(Eigen::Index(faces.size()), 3);
+  for (size_t f = 0; f < faces.size(); ++f) mesh.F.row(Eigen::Index(f)) = faces[f].transpose();
+  mesh.name = "Poisson surface";
+  return mesh;
+}
+
+}  // namespace gift

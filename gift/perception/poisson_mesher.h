@@ -1,0 +1,26 @@
+// Screened Poisson surface reconstruction (pcl::Poisson, Kazhdan & Hoppe
+// 2013) from oriented points, as a TriangleMesh. PCL only inside the .cc.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "gift/mesh/triangle_mesh.h"
+
+namespace gift {
+
+struct PoissonOptions {
+  int depth = 7;                  // octree depth (cells of bbox / 2^depth at the finest)
+  double point_weight = 4.0;      // screening: weight of the interpolation term (0 = plain Poisson)
+  double samples_per_node = 2.0;  // minimum points per octree node (higher = smoother)
+  double scale = 1.1;             // reconstruction cube / bounding cube of the points
+  int threads = 1;
+};
+
+// points, normals: 3 x n (normals unit, outward). The raw output: may have
+// several components or a non-manifold spot; repair it (gift/mesh). Throws
+// InputError if there are fewer than 10 points; returns an empty mesh if
+// the reconstruction produced no triangle.
+TriangleMesh poisson_surface(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
+                             const PoissonOptions& options = {});
+
+}  // namespace gift

@@ -1,0 +1,349 @@
+#include "gift/perception/scene_scan.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <cstdio>
+#include <thread>
+
+#include "gift/core/error.h"
+#include "gift/perception/cloud_steps.h"
+#include "gift/perception/cluster_mesher.h"
+#include "gift/perception/dbscan.h"
+#include "gift/perception/object_frame.h"
+#include "gift/perception/view_fusion.h"
+#include "gift/robot/move_to.h"
+
+namespace gift {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string fmt(const char* format, double a, double b = 0, double c = 0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, format, a, b, c);
+  return buf;
+}
+
+Eigen::Matrix3Xd select(const Eigen::Matrix3Xd& m, const std::vector<int>& index) {
+  Eigen::Matrix3Xd out(3, Eigen::Index(index.size()));
+  for (size_t i = 0; i < index.size(); ++i) out.col(Eigen::Index(i)) = m.col(index[i]);
+  return out;
+}
+
+template <class T>
+std::vector<T> select(const std::vector<T>& v, const std::vector<int>& index) {
+  std::vector<T> out;
+  out.reserve(index.size());
+  for (int i : index) out.push_back(v[size_t(i)]);
+  return out;
+}
+
+void check_options(const PerceptionOptions& o) {
+  auto positive = [](double v, const char* name) {
+    if (!(v > 0) || !std::isfinite(v)) throw InputError(std::string("perception option ") + name, "must be positive and finite");
+  };
+  positive(o.voxel_m, "voxel_m");
+  positive(o.dbscan_eps_m, "dbscan_eps_m");
+  positive(o.plane_distance_m, "plane_distance_m");
+  if (o.table_clearance_m < 0) throw InputError("perception option table_clearance_m", "must be >= 0");
+  if (o.dbscan_min_points < 1) throw InputError("perception option dbscan_min_points", "must be >= 1");
+  if (o.min_cluster_points < 10) throw InputError("perception option min_cluster_points", "must be >= 10");
+  if (o.target_vertices != 0 && o.target_vertices < 12)
+    throw InputError("perception option target_vertices", "must be 0 (keep) or >= 12");
+  if (o.poisson_depth < 4 || o.poisson_depth > 12)
+    throw InputError("perception option poisson_depth", "must be in [4, 12]");
+  if (!(o.table_normal_hint_W.norm() > 0)) throw InputError("perception option table_normal_hint_W", "must be non-zero");
+}
+
+// One cluster: indices into the object cloud.
+struct Cluster {
+  std::vector<int> index;
+};
+
+// DBSCAN, then (optionally) each cluster split where it falls apart at a
+// smaller eps into several large parts (two objects touching through a
+// narrow bridge of points).
+std::vector<Cluster> cluster_points(const Eigen::Matrix3Xd& points, const PerceptionOptions& o,
+                                    std::vector<std::string>& warnings) {
+  int count = 0;
+  const std::vector<int> label = dbscan(points, {o.dbscan_eps_m, o.dbscan_min_points}, &count);
+  std::vector<Cluster> clusters(static_cast<size_t>(count));
+  for (size_t i = 0; i < label.size(); ++i)
+    if (label[i] >= 0) clusters[size_t(label[i])].index.push_back(int(i));
+  std::vector<Cluster> out;
+  for (Cluster& c : clusters) {
+    if (o.split_touching && int(c.index.size()) >= 2 * o.min_cluster_points) {
+      const Eigen::Matrix3Xd sub = select(points, c.index);
+      int parts = 0;
+      const std::vector<int> sub_label =
+          dbscan(sub, {0.6 * o.dbscan_eps_m, o.dbscan_min_points}, &parts);
+      std::vector<std::vector<int>> groups(static_cast<size_t>(parts));
+      for (size_t i = 0; i < sub_label.size(); ++i)
+        if (sub_label[i] >= 0) groups[size_t(sub_label[i])].push_back(c.index[i]);
+      std::vector<std::vector<int>> large;
+      size_t in_large = 0;
+      for (auto& g : groups) {
+        if (double(g.size()) >= o.split_min_fraction * double(c.index.size())) {
+          in_large += g.size();
+          large.push_back(std::move(g));
+        }
+      }
+      // Accept only a clean split: >= 2 large parts that hold nearly all points.
+      if (large.size() >= 2 && double(in_large) >= 0.9 * double(c.index.size())) {
+        warnings.push_back("a cluster of " + std::to_string(c.index.size()) + " points was split into " +
+                           std::to_string(large.size()) + " touching objects");
+        for (auto& g : large) out.push_back({std::move(g)});
+        continue;
+      }
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<DualQuaternion> plan_views(const ViewPlanOptions& o) {
+  if (o.views < 1 || o.views > 63) throw InputError("--views " + std::to_string(o.views), "must be in [1, 63]");
+  if (!(o.radius_m > 0.05) || !std::isfinite(o.radius_m))
+    throw InputError("view radius", "must be > 0.05 m", "the camera needs distance to see");
+  if (!(o.elevation_deg > 0) || !(o.elevation_deg <= 90))
+    throw InputError("view elevation", "must be in (0, 90] deg");
+  if (!o.look_at_W.allFinite()) throw InputError("view look-at point", "must be finite");
+  std::vector<DualQuaternion> out;
+  const double el = o.elevation_deg * M_PI / 180.0;
+  for (int k = 0; k < o.views; ++k) {
+    const double az = (o.azimuth_start_deg + 360.0 * k / o.views) * M_PI / 180.0;
+    const Eigen::Vector3d rho(std::cos(az), std::sin(az), 0.0);  // horizontal, centre -> camera
+    const Eigen::Vector3d p = o.look_at_W + o.radius_m * (std::cos(el) * rho + std::sin(el) * Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d z = (o.look_at_W - p).normalized();
+    // Image down (y_C) in the vertical plane of the view, away from the
+    // camera's side: at the home view (camera above, robot side) it is +x_W.
+    Eigen::Vector3d y = -std::sin(el) * rho + std::cos(el) * Eigen::Vector3d::UnitZ();
+    y = (y - y.dot(z) * z).normalized();
+    const Eigen::Vector3d x = y.cross(z);
+    Eigen::Matrix3d R;
+    R << x, y, z;
+    out.push_back(DualQuaternion::from_position_quaternion(p, Eigen::Quaterniond(R).normalized()));
+  }
+  return out;
+}
+
+SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOptions& o) {
+  const auto t0 = Clock::now();
+  check_options(o);
+  if (views.empty()) throw InputError("depth views", "none given", "capture at least one depth image");
+  SceneScan scan;
+  FusionOptions fo;
+  fo.min_depth_m = o.min_depth_m;
+  fo.max_depth_m = o.max_depth_m;
+  fo.pixel_stride = o.pixel_stride;
+  fo.workspace_min_W = o.workspace_min_W;
+  fo.workspace_max_W = o.workspace_max_W;
+  fo.border_margin_px = o.border_margin_px;
+  fo.voxel_m = o.voxel_m;
+  const FusedCloud fused = fuse_views(views, fo);
+  for (size_t v = 0; v < views.size(); ++v) {
+    if (fused.valid_pixels[v] == 0) {
+      scan.warnings.push_back("view " + std::to_string(v) + ": no valid depth (every pixel empty or out of range)");
+    } else if (fused.kept_pixels[v] == 0) {
+      scan.warnings.push_back("view " + std::to_string(v) + ": sees nothing inside the workspace box");
+    } else {
+      ++scan.views_used;
+    }
+  }
+  auto finish = [&]() {
+    scan.process_s = seconds_since(t0);
+    return scan;
+  };
+  if (fused.size() == 0) {
+    scan.warnings.push_back("no points in the workspace: no table, no objects");
+    return finish();
+  }
+
+  // Fusion: statistical outlier removal.
+  const std::vector<int> inliers = statistical_inliers(fused.points_W, o.outlier_neighbours, o.outlier_std_ratio);
+  Eigen::Matrix3Xd points = select(fused.points_W, inliers);
+  Eigen::Matrix3Xd viewpoints = select(fused.viewpoints_W, inliers);
+  std::vector<std::uint64_t> seen = select(fused.seen_by, inliers);
+  std::vector<std::uint64_t> border = select(fused.on_border, inliers);
+
+  // Table.
+  const PlaneFit plane = fit_plane_ransac(points, o.table_normal_hint_W, o.table_max_tilt_deg,
+                                          o.plane_distance_m, o.plane_max_iterations);
+  std::vector<int> above;
+  if (plane.found) {
+    scan.table_plane_W = plane.plane_W;
+    for (Eigen::Index i = 0; i < points.cols(); ++i)
+      if (plane.plane_W.head<3>().dot(points.col(i)) + plane.plane_W[3] > o.table_clearance_m)
+        above.push_back(int(i));
+  } else {
+    scan.warnings.push_back("no table plane found in " + std::to_string(points.cols()) +
+                            " points: objects are not separated from a support and have no closed bottom");
+    for (Eigen::Index i = 0; i < points.cols(); ++i) above.push_back(int(i));
+  }
+  const Eigen::Matrix3Xd object_points = select(points, above);
+  const Eigen::Matrix3Xd object_viewpoints = select(viewpoints, above);
+  seen = select(seen, above);
+  border = select(border, above);
+  if (int(object_points.cols()) < o.min_cluster_points) {
+    scan.warnings.push_back("no objects: " + std::to_string(object_points.cols()) +
+                            " points above the table (fewer than min_cluster_points = " +
+                            std::to_string(o.min_cluster_points) + ")");
+    return finish();
+  }
+  const Eigen::Matrix3Xd object_normals =
+      estimate_normals(object_points, object_viewpoints, o.normal_neighbours, o.threads);
+
+  // Clustering.
+  std::vector<Cluster> clusters = cluster_points(object_points, o, scan.warnings);
+  std::vector<Cluster> kept;
+  for (Cluster& c : clusters) {
+    if (int(c.index.size()) < o.min_cluster_points) {
+      Eigen::Vector3d centre = select(object_points, c.index).rowwise().mean();
+      scan.warnings.push_back("dropped a cluster of " + std::to_string(c.index.size()) +
+                              fmt(" points at (%.3f, %.3f, %.3f) m: too small for an object", centre.x(),
+                                  centre.y(), centre.z()));
+      continue;
+    }
+    kept.push_back(std::move(c));
+  }
+
+  // Meshing, objects in parallel.
+  ClusterMeshOptions mo;
+  mo.close_bottom = o.close_bottom;
+  mo.footprint_band_m = o.footprint_band_m;
+  mo.table_clearance_m = o.table_clearance_m;
+  mo.bottom_spacing_m = o.voxel_m;
+  mo.poisson.depth = o.poisson_depth;
+  mo.poisson.point_weight = o.poisson_point_weight;
+  mo.poisson.samples_per_node = o.poisson_samples_per_node;
+  mo.target_vertices = o.target_vertices;
+  std::vector<ClusterMesh> meshes(kept.size());
+  std::atomic<size_t> next{0};
+  auto worker = [&]() {
+    for (size_t i = next++; i < kept.size(); i = next++) {
+      meshes[i] = mesh_cluster(select(object_points, kept[i].index), select(object_normals, kept[i].index),
+                               scan.table_plane_W, mo);
+    }
+  };
+  const int threads = std::max(1, std::min<int>(o.threads, int(kept.size())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+
+  const Eigen::Vector3d up = plane.found ? Eigen::Vector3d(plane.plane_W.head<3>()) : o.table_normal_hint_W.normalized();
+  for (size_t i = 0; i < kept.size(); ++i) {
+    const Cluster& c = kept[i];
+    const Eigen::Vector3d centre = select(object_points, c.index).rowwise().mean();
+    if (!meshes[i].ok()) {
+      std::string why;
+      for (const auto& n : meshes[i].notes) why += (why.empty() ? "" : "; ") + n;
+      scan.warnings.push_back(fmt("object at (%.3f, %.3f, %.3f) m left out: ", centre.x(), centre.y(), centre.z()) +
+                              why);
+      continue;
+    }
+    PerceivedObject obj;
+    obj.mesh_W = std::move(meshes[i].mesh);
+    obj.points_W = select(object_points, c.index);
+    obj.normals_W = select(object_normals, c.index);
+    const ObjectFrame frame = object_frame(obj.mesh_W, up);
+    obj.X_WO = frame.X_WO;
+    obj.size_m = frame.size_m;
+    // Image border: seen in a view = >= 2 % of the points (and >= 10);
+    // cut in that view = >= 3 of its points on the border band.
+    int views_seeing = 0, views_cut = 0;
+    for (size_t v = 0; v < views.size(); ++v) {
+      const std::uint64_t bit = std::uint64_t(1) << v;
+      int n_seen = 0, n_border = 0;
+      for (int k : c.index) {
+        n_seen += (seen[size_t(k)] & bit) != 0;
+        n_border += (border[size_t(k)] & bit) != 0;
+      }
+      if (n_seen >= std::max(10, int(0.02 * double(c.index.size())))) {
+        ++views_seeing;
+        views_cut += n_border >= 3;
+      }
+    }
+    if (views_seeing > 0 && views_cut == views_seeing) {
+      obj.cut_by_border = true;
+      obj.warnings.push_back("cut by the image border in every view that sees it (" +
+                             std::to_string(views_seeing) + "): the part outside is Poisson's guess");
+    }
+    if (!plane.found) obj.warnings.push_back("no table plane: the bottom is not closed from data");
+    scan.objects.push_back(std::move(obj));
+  }
+  // Deterministic order: by the pose origin, x then y.
+  std::sort(scan.objects.begin(), scan.objects.end(), [](const PerceivedObject& a, const PerceivedObject& b) {
+    const Eigen::Vector3d pa = a.X_WO.translation(), pb = b.X_WO.translation();
+    return pa.x() < pb.x() - 1e-9 || (std::abs(pa.x() - pb.x()) <= 1e-9 && pa.y() < pb.y());
+  });
+  for (size_t i = 0; i < scan.objects.size(); ++i) {
+    scan.objects[i].label = "object_" + std::to_string(i);
+    scan.objects[i].mesh_W.name = scan.objects[i].label;
+    for (const std::string& w : scan.objects[i].warnings) scan.warnings.push_back(scan.objects[i].label + ": " + w);
+  }
+  if (scan.objects.empty()) scan.warnings.push_back("no objects detected");
+  return finish();
+}
+
+SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
+  check_options(options.perception);
+  const std::vector<DualQuaternion> targets = plan_views(options.views);
+  if (!(options.views.move_duration_s > 0)) throw InputError("view move duration", "must be positive");
+  const auto t0 = Clock::now();
+  std::vector<std::string> warnings;
+  std::vector<DepthImage> images;
+  RobotState start;
+  Status s = robot.read_state(start);
+  SceneScan failed;
+  if (!s.ok()) {
+    failed.warnings.push_back("cannot read the robot state: " + s.message());
+    return failed;
+  }
+  DepthImage first;
+  s = robot.capture_depth(first);
+  if (!s.ok()) {
+    failed.warnings.push_back("cannot capture a depth image at the start pose: " + s.message());
+    return failed;
+  }
+  // Camera mount in the TCP frame, measured: X_GC = X_WG^-1 X_WC.
+  const DualQuaternion X_GC = (start.X_WG.conjugate() * first.X_WC).normalized();
+  const DualQuaternion X_CG = X_GC.conjugate();
+  if (options.views.include_start_view) images.push_back(first);
+  for (size_t k = 0; k < targets.size(); ++k) {
+    const DualQuaternion X_WG_goal = (targets[k] * X_CG).normalized();
+    s = move_to_pose(robot, X_WG_goal, options.views.move_duration_s);
+    if (!s.ok()) {
+      warnings.push_back("view " + std::to_string(k) + " skipped: " + s.message());
+      continue;
+    }
+    if (options.views.settle_s > 0) robot.wait(options.views.settle_s);
+    DepthImage image;
+    s = robot.capture_depth(image);
+    if (!s.ok()) {
+      warnings.push_back("view " + std::to_string(k) + " capture failed: " + s.message());
+      continue;
+    }
+    images.push_back(std::move(image));
+  }
+  if (options.return_to_start) {
+    s = move_to_pose(robot, start.X_WG, options.views.move_duration_s);
+    if (!s.ok()) warnings.push_back("could not return to the start pose: " + s.message());
+  }
+  const double render_s = seconds_since(t0);
+  SceneScan scan = process_views(images, options.perception);
+  scan.render_s = render_s;
+  scan.warnings.insert(scan.warnings.begin(), warnings.begin(), warnings.end());
+  return scan;
+}
+
+}  // namespace gift

@@ -1,0 +1,226 @@
+// gift perceive SCENE [--views N] [--noise on|off] [--out DIR] [--json STATS]
+//                [--objects DIR] [--perception camera|oracle] [--seed N] ...
+// Renders wrist-camera views in the MuJoCo world, runs the perception
+// pipeline (gift/perception/scene_scan.h), writes one mesh per detected
+// object and scores them against the model's true geometry.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "gift/core/error.h"
+#include "gift/mesh/mesh_io.h"
+#include "gift/perception/scene_scan.h"
+#include "sim/apps/cli_util.h"
+#include "sim/apps/commands/commands.h"
+#include "sim/backend/mujoco_robot.h"
+#include "sim/perception/oracle_scan.h"
+#include "sim/perception/scan_evaluation.h"
+#include "sim/perception/scene_loader.h"
+
+namespace gift_cli {
+namespace {
+
+struct PerceiveArgs {
+  std::string scene;
+  int views = 4;
+  std::string noise = "on";
+  std::string out_dir, json_path;
+  std::string objects_dir = sim::default_objects_dir();
+  std::string perception = "camera";
+  std::uint64_t seed = 1;
+  double radius_m = 0.42;
+  double elevation_deg = 55.0;
+  double azimuth_deg = 180.0;
+  std::string look_at = "0.55 0 0.04";
+  bool no_start_view = false;
+  int vertices = 2200;
+  double voxel_m = 0.002;
+  int poisson_depth = 7;
+  int threads = 2;
+};
+
+Eigen::Vector3d parse_point(const std::string& text, const std::string& what) {
+  std::istringstream in(text);
+  Eigen::Vector3d p;
+  std::string extra;
+  if (!(in >> p.x() >> p.y() >> p.z()) || (in >> extra) || !p.allFinite()) {
+    throw gift::InputError(what + " '" + text + "'", "must be three numbers \"x y z\" (m)");
+  }
+  return p;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void run_perceive(const PerceiveArgs& args) {
+  if (args.noise != "on" && args.noise != "off")
+    throw gift::InputError("--noise '" + args.noise + "'", "must be on or off");
+  if (args.perception != "camera" && args.perception != "oracle")
+    throw gift::InputError("--perception '" + args.perception + "'", "must be camera or oracle");
+  gift::ScanOptions scan_options;
+  scan_options.views.views = args.views;
+  scan_options.views.radius_m = args.radius_m;
+  scan_options.views.elevation_deg = args.elevation_deg;
+  scan_options.views.azimuth_start_deg = args.azimuth_deg;
+  scan_options.views.look_at_W = parse_point(args.look_at, "--look-at");
+  scan_options.views.include_start_view = !args.no_start_view;
+  scan_options.perception.target_vertices = args.vertices;
+  scan_options.perception.voxel_m = args.voxel_m;
+  scan_options.perception.poisson_depth = args.poisson_depth;
+  scan_options.perception.threads = args.threads;
+  gift::plan_views(scan_options.views);  // checks the view options before any work
+
+  const auto t_total = std::chrono::steady_clock::now();
+  note("perceive: loading " + args.scene);
+  const sim::ModelPtr model = sim::load_scene(args.scene, args.objects_dir);
+  sim::MujocoRobotOptions robot_options;
+  robot_options.depth_noise.enabled = args.noise == "on";
+  robot_options.depth_noise.seed = args.seed;
+  sim::MujocoRobot robot(model, robot_options);
+  const gift::Status started = robot.start();
+  if (!started.ok()) throw std::runtime_error("robot start: " + started.message());
+  mj_forward(model.get(), robot.data());
+  const gift::SceneScan truth_before = sim::oracle_scan(model.get(), robot.data());
+
+  gift::SceneScan scan;
+  if (args.perception == "oracle") {
+    scan = truth_before;
+  } else {
+    note("perceive: scanning with " + std::to_string(args.views) + " views" +
+         (args.no_start_view ? "" : " + the start view") + ", noise " + args.noise);
+    scan = gift::scan_scene(robot, scan_options);
+  }
+  const double total_s = seconds_since(t_total);
+  for (const std::string& w : scan.warnings) note("perceive: warning: " + w);
+  note("perceive: " + std::to_string(scan.objects.size()) + " objects from " +
+       std::to_string(scan.views_used) + " views");
+
+  // Truth after the scan (the objects must not have moved).
+  mj_forward(model.get(), robot.data());
+  const gift::SceneScan truth = sim::oracle_scan(model.get(), robot.data());
+  double moved_m = 0.0;
+  for (size_t i = 0; i < truth.objects.size() && i < truth_before.objects.size(); ++i)
+    moved_m = std::max(moved_m, (truth.objects[i].X_WO.translation() -
+                                 truth_before.objects[i].X_WO.translation()).norm());
+  if (moved_m > 0.001) note("perceive: warning: objects moved " + std::to_string(moved_m * 1000) + " mm during the scan");
+  const sim::ScanEvaluation ev = sim::evaluate_scan(scan, truth);
+
+  if (!args.out_dir.empty()) {
+    std::filesystem::create_directories(args.out_dir);
+    for (size_t i = 0; i < scan.objects.size(); ++i)
+      gift::write_mesh(scan.objects[i].mesh_W, args.out_dir + "/object_" + std::to_string(i) + ".ply");
+  }
+
+  std::printf("objects_present %d\nobjects_detected %d\nobjects_matched %d\nspurious %d\nmissed %d\n",
+              ev.objects_present, ev.objects_detected, ev.objects_matched, ev.spurious, ev.missed);
+  std::printf("chamfer_mean_mm %.3f\nchamfer_p95_mm %.3f\n", 1000 * ev.chamfer_mean_m, 1000 * ev.chamfer_p95_m);
+  std::printf("render_s %.3f\nprocess_s %.3f\ntotal_s %.3f\n", scan.render_s, scan.process_s, total_s);
+  for (const sim::MatchedObject& m : ev.matches) {
+    const gift::PerceivedObject& o = scan.objects[size_t(m.detected)];
+    std::printf("object_%d = %s  vertices %d  centroid_error_mm %.2f  chamfer_mean_mm %.2f  p95_mm %.2f  "
+                "size_mm %.1f %.1f %.1f (true %.1f %.1f %.1f)\n",
+                m.detected, m.truth_label.c_str(), o.mesh_W.num_vertices(), 1000 * m.centroid_error_m,
+                1000 * m.chamfer_mean_m, 1000 * m.chamfer_p95_m, 1000 * m.size_detected_m.x(),
+                1000 * m.size_detected_m.y(), 1000 * m.size_detected_m.z(), 1000 * m.size_true_m.x(),
+                1000 * m.size_true_m.y(), 1000 * m.size_true_m.z());
+  }
+
+  if (!args.json_path.empty()) {
+    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+    nlohmann::json objects = nlohmann::json::array();
+    for (size_t i = 0; i < scan.objects.size(); ++i) {
+      const gift::PerceivedObject& o = scan.objects[i];
+      const Eigen::Vector3d p = o.X_WO.translation();
+      const Eigen::Quaterniond q = o.X_WO.rotation();
+      nlohmann::json j = {{"label", o.label},
+                          {"file", args.out_dir.empty() ? "" : "object_" + std::to_string(i) + ".ply"},
+                          {"vertices", o.mesh_W.num_vertices()},
+                          {"points", o.points_W.cols()},
+                          {"X_WO", {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}},
+                          {"size_m", {o.size_m.x(), o.size_m.y(), o.size_m.z()}},
+                          {"cut_by_border", o.cut_by_border},
+                          {"warnings", o.warnings}};
+      for (const sim::MatchedObject& m : ev.matches) {
+        if (m.detected != int(i)) continue;
+        j["truth"] = m.truth_label;
+        j["centroid_error_mm"] = 1000 * m.centroid_error_m;
+        j["chamfer_mean_mm"] = 1000 * m.chamfer_mean_m;
+        j["chamfer_p95_mm"] = 1000 * m.chamfer_p95_m;
+        j["size_true_m"] = {m.size_true_m.x(), m.size_true_m.y(), m.size_true_m.z()};
+      }
+      objects.push_back(j);
+    }
+    const Eigen::Vector4d& pl = scan.table_plane_W;
+    nlohmann::json j = {{"scene", args.scene},
+                        {"perception", args.perception},
+                        {"noise", args.noise == "on"},
+                        {"seed", args.seed},
+                        {"views_planned", args.views},
+                        {"views_used", scan.views_used},
+                        {"objects_present", ev.objects_present},
+                        {"objects_detected", ev.objects_detected},
+                        {"objects_matched", ev.objects_matched},
+                        {"spurious", ev.spurious},
+                        {"missed", ev.missed},
+                        {"missed_labels", ev.missed_labels},
+                        {"chamfer_mean_mm", num(1000 * ev.chamfer_mean_m)},
+                        {"chamfer_p95_mm", num(1000 * ev.chamfer_p95_m)},
+                        {"render_s", scan.render_s},
+                        {"process_s", scan.process_s},
+                        {"total_s", total_s},
+                        {"objects_moved_mm", 1000 * moved_m},
+                        {"table_plane_W", {pl[0], pl[1], pl[2], pl[3]}},
+                        {"warnings", scan.warnings},
+                        {"objects", objects}};
+    std::ofstream out(args.json_path);
+    if (!out) throw gift::InputError("--json '" + args.json_path + "'", "cannot be written");
+    out << j.dump(2) << '\n';
+  }
+}
+
+}  // namespace
+
+void add_perceive_command(CLI::App& root) {
+  auto args = std::make_shared<PerceiveArgs>();
+  CLI::App* cmd = root.add_subcommand(
+      "perceive",
+      "Scan a scene with the wrist depth camera (views planned around the look-at point,\n"
+      "reached by the simulated robot), fuse, remove the table, cluster, mesh each object\n"
+      "(screened Poisson + repair + remeshing) and score the meshes against the true\n"
+      "geometry: objects_present/detected, chamfer_mean_mm/p95_mm, render_s/process_s/total_s.\n"
+      "Progress and warnings go to stderr.");
+  cmd->add_option("scene", args->scene, "MJCF scene (e.g. scenes/clutter.xml)")->required();
+  cmd->add_option("--views", args->views, "views on the circle around the look-at point")->capture_default_str();
+  cmd->add_option("--noise", args->noise, "depth noise model on|off")->capture_default_str();
+  cmd->add_option("--out", args->out_dir, "write object_<i>.ply (world frame, m) here");
+  cmd->add_option("--json", args->json_path, "write the figures as JSON here");
+  cmd->add_option("--objects", args->objects_dir,
+                  "generated objects directory for the scene's meshes (default: this build's)")
+      ->capture_default_str();
+  cmd->add_option("--perception", args->perception,
+                  "camera (the pipeline) or oracle (true geometry: an ablation)")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "depth noise seed")->capture_default_str();
+  cmd->add_option("--radius", args->radius_m, "camera distance from the look-at point (m)")->capture_default_str();
+  cmd->add_option("--elevation", args->elevation_deg, "view elevation above horizontal (deg)")->capture_default_str();
+  cmd->add_option("--azimuth", args->azimuth_deg, "azimuth of the first view (deg; 180 = robot side)")
+      ->capture_default_str();
+  cmd->add_option("--look-at", args->look_at, "look-at point \"x y z\" (m, world)")->capture_default_str();
+  cmd->add_flag("--no-start-view", args->no_start_view, "do not use the view at the start (home) pose");
+  cmd->add_option("--vertices", args->vertices, "target vertices per object mesh (0 = Poisson's own)")
+      ->capture_default_str();
+  cmd->add_option("--voxel", args->voxel_m, "fusion voxel edge (m)")->capture_default_str();
+  cmd->add_option("--poisson-depth", args->poisson_depth, "Poisson octree depth")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "objects meshed in parallel")->capture_default_str();
+  cmd->callback([args] { run_perceive(*args); });
+}
+
+}  // namespace gift_cli

@@ -1,0 +1,60 @@
+// scan_scene through the MuJoCo robot (OSMesa renders: not `fast`): the block of
+// scenes/table.xml is found and meshed close to its true surface; views the
+// arm cannot reach are skipped with a warning, not a crash.
+#include <gtest/gtest.h>
+
+#include "gift/mesh/mesh_validation.h"
+#include "gift/perception/scene_scan.h"
+#include "sim/backend/mujoco_robot.h"
+#include "sim/perception/oracle_scan.h"
+#include "sim/perception/scan_evaluation.h"
+#include "sim/world/mjcf_model.h"
+
+namespace {
+
+std::string source(const std::string& rel) { return std::string(GIFT_SOURCE_DIR) + "/" + rel; }
+
+TEST(ScanScene, FindsTheTableBlockWithNoiseOn) {
+  const sim::ModelPtr model = sim::load_mjcf_file(source("scenes/table.xml"));
+  sim::MujocoRobotOptions options;
+  options.camera_options.width = 320;
+  options.camera_options.height = 240;
+  sim::MujocoRobot robot(model, options);
+  ASSERT_TRUE(robot.start().ok());
+  gift::ScanOptions scan_options;
+  scan_options.views.views = 3;
+  scan_options.views.look_at_W = {0.5, 0.08, 0.05};
+  const gift::SceneScan scan = gift::scan_scene(robot, scan_options);
+  EXPECT_GE(scan.views_used, 3);
+  ASSERT_EQ(scan.objects.size(), 1u) << (scan.warnings.empty() ? "" : scan.warnings.front());
+  EXPECT_TRUE(gift::validate_mesh(scan.objects[0].mesh_W).is_valid_for_spectral());
+  mj_forward(model.get(), robot.data());
+  const sim::ScanEvaluation ev = sim::evaluate_scan(scan, sim::oracle_scan(model.get(), robot.data()));
+  EXPECT_EQ(ev.objects_matched, 1);
+  EXPECT_LT(ev.chamfer_mean_m, 0.002);
+  EXPECT_LT(ev.chamfer_p95_m, 0.005);
+  // Back at the start pose.
+  gift::RobotState state;
+  ASSERT_TRUE(robot.read_state(state).ok());
+  EXPECT_LT((state.X_WG.translation() - Eigen::Vector3d(0.55, 0, 0.45)).norm(), 0.003);
+}
+
+TEST(ScanScene, UnreachableViewsAreSkippedWithAWarning) {
+  const sim::ModelPtr model = sim::load_mjcf_file(source("scenes/table.xml"));
+  sim::MujocoRobotOptions options;
+  options.camera_options.width = 160;
+  options.camera_options.height = 120;
+  sim::MujocoRobot robot(model, options);
+  ASSERT_TRUE(robot.start().ok());
+  gift::ScanOptions scan_options;
+  scan_options.views.views = 2;
+  scan_options.views.radius_m = 2.5;  // far beyond the arm's reach
+  scan_options.views.move_duration_s = 0.5;
+  const gift::SceneScan scan = gift::scan_scene(robot, scan_options);
+  int skipped = 0;
+  for (const std::string& w : scan.warnings) skipped += w.find("skipped") != std::string::npos;
+  EXPECT_EQ(skipped, 2);
+  EXPECT_EQ(scan.views_used, 1);  // the start view only
+}
+
+}  // namespace
