@@ -76,8 +76,11 @@ target_link_libraries(gift PRIVATE ${urdfdom_LIBRARIES})
 # must not meet the OSMesa renderer in one process.
 find_package(PCL 1.10 REQUIRED COMPONENTS common search kdtree filters features sample_consensus
                                           segmentation surface)
+# (Boost, FLANN, Eigen headers are in the default paths; an explicit /usr/include breaks #include_next.)
+set(GIFT_PCL_INCLUDE_DIRS ${PCL_INCLUDE_DIRS})
+list(FILTER GIFT_PCL_INCLUDE_DIRS INCLUDE REGEX "pcl")
 set_source_files_properties(perception/cloud_steps.cc perception/poisson_mesher.cc PROPERTIES
-                            INCLUDE_DIRECTORIES "${PCL_INCLUDE_DIRS}")
+                            INCLUDE_DIRECTORIES "${GIFT_PCL_INCLUDE_DIRS}")
 find_library(GIFT_FLANN_LIBRARY flann_cpp)
 foreach(lib common search kdtree octree filters features sample_consensus segmentation surface)
   find_library(GIFT_PCL_${lib}_LIBRARY pcl_${lib} REQUIRED)

@@ -17,6 +17,7 @@ add_library(sim STATIC
   perception/oracle_scan.cc
   perception/scene_loader.cc
   perception/scan_evaluation.cc
+  perception/object_reconstruction.cc
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC gift mujoco::mujoco)
@@ -53,6 +54,8 @@ target_compile_definitions(gift_cli PRIVATE GIFT_SOURCE_DIR="${PROJECT_SOURCE_DI
 # Scenes with generated objects (sim/perception/scene_loader.h) default to this build's objects.
 set_source_files_properties(perception/scene_loader.cc PROPERTIES
   COMPILE_DEFINITIONS GIFT_OBJECTS_DIR="${CMAKE_BINARY_DIR}/objects")
+set_source_files_properties(perception/object_reconstruction.cc PROPERTIES
+  COMPILE_DEFINITIONS GIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The generated category objects (gift objects generate): built with
 # everything, into <build>/objects, regenerated when the program changes.

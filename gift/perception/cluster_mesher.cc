@@ -1,13 +1,16 @@
 #include "gift/perception/cluster_mesher.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include <Eigen/Geometry>
 
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_repair.h"
 #include "gift/mesh/mesh_validation.h"
+#include "gift/perception/point_tree.h"
 
 namespace gift {
 namespace {
@@ -96,25 +99,85 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
   } else if (options.close_bottom) {
     out.notes.push_back("no table plane: the bottom is Poisson's guess");
   }
+  using Clock = std::chrono::steady_clock;
+  auto t = Clock::now();
+  auto took = [&t]() {
+    const double s = std::chrono::duration<double>(Clock::now() - t).count();
+    t = Clock::now();
+    char buf[32];
+    std::snprintf(buf, sizeof buf, " (%.3f s)", s);
+    return std::string(buf);
+  };
   try {
     TriangleMesh raw = poisson_surface(P, N, options.poisson);
     if (raw.num_faces() == 0) {
       out.notes.push_back("failed: Poisson produced no surface");
       return out;
     }
-    out.notes.push_back("Poisson: " + std::to_string(raw.num_vertices()) + " vertices");
+    out.notes.push_back("Poisson: " + std::to_string(P.cols()) + " points -> " + std::to_string(raw.num_vertices()) +
+                        " vertices" + took());
     RepairOptions repair;
     repair.keep_largest_component = true;
     repair.fill_holes_max_edges = 200;
     RepairResult repaired = repair_mesh(raw, repair);
     TriangleMesh mesh = std::move(repaired.mesh);
+    out.notes.push_back("repaired" + took());
+    if (options.trim_distance_m > 0) {
+      // Where the data do not support the surface (Poisson closing an open
+      // cloud far from any point), cut it and let the hole filling close it.
+      const PointTree tree(P);
+      std::vector<char> far(size_t(mesh.num_vertices()), 0);
+      std::vector<int> idx;
+      std::vector<double> d2;
+      int n_far = 0;
+      for (int v = 0; v < mesh.num_vertices(); ++v) {
+        tree.nearest(mesh.V.row(v).transpose(), 1, idx, d2);
+        far[size_t(v)] = d2.empty() || d2[0] > options.trim_distance_m * options.trim_distance_m;
+        n_far += far[size_t(v)];
+      }
+      // Only a modest cut is refilled (hole filling over most of a surface
+      // gives meshes the remesher cannot handle); otherwise keep Poisson's.
+      if (n_far > 0 && n_far > options.trim_max_fraction * mesh.num_vertices()) {
+        out.notes.push_back("not trimmed: " + std::to_string(n_far) + " of " + std::to_string(mesh.num_vertices()) +
+                            " vertices are far from the data (the cloud is too incomplete)");
+      } else if (n_far > 0) {
+        TriangleMesh trimmed;
+        trimmed.name = mesh.name;
+        trimmed.V = mesh.V;
+        std::vector<Eigen::Vector3i> faces;
+        for (int f = 0; f < mesh.num_faces(); ++f)
+          if (!far[size_t(mesh.F(f, 0))] && !far[size_t(mesh.F(f, 1))] && !far[size_t(mesh.F(f, 2))])
+            faces.push_back(mesh.F.row(f).transpose());
+        trimmed.F.resize(Eigen::Index(faces.size()), 3);
+        for (size_t f = 0; f < faces.size(); ++f) trimmed.F.row(Eigen::Index(f)) = faces[f].transpose();
+        RepairOptions fill = repair;
+        fill.fill_holes_max_edges = 100000;
+        bool used = false;
+        if (trimmed.num_faces() > 0) {
+          try {
+            RepairResult r = repair_mesh(trimmed, fill);
+            const MeshReport rep = validate_mesh(r.mesh);
+            if (rep.is_closed() && rep.is_valid_for_spectral()) {
+              mesh = std::move(r.mesh);
+              used = true;
+            }
+          } catch (const InputError&) {
+          }
+        }
+        out.notes.push_back(std::string(used ? "trimmed " : "trimming failed, kept untrimmed: ") +
+                            std::to_string(n_far) + " vertices farther than " +
+                            std::to_string(int(std::lround(1000 * options.trim_distance_m))) +
+                            " mm from the data" + took());
+      }
+    }
     if (options.target_vertices > 0) {
       RemeshOptions remesh;
       remesh.target_vertices = options.target_vertices;
       remesh.sharp_edge_deg = 0.0;  // Poisson surfaces are smooth: no feature lines
+      remesh.max_attempts = 3;      // (each run costs ~0.2 s per object)
       RemeshResult r = remesh_to_vertex_count(mesh, remesh);
       mesh = std::move(r.mesh);
-      out.notes.push_back("remeshed to " + std::to_string(mesh.num_vertices()) + " vertices");
+      out.notes.push_back("remeshed to " + std::to_string(mesh.num_vertices()) + " vertices" + took());
     }
     const MeshReport report = validate_mesh(mesh);
     if (!report.is_valid_for_spectral() || !report.is_closed()) {

@@ -19,6 +19,11 @@ struct ClusterMeshOptions {
   double table_clearance_m = 0.004;
   double bottom_spacing_m = 0.002;  // grid pitch of the added bottom points
   PoissonOptions poisson;
+  // Trimming: Poisson faces with a corner farther than this from every input
+  // point (bottom points included) are cut away, the holes filled (CGAL
+  // fairing) and the result kept if it is closed; 0 = no trimming.
+  double trim_distance_m = 0.004;
+  double trim_max_fraction = 0.3;   // trim only if at most this fraction of vertices is cut
   int target_vertices = 2200;       // 0 = keep the repaired Poisson mesh
 };
 

@@ -1,56 +1,101 @@
 #include "gift/perception/object_frame.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include "gift/core/error.h"
 
 namespace gift {
+namespace {
+
+double cross2(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// Counter-clockwise convex hull (Andrew's monotone chain).
+std::vector<Eigen::Vector2d> hull2(std::vector<Eigen::Vector2d> p) {
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3) return p;
+  std::vector<Eigen::Vector2d> h(2 * p.size());
+  size_t k = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross2(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+}  // namespace
 
 ObjectFrame object_frame(const TriangleMesh& mesh_W, const Eigen::Vector3d& up_W) {
+  if (!(up_W.norm() > 0)) throw InputError("object frame 'up' direction", "must be non-zero");
   double area = 0.0, volume = 0.0;
   Eigen::Vector3d area_moment = Eigen::Vector3d::Zero();    // sum A_f * centroid_f
   Eigen::Vector3d volume_moment = Eigen::Vector3d::Zero();  // sum V_tet * centroid_tet
-  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();         // integral of x x^T dA
   for (int f = 0; f < mesh_W.num_faces(); ++f) {
     const Eigen::Vector3d a = mesh_W.V.row(mesh_W.F(f, 0)).transpose();
     const Eigen::Vector3d b = mesh_W.V.row(mesh_W.F(f, 1)).transpose();
     const Eigen::Vector3d c = mesh_W.V.row(mesh_W.F(f, 2)).transpose();
     const double A = 0.5 * (b - a).cross(c - a).norm();
-    const Eigen::Vector3d s = a + b + c;
     area += A;
-    area_moment += A * s / 3.0;
-    // Exact over the triangle (mid-edge quadrature): (A/12)(a a^T + b b^T + c c^T + s s^T).
-    second += (A / 12.0) * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
-    // Tetrahedron (origin, a, b, c): volume det[a b c] / 6, centroid s / 4.
+    area_moment += A * (a + b + c) / 3.0;
+    // Tetrahedron (origin, a, b, c): volume det[a b c] / 6, centroid (a + b + c) / 4.
     const double v = a.dot(b.cross(c)) / 6.0;
     volume += v;
-    volume_moment += v * s / 4.0;
+    volume_moment += v * (a + b + c) / 4.0;
   }
   if (!(area > 0) || !std::isfinite(area)) {
     throw InputError("mesh '" + mesh_W.name + "'", "has no faces of positive area",
                      "an object frame needs a surface");
   }
-  const Eigen::Vector3d surface_centroid = area_moment / area;
   const bool closed_volume = volume > 1e-12 * std::pow(area, 1.5);
-  const Eigen::Vector3d origin = closed_volume ? Eigen::Vector3d(volume_moment / volume) : surface_centroid;
-  const Eigen::Matrix3d cov = second / area - surface_centroid * surface_centroid.transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  const Eigen::Matrix3d E = eig.eigenvectors();  // columns, ascending eigenvalues
-  const Eigen::Vector3d up = up_W.normalized();
+  const Eigen::Vector3d origin =
+      closed_volume ? Eigen::Vector3d(volume_moment / volume) : Eigen::Vector3d(area_moment / area);
 
-  int iz = 0;
-  for (int i = 1; i < 3; ++i)
-    if (std::abs(E.col(i).dot(up)) > std::abs(E.col(iz).dot(up))) iz = i;
-  Eigen::Vector3d z = E.col(iz);
-  if (z.dot(up) < 0) z = -z;
-  const int i1 = (iz + 1) % 3, i2 = (iz + 2) % 3;
-  auto extent = [&](const Eigen::Vector3d& axis) {
-    const Eigen::VectorXd t = mesh_W.V * axis;
-    return t.maxCoeff() - t.minCoeff();
-  };
-  Eigen::Vector3d x = extent(E.col(i1)) >= extent(E.col(i2)) ? E.col(i1) : E.col(i2);
+  // z = up; the footprint (vertices projected along z) in a plane basis e1, e2.
+  const Eigen::Vector3d z = up_W.normalized();
+  const Eigen::Vector3d e1 =
+      (std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(z).normalized();
+  const Eigen::Vector3d e2 = z.cross(e1);
+  std::vector<Eigen::Vector2d> footprint;
+  footprint.reserve(size_t(mesh_W.num_vertices()));
+  for (int i = 0; i < mesh_W.num_vertices(); ++i) {
+    const Eigen::Vector3d p = mesh_W.V.row(i).transpose();
+    footprint.emplace_back(p.dot(e1), p.dot(e2));
+  }
+  // Minimum-area bounding rectangle (its sides lie along a hull edge):
+  // x along its longer side.
+  const std::vector<Eigen::Vector2d> hull = hull2(footprint);
+  Eigen::Vector2d best_dir(1, 0);
+  double best_area = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d edge = hull[(i + 1) % hull.size()] - hull[i];
+    if (edge.norm() < 1e-15) continue;
+    const Eigen::Vector2d u = edge.normalized(), v(-u.y(), u.x());
+    double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
+    for (const auto& q : hull) {
+      u0 = std::min(u0, q.dot(u)), u1 = std::max(u1, q.dot(u));
+      v0 = std::min(v0, q.dot(v)), v1 = std::max(v1, q.dot(v));
+    }
+    const double a = (u1 - u0) * (v1 - v0);
+    if (a < best_area * (1 - 1e-9)) {
+      best_area = a;
+      best_dir = (u1 - u0) >= (v1 - v0) ? u : v;
+    }
+  }
+  Eigen::Vector3d x = best_dir.x() * e1 + best_dir.y() * e2;
   // Sign of x: its first coordinate of magnitude > 1e-6 is positive.
   for (int k = 0; k < 3; ++k) {
     if (std::abs(x[k]) > 1e-6) {
@@ -58,11 +103,13 @@ ObjectFrame object_frame(const TriangleMesh& mesh_W, const Eigen::Vector3d& up_W
       break;
     }
   }
-  x = (x - x.dot(z) * z).normalized();
   const Eigen::Vector3d y = z.cross(x);
   Eigen::Matrix3d R;
   R << x, y, z;
-
+  auto extent = [&](const Eigen::Vector3d& axis) {
+    const Eigen::VectorXd t = mesh_W.V * axis;
+    return t.maxCoeff() - t.minCoeff();
+  };
   ObjectFrame out;
   out.X_WO = DualQuaternion::from_position_quaternion(origin, Eigen::Quaterniond(R).normalized());
   out.size_m = Eigen::Vector3d(extent(x), extent(y), extent(z));

@@ -15,11 +15,12 @@ struct ObjectFrame {
 };
 
 // Origin: the centroid of the enclosed volume (a closed mesh; if the signed
-// volume is not positive, the area-weighted surface centroid). Axes: the
-// eigenvectors of the area-weighted covariance of the surface (exact for a
-// triangle, via its vertices and mid-edge points); z the one closest to
-// up_W (flipped to point along it), x the larger-extent one of the other
-// two (sign: its first non-negligible coordinate positive), y = z x x.
+// volume is not positive, the area-weighted surface centroid). Axes: z =
+// up_W (the table normal: objects stand on the table); x along the longer
+// side of the minimum-area rectangle around the footprint (the vertices
+// projected along z; for an elongated object its principal horizontal axis,
+// and well defined for square or round ones where principal axes are not),
+// sign: its first non-negligible coordinate positive; y = z x x.
 // Throws InputError if the mesh has no faces of positive area.
 ObjectFrame object_frame(const TriangleMesh& mesh_W,
                          const Eigen::Vector3d& up_W = Eigen::Vector3d::UnitZ());

@@ -1,5 +1,7 @@
 #include "gift/perception/poisson_mesher.h"
 
+#include <mutex>
+
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/surface/poisson.h>
@@ -26,6 +28,10 @@ TriangleMesh poisson_surface(const Eigen::Matrix3Xd& points, const Eigen::Matrix
     p.normal_y = float(normals(1, i));
     p.normal_z = float(normals(2, i));
   }
+  // PCL's Poisson (Kazhdan's v2 code) keeps static allocator state: one
+  // reconstruction at a time per process (threads mesh the other steps).
+  static std::mutex poisson_mutex;
+  const std::lock_guard<std::mutex> lock(poisson_mutex);
   pcl::Poisson<pcl::PointNormal> poisson;
   poisson.setDepth(options.depth);
   poisson.setPointWeight(float(options.point_weight));

@@ -19,7 +19,8 @@ struct PoissonOptions {
 // points, normals: 3 x n (normals unit, outward). The raw output: may have
 // several components or a non-manifold spot; repair it (gift/mesh). Throws
 // InputError if there are fewer than 10 points; returns an empty mesh if
-// the reconstruction produced no triangle.
+// the reconstruction produced no triangle. Thread-safe: calls are
+// serialised (PCL's Poisson has static state).
 TriangleMesh poisson_surface(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
                              const PoissonOptions& options = {});
 

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdio>
+#include <ctime>
 #include <thread>
 
 #include "gift/core/error.h"
@@ -117,10 +118,29 @@ std::vector<DualQuaternion> plan_views(const ViewPlanOptions& o) {
   if (!(o.elevation_deg > 0) || !(o.elevation_deg <= 90))
     throw InputError("view elevation", "must be in (0, 90] deg");
   if (!o.look_at_W.allFinite()) throw InputError("view look-at point", "must be finite");
+  if (!(o.arc_deg >= 0) || !(o.arc_deg <= 360)) throw InputError("view arc", "must be in [0, 360] deg");
+  const int n = o.azimuths_deg.empty() ? o.views : int(o.azimuths_deg.size());
+  if (!o.elevations_deg.empty() && int(o.elevations_deg.size()) != n) {
+    throw InputError("view elevations", std::to_string(o.elevations_deg.size()) + " given for " +
+                                            std::to_string(n) + " views", "give one per view or none");
+  }
+  for (double e : o.elevations_deg)
+    if (!(e > 0) || !(e <= 90)) throw InputError("view elevation", "must be in (0, 90] deg");
   std::vector<DualQuaternion> out;
-  const double el = o.elevation_deg * M_PI / 180.0;
-  for (int k = 0; k < o.views; ++k) {
-    const double az = (o.azimuth_start_deg + 360.0 * k / o.views) * M_PI / 180.0;
+  for (int k = 0; k < n; ++k) {
+    const double el = (o.elevations_deg.empty() ? o.elevation_deg : o.elevations_deg[size_t(k)]) * M_PI / 180.0;
+    double az_deg = 0.0;
+    if (!o.azimuths_deg.empty()) {
+      az_deg = o.azimuths_deg[size_t(k)];
+    } else if (n == 1) {
+      az_deg = o.azimuth_centre_deg;
+    } else if (o.arc_deg >= 360.0) {
+      az_deg = o.azimuth_centre_deg + 360.0 * k / n;
+    } else {
+      az_deg = o.azimuth_centre_deg - 0.5 * o.arc_deg + o.arc_deg * k / (n - 1);
+    }
+    if (!std::isfinite(az_deg)) throw InputError("view azimuth", "must be finite");
+    const double az = az_deg * M_PI / 180.0;
     const Eigen::Vector3d rho(std::cos(az), std::sin(az), 0.0);  // horizontal, centre -> camera
     const Eigen::Vector3d p = o.look_at_W + o.radius_m * (std::cos(el) * rho + std::sin(el) * Eigen::Vector3d::UnitZ());
     const Eigen::Vector3d z = (o.look_at_W - p).normalized();
@@ -138,6 +158,7 @@ std::vector<DualQuaternion> plan_views(const ViewPlanOptions& o) {
 
 SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOptions& o) {
   const auto t0 = Clock::now();
+  const std::clock_t c0 = std::clock();
   check_options(o);
   if (views.empty()) throw InputError("depth views", "none given", "capture at least one depth image");
   SceneScan scan;
@@ -149,7 +170,13 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   fo.workspace_max_W = o.workspace_max_W;
   fo.border_margin_px = o.border_margin_px;
   fo.voxel_m = o.voxel_m;
+  auto t_step = Clock::now();
+  auto step = [&](const char* name) {
+    scan.step_s.emplace_back(name, seconds_since(t_step));
+    t_step = Clock::now();
+  };
   const FusedCloud fused = fuse_views(views, fo);
+  step("fuse");
   for (size_t v = 0; v < views.size(); ++v) {
     if (fused.valid_pixels[v] == 0) {
       scan.warnings.push_back("view " + std::to_string(v) + ": no valid depth (every pixel empty or out of range)");
@@ -161,6 +188,7 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   }
   auto finish = [&]() {
     scan.process_s = seconds_since(t0);
+    scan.process_cpu_s = double(std::clock() - c0) / CLOCKS_PER_SEC;
     return scan;
   };
   if (fused.size() == 0) {
@@ -168,31 +196,32 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
     return finish();
   }
 
-  // Fusion: statistical outlier removal.
-  const std::vector<int> inliers = statistical_inliers(fused.points_W, o.outlier_neighbours, o.outlier_std_ratio);
-  Eigen::Matrix3Xd points = select(fused.points_W, inliers);
-  Eigen::Matrix3Xd viewpoints = select(fused.viewpoints_W, inliers);
-  std::vector<std::uint64_t> seen = select(fused.seen_by, inliers);
-  std::vector<std::uint64_t> border = select(fused.on_border, inliers);
-
-  // Table.
-  const PlaneFit plane = fit_plane_ransac(points, o.table_normal_hint_W, o.table_max_tilt_deg,
+  // Table: RANSAC on the whole cloud (robust to outliers by construction).
+  const PlaneFit plane = fit_plane_ransac(fused.points_W, o.table_normal_hint_W, o.table_max_tilt_deg,
                                           o.plane_distance_m, o.plane_max_iterations);
   std::vector<int> above;
   if (plane.found) {
     scan.table_plane_W = plane.plane_W;
-    for (Eigen::Index i = 0; i < points.cols(); ++i)
-      if (plane.plane_W.head<3>().dot(points.col(i)) + plane.plane_W[3] > o.table_clearance_m)
+    for (Eigen::Index i = 0; i < fused.points_W.cols(); ++i)
+      if (plane.plane_W.head<3>().dot(fused.points_W.col(i)) + plane.plane_W[3] > o.table_clearance_m)
         above.push_back(int(i));
   } else {
-    scan.warnings.push_back("no table plane found in " + std::to_string(points.cols()) +
+    scan.warnings.push_back("no table plane found in " + std::to_string(fused.points_W.cols()) +
                             " points: objects are not separated from a support and have no closed bottom");
-    for (Eigen::Index i = 0; i < points.cols(); ++i) above.push_back(int(i));
+    for (Eigen::Index i = 0; i < fused.points_W.cols(); ++i) above.push_back(int(i));
   }
-  const Eigen::Matrix3Xd object_points = select(points, above);
-  const Eigen::Matrix3Xd object_viewpoints = select(viewpoints, above);
-  seen = select(seen, above);
-  border = select(border, above);
+  step("plane");
+  // Fusion, continued: statistical outlier removal on what is above the table.
+  const Eigen::Matrix3Xd above_points = select(fused.points_W, above);
+  const std::vector<int> inliers = statistical_inliers(above_points, o.outlier_neighbours, o.outlier_std_ratio);
+  std::vector<int> keep;
+  keep.reserve(inliers.size());
+  for (int i : inliers) keep.push_back(above[size_t(i)]);
+  const Eigen::Matrix3Xd object_points = select(fused.points_W, keep);
+  const Eigen::Matrix3Xd object_viewpoints = select(fused.viewpoints_W, keep);
+  const std::vector<std::uint64_t> seen = select(fused.seen_by, keep);
+  const std::vector<std::uint64_t> border = select(fused.on_border, keep);
+  step("outliers");
   if (int(object_points.cols()) < o.min_cluster_points) {
     scan.warnings.push_back("no objects: " + std::to_string(object_points.cols()) +
                             " points above the table (fewer than min_cluster_points = " +
@@ -201,6 +230,7 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   }
   const Eigen::Matrix3Xd object_normals =
       estimate_normals(object_points, object_viewpoints, o.normal_neighbours, o.threads);
+  step("normals");
 
   // Clustering.
   std::vector<Cluster> clusters = cluster_points(object_points, o, scan.warnings);
@@ -216,6 +246,7 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
     kept.push_back(std::move(c));
   }
 
+  step("cluster");
   // Meshing, objects in parallel.
   ClusterMeshOptions mo;
   mo.close_bottom = o.close_bottom;
@@ -225,7 +256,9 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   mo.poisson.depth = o.poisson_depth;
   mo.poisson.point_weight = o.poisson_point_weight;
   mo.poisson.samples_per_node = o.poisson_samples_per_node;
+  mo.poisson.threads = o.threads;
   mo.target_vertices = o.target_vertices;
+  mo.trim_distance_m = o.trim_distance_m;
   std::vector<ClusterMesh> meshes(kept.size());
   std::atomic<size_t> next{0};
   auto worker = [&]() {
@@ -239,6 +272,7 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (auto& th : pool) th.join();
+  step("mesh");
 
   const Eigen::Vector3d up = plane.found ? Eigen::Vector3d(plane.plane_W.head<3>()) : o.table_normal_hint_W.normalized();
   for (size_t i = 0; i < kept.size(); ++i) {
@@ -253,6 +287,7 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
     }
     PerceivedObject obj;
     obj.mesh_W = std::move(meshes[i].mesh);
+    obj.notes = meshes[i].notes;
     obj.points_W = select(object_points, c.index);
     obj.normals_W = select(object_normals, c.index);
     const ObjectFrame frame = object_frame(obj.mesh_W, up);
@@ -320,10 +355,35 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   const DualQuaternion X_CG = X_GC.conjugate();
   if (options.views.include_start_view) images.push_back(first);
   for (size_t k = 0; k < targets.size(); ++k) {
-    const DualQuaternion X_WG_goal = (targets[k] * X_CG).normalized();
-    s = move_to_pose(robot, X_WG_goal, options.views.move_duration_s);
-    if (!s.ok()) {
+    // Any roll about the optical axis sees the same: take the one whose TCP
+    // orientation is closest to the start (keeps the wrist joints mid-range).
+    DualQuaternion X_WG_goal;
+    double best_angle = 1e9;
+    for (int r = 0; r < 36; ++r) {
+      const DualQuaternion roll = DualQuaternion::from_rotation(
+          Eigen::Quaterniond(Eigen::AngleAxisd(r * M_PI / 18.0, Eigen::Vector3d::UnitZ())));
+      const DualQuaternion candidate = (targets[k] * roll * X_CG).normalized();
+      const double angle = rotation_angle_between(candidate, start.X_WG);
+      if (angle < best_angle) {
+        best_angle = angle;
+        X_WG_goal = candidate;
+      }
+    }
+    TrackingReport report;
+    s = move_to_pose(robot, X_WG_goal, options.views.move_duration_s, &report);
+    const bool close_enough =
+        s.code == StatusCode::kTimeout && report.final_position_error_m <= options.views.accept_position_m &&
+        report.final_rotation_error_rad <= options.views.accept_rotation_deg * M_PI / 180.0;
+    if (!s.ok() && !close_enough) {
       warnings.push_back("view " + std::to_string(k) + " skipped: " + s.message());
+      // Back to the start joints (a joint-space move cannot get stuck at a
+      // task-space singularity or limit) before the next view.
+      RobotState now;
+      if (robot.read_state(now).ok() && now.joints.q.size() == start.joints.q.size()) {
+        const Status back = robot.follow_joint_trajectory(
+            {{0.0, now.joints.q}, {options.views.move_duration_s, start.joints.q}});
+        if (!back.ok()) warnings.push_back("could not return to the start joints: " + back.message());
+      }
       continue;
     }
     if (options.views.settle_s > 0) robot.wait(options.views.settle_s);
@@ -336,7 +396,10 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
     images.push_back(std::move(image));
   }
   if (options.return_to_start) {
-    s = move_to_pose(robot, start.X_WG, options.views.move_duration_s);
+    RobotState now;
+    s = robot.read_state(now);
+    if (s.ok() && now.joints.q.size() == start.joints.q.size())
+      s = robot.follow_joint_trajectory({{0.0, now.joints.q}, {options.views.move_duration_s, start.joints.q}});
     if (!s.ok()) warnings.push_back("could not return to the start pose: " + s.message());
   }
   const double render_s = seconds_since(t0);

@@ -30,6 +30,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -47,16 +48,17 @@ struct PerceivedObject {
   TriangleMesh mesh_W;               // world frame, watertight, manifold, 1 component
   Eigen::Matrix3Xd points_W;         // 3 x n, the fused cloud of this object (no table points)
   Eigen::Matrix3Xd normals_W;        // 3 x n, unit, pointing out of the object (to the cameras)
-  // Pose frame O: origin at the centroid of the enclosed volume of mesh_W;
-  // axes the principal axes of the mesh surface (area-weighted covariance),
-  // z the one closest to the table normal (pointing up), x the remaining
-  // one of larger extent, y = z x x.
+  // Pose frame O (gift/perception/object_frame.h): origin at the centroid of
+  // the enclosed volume of mesh_W; z the table normal (up); x along the
+  // longer side of the minimum-area rectangle around the footprint (the
+  // principal horizontal axis of an elongated object); y = z x x.
   DualQuaternion X_WO;
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // extents of mesh_W along X_WO's x, y, z
   // What is missing or doubtful about this object ("cut by the image border
   // in every view that sees it: its far side is a guess"). Empty when fine.
   std::vector<std::string> warnings;
   bool cut_by_border = false;        // touches the image border in every view that sees it
+  std::vector<std::string> notes;    // how the mesh was made (steps, sizes, seconds)
 };
 
 struct SceneScan {
@@ -69,6 +71,10 @@ struct SceneScan {
   int views_used = 0;     // views that contributed points
   double render_s = 0.0;  // wall time capturing the views (scan_scene: incl. moving to them)
   double process_s = 0.0; // wall time of process_views
+  double process_cpu_s = 0.0;  // CPU time of process_views, all threads (load-independent-ish)
+  // Wall time of each step of process_views ("fuse", "outliers", "plane",
+  // "normals", "cluster", "mesh"), in order, for benchmarks.
+  std::vector<std::pair<std::string, double>> step_s;
 };
 
 struct PerceptionOptions {
@@ -116,20 +122,39 @@ struct PerceptionOptions {
   int poisson_depth = 7;               // octree depth of the Poisson solve
   double poisson_point_weight = 4.0;   // screening weight (0 = unscreened Poisson)
   double poisson_samples_per_node = 2.0;
+  double trim_distance_m = 0.004;      // cut Poisson surface this far from the data, refill (0 = off)
   int target_vertices = 2200;          // remeshed vertex count (0 = keep the Poisson mesh)
   int threads = 2;                     // objects meshed in parallel
 };
 
 // Views around and above a look-at point, for the wrist camera.
+// Views around and above a look-at point, for the wrist camera. Default:
+// four views on the robot's side of the objects (azimuths 90, 150, 210,
+// 270 deg) at 45 deg elevation: low enough that vertical walls are seen
+// under less than the sensor's 60 deg grazing limit (depth_noise.h), and
+// reachable by the iiwa (views from the far side need the wrist past its
+// joint 6 limit) -- plus the start (home) view from above.
 struct ViewPlanOptions {
-  int views = 4;                        // number of views on the circle (>= 1)
-  double radius_m = 0.42;               // camera distance from the look-at point
-  double elevation_deg = 55.0;          // camera above the look-at point's horizontal plane
-  double azimuth_start_deg = 180.0;     // first view: camera on the robot side (-x of the centre)
+  int views = 4;                        // number of views (>= 1)
+  // Views spread evenly over an arc of azimuths (deg, about the look-at
+  // point's vertical; 180 = the robot's side, -x of the centre), both ends
+  // included; one view sits at the centre. arc 360 = a full circle (no end repeated).
+  double azimuth_centre_deg = 180.0;
+  double arc_deg = 180.0;
+  // Explicit view azimuths (deg) instead; elevations_deg optionally one per
+  // view (else elevation_deg).
+  std::vector<double> azimuths_deg;
+  std::vector<double> elevations_deg;
+  double radius_m = 0.40;               // camera distance from the look-at point
+  double elevation_deg = 45.0;          // camera above the look-at point's horizontal plane
   Eigen::Vector3d look_at_W{0.55, 0.0, 0.04};  // m, the workspace centre
   bool include_start_view = true;       // also capture where the robot is when the scan starts
   double move_duration_s = 1.5;         // robot time per move between views
   double settle_s = 0.1;                // robot time to hold before each capture
+  // A move that ends in kTimeout (did not settle) still gives a view when the
+  // TCP is this close to the goal (the image carries its own measured X_WC).
+  double accept_position_m = 0.005;
+  double accept_rotation_deg = 2.0;
 };
 
 struct ScanOptions {
@@ -155,8 +180,10 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
 // Plans the views, moves the camera to each through the robot (gift/robot/
 // move_to.h; the TCP goal is X_WC_goal * X_CG with X_CG measured from a
 // first capture at the start pose), captures, and runs process_views.
-// Views the robot cannot reach (any non-ok Status) are skipped with a
-// warning; so are failed captures. Throws InputError on bad options only: a
+// Views the robot cannot reach (any non-ok Status but a timeout close to
+// the goal) are skipped with a warning, and the arm goes back to its start
+// joint configuration (joint-space move) before the next view; failed
+// captures are skipped too. Throws InputError on bad options only: a
 // robot that gives no usable view yields a result without objects whose
 // warnings say so.
 SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options = {});

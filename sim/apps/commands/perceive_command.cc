@@ -4,6 +4,7 @@
 // pipeline (gift/perception/scene_scan.h), writes one mesh per detected
 // object and scores them against the model's true geometry.
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,8 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -35,15 +38,19 @@ struct PerceiveArgs {
   std::string objects_dir = sim::default_objects_dir();
   std::string perception = "camera";
   std::uint64_t seed = 1;
-  double radius_m = 0.42;
-  double elevation_deg = 55.0;
+  double radius_m = 0.40;
+  double elevation_deg = 45.0;
   double azimuth_deg = 180.0;
+  double arc_deg = 180.0;
   std::string look_at = "0.55 0 0.04";
   bool no_start_view = false;
+  std::vector<double> azimuths_deg, elevations_deg;
   int vertices = 2200;
   double voxel_m = 0.002;
   int poisson_depth = 7;
   int threads = 2;
+  double settle_s = 0.0;
+  bool hold_objects = true;
 };
 
 Eigen::Vector3d parse_point(const std::string& text, const std::string& what) {
@@ -54,6 +61,24 @@ Eigen::Vector3d parse_point(const std::string& text, const std::string& what) {
     throw gift::InputError(what + " '" + text + "'", "must be three numbers \"x y z\" (m)");
   }
   return p;
+}
+
+// The object's fused cloud with its normals: ASCII PLY, x y z nx ny nz.
+void write_oriented_ply(const std::string& path, const gift::PerceivedObject& o) {
+  std::ofstream out(path);
+  if (!out) throw gift::InputError("--out '" + path + "'", "cannot be written");
+  out << "ply\nformat ascii 1.0\nelement vertex " << o.points_W.cols()
+      << "\nproperty float x\nproperty float y\nproperty float z\nproperty float nx\nproperty float ny\n"
+         "property float nz\nend_header\n";
+  for (Eigen::Index i = 0; i < o.points_W.cols(); ++i)
+    out << o.points_W(0, i) << ' ' << o.points_W(1, i) << ' ' << o.points_W(2, i) << ' ' << o.normals_W(0, i)
+        << ' ' << o.normals_W(1, i) << ' ' << o.normals_W(2, i) << '\n';
+}
+
+// The machine's 1-minute load average (timings are inflated on a loaded machine).
+double load_average() {
+  double l[1] = {0.0};
+  return getloadavg(l, 1) == 1 ? l[0] : -1.0;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -69,9 +94,12 @@ void run_perceive(const PerceiveArgs& args) {
   scan_options.views.views = args.views;
   scan_options.views.radius_m = args.radius_m;
   scan_options.views.elevation_deg = args.elevation_deg;
-  scan_options.views.azimuth_start_deg = args.azimuth_deg;
+  scan_options.views.azimuth_centre_deg = args.azimuth_deg;
+  scan_options.views.arc_deg = args.arc_deg;
   scan_options.views.look_at_W = parse_point(args.look_at, "--look-at");
   scan_options.views.include_start_view = !args.no_start_view;
+  scan_options.views.azimuths_deg = args.azimuths_deg;
+  scan_options.views.elevations_deg = args.elevations_deg;
   scan_options.perception.target_vertices = args.vertices;
   scan_options.perception.voxel_m = args.voxel_m;
   scan_options.perception.poisson_depth = args.poisson_depth;
@@ -87,7 +115,31 @@ void run_perceive(const PerceiveArgs& args) {
   sim::MujocoRobot robot(model, robot_options);
   const gift::Status started = robot.start();
   if (!started.ok()) throw std::runtime_error("robot start: " + started.message());
+  // Let the objects settle from the keyframe before looking (robot time).
+  if (args.settle_s > 0) {
+    const gift::Status settled = robot.wait(args.settle_s);
+    if (!settled.ok()) throw std::runtime_error("robot wait: " + settled.message());
+  }
   mj_forward(model.get(), robot.data());
+  if (args.hold_objects) {
+    // Perception measures a static scene: the free objects are held where they
+    // are for the scan. (MuJoCo 2.2.2 gives a flat mesh bottom on the table box
+    // a single contact point, so light flat objects rock and sink mm over the
+    // scan's ~10 s of robot motion.)
+    std::vector<std::pair<int, std::vector<double>>> held;
+    const mjModel* m = model.get();
+    for (int j = 0; j < m->njnt; ++j) {
+      if (m->jnt_type[j] != mjJNT_FREE) continue;
+      const int a = m->jnt_qposadr[j];
+      held.emplace_back(j, std::vector<double>(robot.data()->qpos + a, robot.data()->qpos + a + 7));
+    }
+    robot.set_pre_step([held](const mjModel* m, mjData* d) {
+      for (const auto& [j, q] : held) {
+        std::copy(q.begin(), q.end(), d->qpos + m->jnt_qposadr[j]);
+        std::fill(d->qvel + m->jnt_dofadr[j], d->qvel + m->jnt_dofadr[j] + 6, 0.0);
+      }
+    });
+  }
   const gift::SceneScan truth_before = sim::oracle_scan(model.get(), robot.data());
 
   gift::SceneScan scan;
@@ -100,6 +152,20 @@ void run_perceive(const PerceiveArgs& args) {
   }
   const double total_s = seconds_since(t_total);
   for (const std::string& w : scan.warnings) note("perceive: warning: " + w);
+  {
+    std::string steps = "perceive: process steps (s):";
+    char buf[64];
+    for (const auto& [name, s] : scan.step_s) {
+      std::snprintf(buf, sizeof buf, " %s %.3f", name.c_str(), s);
+      steps += buf;
+    }
+    note(steps);
+  }
+  for (const gift::PerceivedObject& o : scan.objects) {
+    std::string line = "perceive: " + o.label + ":";
+    for (const std::string& n : o.notes) line += " " + n + ";";
+    note(line);
+  }
   note("perceive: " + std::to_string(scan.objects.size()) + " objects from " +
        std::to_string(scan.views_used) + " views");
 
@@ -107,22 +173,34 @@ void run_perceive(const PerceiveArgs& args) {
   mj_forward(model.get(), robot.data());
   const gift::SceneScan truth = sim::oracle_scan(model.get(), robot.data());
   double moved_m = 0.0;
-  for (size_t i = 0; i < truth.objects.size() && i < truth_before.objects.size(); ++i)
-    moved_m = std::max(moved_m, (truth.objects[i].X_WO.translation() -
-                                 truth_before.objects[i].X_WO.translation()).norm());
-  if (moved_m > 0.001) note("perceive: warning: objects moved " + std::to_string(moved_m * 1000) + " mm during the scan");
+  for (size_t i = 0; i < truth.objects.size() && i < truth_before.objects.size(); ++i) {
+    const double d = (truth.objects[i].X_WO.translation() - truth_before.objects[i].X_WO.translation()).norm();
+    moved_m = std::max(moved_m, d);
+    if (d > 0.001) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "perceive: warning: %s moved %.1f mm during the scan",
+                    truth.objects[i].label.c_str(), 1000 * d);
+      note(buf);
+    }
+  }
   const sim::ScanEvaluation ev = sim::evaluate_scan(scan, truth);
 
   if (!args.out_dir.empty()) {
     std::filesystem::create_directories(args.out_dir);
     for (size_t i = 0; i < scan.objects.size(); ++i)
+    {
       gift::write_mesh(scan.objects[i].mesh_W, args.out_dir + "/object_" + std::to_string(i) + ".ply");
+      write_oriented_ply(args.out_dir + "/object_" + std::to_string(i) + "_cloud.ply", scan.objects[i]);
+    }
+    // The true surfaces at the end of the scan, for comparison.
+    for (const gift::PerceivedObject& o : truth.objects) gift::write_mesh(o.mesh_W, args.out_dir + "/truth_" + o.label + ".ply");
   }
 
   std::printf("objects_present %d\nobjects_detected %d\nobjects_matched %d\nspurious %d\nmissed %d\n",
               ev.objects_present, ev.objects_detected, ev.objects_matched, ev.spurious, ev.missed);
   std::printf("chamfer_mean_mm %.3f\nchamfer_p95_mm %.3f\n", 1000 * ev.chamfer_mean_m, 1000 * ev.chamfer_p95_m);
-  std::printf("render_s %.3f\nprocess_s %.3f\ntotal_s %.3f\n", scan.render_s, scan.process_s, total_s);
+  std::printf("render_s %.3f\nprocess_s %.3f\ntotal_s %.3f\nprocess_cpu_s %.3f  (load average %.1f)\n",
+              scan.render_s, scan.process_s, total_s, scan.process_cpu_s, load_average());
   for (const sim::MatchedObject& m : ev.matches) {
     const gift::PerceivedObject& o = scan.objects[size_t(m.detected)];
     std::printf("object_%d = %s  vertices %d  centroid_error_mm %.2f  chamfer_mean_mm %.2f  p95_mm %.2f  "
@@ -175,7 +253,14 @@ void run_perceive(const PerceiveArgs& args) {
                         {"chamfer_p95_mm", num(1000 * ev.chamfer_p95_m)},
                         {"render_s", scan.render_s},
                         {"process_s", scan.process_s},
+                        {"process_cpu_s", scan.process_cpu_s},
+                        {"load_average_1min", load_average()},
                         {"total_s", total_s},
+                        {"step_s", [&] {
+                           nlohmann::json steps = nlohmann::json::object();
+                           for (const auto& [name, s] : scan.step_s) steps[name] = s;
+                           return steps;
+                         }()},
                         {"objects_moved_mm", 1000 * moved_m},
                         {"table_plane_W", {pl[0], pl[1], pl[2], pl[3]}},
                         {"warnings", scan.warnings},
@@ -211,14 +296,25 @@ void add_perceive_command(CLI::App& root) {
   cmd->add_option("--seed", args->seed, "depth noise seed")->capture_default_str();
   cmd->add_option("--radius", args->radius_m, "camera distance from the look-at point (m)")->capture_default_str();
   cmd->add_option("--elevation", args->elevation_deg, "view elevation above horizontal (deg)")->capture_default_str();
-  cmd->add_option("--azimuth", args->azimuth_deg, "azimuth of the first view (deg; 180 = robot side)")
+  cmd->add_option("--azimuth", args->azimuth_deg, "centre of the views' azimuth arc (deg; 180 = robot side)")
       ->capture_default_str();
+  cmd->add_option("--arc", args->arc_deg, "azimuth arc the views spread over (deg; 360 = full circle)")
+      ->capture_default_str();
+  cmd->add_option("--azimuths", args->azimuths_deg, "explicit view azimuths (deg, comma separated; replaces --views)")
+      ->delimiter(',');
+  cmd->add_option("--elevations", args->elevations_deg, "per-view elevations (deg, comma separated)")
+      ->delimiter(',');
   cmd->add_option("--look-at", args->look_at, "look-at point \"x y z\" (m, world)")->capture_default_str();
   cmd->add_flag("--no-start-view", args->no_start_view, "do not use the view at the start (home) pose");
   cmd->add_option("--vertices", args->vertices, "target vertices per object mesh (0 = Poisson's own)")
       ->capture_default_str();
   cmd->add_option("--voxel", args->voxel_m, "fusion voxel edge (m)")->capture_default_str();
   cmd->add_option("--poisson-depth", args->poisson_depth, "Poisson octree depth")->capture_default_str();
+  cmd->add_option("--settle", args->settle_s, "robot time (s) the scene settles before the scan")
+      ->capture_default_str();
+  cmd->add_option("--hold-objects", args->hold_objects,
+                  "hold the free objects still during the scan (true|false)")
+      ->capture_default_str();
   cmd->add_option("--threads", args->threads, "objects meshed in parallel")->capture_default_str();
   cmd->callback([args] { run_perceive(*args); });
 }
