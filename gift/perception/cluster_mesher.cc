@@ -138,8 +138,14 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
       // Only a modest cut is refilled (hole filling over most of a surface
       // gives meshes the remesher cannot handle); otherwise keep Poisson's.
       if (n_far > 0 && n_far > options.trim_max_fraction * mesh.num_vertices()) {
-        out.notes.push_back("not trimmed: " + std::to_string(n_far) + " of " + std::to_string(mesh.num_vertices()) +
-                            " vertices are far from the data (the cloud is too incomplete)");
+        // Poisson left the data behind (an open, incomplete cloud): the convex
+        // hull of the points is the closed surface the data support.
+        RepairResult hull = repair_mesh(convex_hull_surface(P), repair);
+        mesh = std::move(hull.mesh);
+        out.used_convex_hull = true;
+        out.notes.push_back("Poisson surface rejected (" + std::to_string(n_far) + " of " +
+                            std::to_string(tree.size() > 0 ? int(far.size()) : 0) +
+                            " vertices far from the data): convex hull of the points instead" + took());
       } else if (n_far > 0) {
         TriangleMesh trimmed;
         trimmed.name = mesh.name;

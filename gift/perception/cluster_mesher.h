@@ -31,6 +31,7 @@ struct ClusterMesh {
   TriangleMesh mesh;                // empty when it failed
   std::vector<std::string> notes;   // what was done; failures start "failed:"
   int bottom_points = 0;            // points added under the footprint
+  bool used_convex_hull = false;    // Poisson was rejected for the convex hull of the points
   bool ok() const { return mesh.num_faces() > 0; }
 };
 

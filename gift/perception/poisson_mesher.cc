@@ -4,6 +4,7 @@
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+#include <pcl/surface/convex_hull.h>
 #include <pcl/surface/poisson.h>
 
 #include "gift/core/error.h"
@@ -59,6 +60,33 @@ TriangleMesh poisson_surface(const Eigen::Matrix3Xd& points, const Eigen::Matrix
   mesh.F.resize(Eigen::Index(faces.size()), 3);
   for (size_t f = 0; f < faces.size(); ++f) mesh.F.row(Eigen::Index(f)) = faces[f].transpose();
   mesh.name = "Poisson surface";
+  return mesh;
+}
+
+
+
+TriangleMesh convex_hull_surface(const Eigen::Matrix3Xd& points) {
+  if (points.cols() < 4) throw InputError("convex hull input", "needs >= 4 points");
+  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  cloud->resize(size_t(points.cols()));
+  for (Eigen::Index i = 0; i < points.cols(); ++i)
+    (*cloud)[size_t(i)] = pcl::PointXYZ(float(points(0, i)), float(points(1, i)), float(points(2, i)));
+  pcl::ConvexHull<pcl::PointXYZ> hull;
+  hull.setDimension(3);
+  hull.setInputCloud(cloud);
+  pcl::PointCloud<pcl::PointXYZ> vertices;
+  std::vector<pcl::Vertices> polygons;
+  hull.reconstruct(vertices, polygons);
+  TriangleMesh mesh;
+  mesh.V.resize(Eigen::Index(vertices.size()), 3);
+  for (size_t i = 0; i < vertices.size(); ++i) mesh.V.row(Eigen::Index(i)) << vertices[i].x, vertices[i].y, vertices[i].z;
+  std::vector<Eigen::Vector3i> faces;
+  for (const pcl::Vertices& poly : polygons)
+    for (size_t k = 2; k < poly.vertices.size(); ++k)
+      faces.emplace_back(int(poly.vertices[0]), int(poly.vertices[k - 1]), int(poly.vertices[k]));
+  mesh.F.resize(Eigen::Index(faces.size()), 3);
+  for (size_t f = 0; f < faces.size(); ++f) mesh.F.row(Eigen::Index(f)) = faces[f].transpose();
+  mesh.name = "convex hull";
   return mesh;
 }
 

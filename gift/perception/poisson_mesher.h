@@ -24,4 +24,11 @@ struct PoissonOptions {
 TriangleMesh poisson_surface(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
                              const PoissonOptions& options = {});
 
+
+
+// Convex hull of the points (pcl::ConvexHull, qhull): a closed fallback
+// surface when a cloud is too incomplete for Poisson. Throws InputError if
+// there are fewer than 4 points.
+TriangleMesh convex_hull_surface(const Eigen::Matrix3Xd& points);
+
 }  // namespace gift

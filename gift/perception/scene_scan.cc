@@ -314,6 +314,9 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
                              std::to_string(views_seeing) + "): the part outside is Poisson's guess");
     }
     if (!plane.found) obj.warnings.push_back("no table plane: the bottom is not closed from data");
+    if (meshes[i].used_convex_hull)
+      obj.warnings.push_back("cloud too incomplete for Poisson (" + std::to_string(c.index.size()) +
+                             " points): the mesh is their convex hull");
     scan.objects.push_back(std::move(obj));
   }
   // Deterministic order: by the pose origin, x then y.

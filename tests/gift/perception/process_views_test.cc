@@ -55,9 +55,10 @@ TEST(ProcessViews, BoxOnTableGivesAWatertightMeshNearTheTrueSurface) {
   EXPECT_NEAR(o.mesh_W.num_vertices(), 2200, 220);
   const Eigen::VectorXd d = gift::symmetric_surface_distances(o.mesh_W, test_views::box_mesh(w.boxes[0]), 4000);
   EXPECT_LT(d.mean(), 0.0015) << "mean surface distance (m)";
-  // Size along the principal axes: 60 x 40 x 100 mm (Poisson rounds the edges).
-  EXPECT_NEAR(o.size_m.x(), 0.06, 0.004);
-  EXPECT_NEAR(o.size_m.y(), 0.04, 0.004);
+  // Size along the frame's axes: 60 x 40 x 100 mm (Poisson rounds the edges
+  // and the footprint closure may bulge by a few mm at the bottom).
+  EXPECT_NEAR(o.size_m.x(), 0.06, 0.006);
+  EXPECT_NEAR(o.size_m.y(), 0.04, 0.006);
   EXPECT_NEAR(o.size_m.z(), 0.10, 0.004);
   EXPECT_NEAR(o.X_WO.translation().z(), 0.05, 0.003);
   // The table plane z = 0, normal up.
@@ -166,9 +167,9 @@ TEST(ProcessViews, OnePointCloudGivesNoObjectAndSaysWhy) {
 
 TEST(ProcessViews, ObjectCutByTheImageBorderIsFlagged) {
   World w = table_world();
-  // One top view; the box sits half outside its image (the view spans about
-  // +-0.19 m across y at 0.45 m distance).
-  w.boxes.push_back(test_views::box_on_table(w, 0.0, 0.17, 0.0, {0.03, 0.04, 0.03}));
+  // One top view; the box sits partly outside its image (image right = +y_W;
+  // 320 px at fx 290 px span +-0.215 m at the box top, 0.39 m away).
+  w.boxes.push_back(test_views::box_on_table(w, 0.0, 0.21, 0.0, {0.03, 0.04, 0.03}));
   gift::ViewPlanOptions top;
   top.views = 1;
   top.elevation_deg = 90.0;

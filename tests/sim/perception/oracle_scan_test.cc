@@ -95,9 +95,21 @@ TEST(OracleScan, MovingAnObjectMovesItsFrameByTheSameMotion) {
   EXPECT_EQ(ev.objects_matched, 3);
   EXPECT_EQ(ev.spurious, 0);
   EXPECT_LT(ev.chamfer_p95_m, 1e-9);
-  // ... and the old scan against the moved truth has one object off.
+  // ... and the old scan against the moved truth (the block went ~30 cm,
+  // beyond the 4 cm match radius) has one spurious and one missed object.
   const sim::ScanEvaluation moved = sim::evaluate_scan(before, after);
-  EXPECT_GT(moved.chamfer_p95_m, 0.005);
+  EXPECT_EQ(moved.objects_matched, 2);
+  EXPECT_EQ(moved.spurious, 1);
+  EXPECT_EQ(moved.missed, 1);
+  ASSERT_EQ(moved.missed_labels.size(), 1u);
+  EXPECT_EQ(moved.missed_labels[0], "block");
+  // A 5 mm shift stays matched and shows in the distances.
+  qpos[0] = 0.5, qpos[1] = 0.105, qpos[2] = 0.05, qpos[3] = 1, qpos[4] = qpos[5] = qpos[6] = 0;
+  mj_forward(w.model.get(), w.data.get());
+  const sim::ScanEvaluation shifted = sim::evaluate_scan(before, sim::oracle_scan(w.model.get(), w.data.get()));
+  EXPECT_EQ(shifted.objects_matched, 3);
+  EXPECT_NEAR(shifted.matches[0].centroid_error_m, 0.005, 1e-9);
+  EXPECT_GT(shifted.matches[0].chamfer_p95_m, 0.003);
 }
 
 TEST(OracleScan, NeedsTheTableGeom) {
