@@ -129,11 +129,12 @@ struct PerceptionOptions {
 
 // Views around and above a look-at point, for the wrist camera.
 // Views around and above a look-at point, for the wrist camera. Default:
-// four views on the robot's side of the objects (azimuths 90, 150, 210,
+// four views on the robot's side of the objects (azimuths 90, 135, 225,
 // 270 deg) at 45 deg elevation: low enough that vertical walls are seen
 // under less than the sensor's 60 deg grazing limit (depth_noise.h), and
-// reachable by the iiwa (views from the far side need the wrist past its
-// joint 6 limit) -- plus the start (home) view from above.
+// reachable by the iiwa at the bench's workspace centre (views from the far
+// side need joint 6 past its limit, views straight from the robot's side
+// (150..210 deg) joint 4) -- plus the start (home) view from above.
 struct ViewPlanOptions {
   int views = 4;                        // number of views (>= 1)
   // Views spread evenly over an arc of azimuths (deg, about the look-at
@@ -141,9 +142,9 @@ struct ViewPlanOptions {
   // included; one view sits at the centre. arc 360 = a full circle (no end repeated).
   double azimuth_centre_deg = 180.0;
   double arc_deg = 180.0;
-  // Explicit view azimuths (deg) instead; elevations_deg optionally one per
-  // view (else elevation_deg).
-  std::vector<double> azimuths_deg;
+  // Explicit view azimuths (deg), used when not empty (then `views` and the
+  // arc are ignored); elevations_deg optionally one per view (else elevation_deg).
+  std::vector<double> azimuths_deg{90.0, 135.0, 225.0, 270.0};
   std::vector<double> elevations_deg;
   double radius_m = 0.40;               // camera distance from the look-at point
   double elevation_deg = 45.0;          // camera above the look-at point's horizontal plane

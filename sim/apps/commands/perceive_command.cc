@@ -51,6 +51,7 @@ struct PerceiveArgs {
   int threads = 2;
   double settle_s = 0.0;
   bool hold_objects = true;
+  bool views_given = false;
 };
 
 Eigen::Vector3d parse_point(const std::string& text, const std::string& what) {
@@ -98,7 +99,12 @@ void run_perceive(const PerceiveArgs& args) {
   scan_options.views.arc_deg = args.arc_deg;
   scan_options.views.look_at_W = parse_point(args.look_at, "--look-at");
   scan_options.views.include_start_view = !args.no_start_view;
-  scan_options.views.azimuths_deg = args.azimuths_deg;
+  // --views N: N views spread over the arc; else the explicit or default azimuths.
+  if (!args.azimuths_deg.empty()) {
+    scan_options.views.azimuths_deg = args.azimuths_deg;
+  } else if (args.views_given) {
+    scan_options.views.azimuths_deg.clear();
+  }
   scan_options.views.elevations_deg = args.elevations_deg;
   scan_options.perception.target_vertices = args.vertices;
   scan_options.perception.voxel_m = args.voxel_m;
@@ -283,7 +289,9 @@ void add_perceive_command(CLI::App& root) {
       "geometry: objects_present/detected, chamfer_mean_mm/p95_mm, render_s/process_s/total_s.\n"
       "Progress and warnings go to stderr.");
   cmd->add_option("scene", args->scene, "MJCF scene (e.g. scenes/clutter.xml)")->required();
-  cmd->add_option("--views", args->views, "views on the circle around the look-at point")->capture_default_str();
+  cmd->add_option("--views", args->views,
+                  "N views spread over the azimuth arc (default: 4 views at azimuths 90,135,225,270)")
+      ->capture_default_str();
   cmd->add_option("--noise", args->noise, "depth noise model on|off")->capture_default_str();
   cmd->add_option("--out", args->out_dir, "write object_<i>.ply (world frame, m) here");
   cmd->add_option("--json", args->json_path, "write the figures as JSON here");
@@ -316,7 +324,10 @@ void add_perceive_command(CLI::App& root) {
                   "hold the free objects still during the scan (true|false)")
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "objects meshed in parallel")->capture_default_str();
-  cmd->callback([args] { run_perceive(*args); });
+  cmd->callback([args, cmd] {
+    args->views_given = cmd->count("--views") > 0;
+    run_perceive(*args);
+  });
 }
 
 }  // namespace gift_cli

@@ -24,6 +24,7 @@ std::vector<gift::DepthImage> scan(const World& world, const Eigen::Vector3d& lo
   std::vector<gift::DepthImage> views = test_views::render_views(world, plan);
   gift::ViewPlanOptions top = plan;
   top.views = 1;
+  top.azimuths_deg.clear();
   top.elevation_deg = 90.0;
   top.radius_m = 0.45;
   views.push_back(test_views::render_views(world, top).front());
@@ -96,10 +97,14 @@ TEST(ProcessViews, ObjectsOneCentimetreApartStaySeparate) {
   w.boxes.push_back(test_views::box_on_table(w, 0.0, 0.025, 0.0, {0.03, 0.015, 0.03}));
   const gift::SceneScan s = gift::process_views(scan(w, {0.55, 0, 0.04}));
   ASSERT_EQ(s.objects.size(), 2u);
-  // Sorted by x then y: the -y box first.
-  EXPECT_LT(s.objects[0].X_WO.translation().y(), s.objects[1].X_WO.translation().y());
-  EXPECT_NEAR(s.objects[0].size_m.z(), 0.08, 0.005);
-  EXPECT_NEAR(s.objects[1].size_m.z(), 0.06, 0.005);
+  // The -y box is the 80 mm tall one, the +y box 60 mm.
+  const bool first_is_minus_y = s.objects[0].X_WO.translation().y() < s.objects[1].X_WO.translation().y();
+  const gift::PerceivedObject& minus_y = s.objects[first_is_minus_y ? 0 : 1];
+  const gift::PerceivedObject& plus_y = s.objects[first_is_minus_y ? 1 : 0];
+  EXPECT_NEAR(minus_y.X_WO.translation().y(), -0.025, 0.003);
+  EXPECT_NEAR(plus_y.X_WO.translation().y(), 0.025, 0.003);
+  EXPECT_NEAR(minus_y.size_m.z(), 0.08, 0.005);
+  EXPECT_NEAR(plus_y.size_m.z(), 0.06, 0.005);
 }
 
 TEST(ProcessViews, NoImagesOrMalformedImagesAreInputErrors) {
@@ -172,6 +177,7 @@ TEST(ProcessViews, ObjectCutByTheImageBorderIsFlagged) {
   w.boxes.push_back(test_views::box_on_table(w, 0.0, 0.21, 0.0, {0.03, 0.04, 0.03}));
   gift::ViewPlanOptions top;
   top.views = 1;
+  top.azimuths_deg.clear();
   top.elevation_deg = 90.0;
   top.radius_m = 0.45;
   top.look_at_W = {0.55, 0, 0};
@@ -190,6 +196,8 @@ TEST(ProcessViews, ObjectCutByTheImageBorderIsFlagged) {
 
 TEST(PlanViews, CamerasLookAtTheCentreFromTheGivenDistanceAndElevation) {
   gift::ViewPlanOptions o;
+  EXPECT_EQ(gift::plan_views(o).size(), 4u);  // the default azimuths
+  o.azimuths_deg.clear();
   o.views = 5;
   const auto poses = gift::plan_views(o);
   ASSERT_EQ(poses.size(), 5u);

@@ -19,7 +19,7 @@ std::string source(const std::string& rel) { return std::string(GIFT_SOURCE_DIR)
 TEST(PerceiveCommand, ClutterWithNoiseFindsEveryObjectCloseToItsSurface) {
   const std::string dir = ::testing::TempDir() + "/perceive_clutter";
   std::filesystem::remove_all(dir);
-  const auto r = run_gift("perceive '" + source("scenes/clutter.xml") + "' --views 4 --noise on --out " + dir +
+  const auto r = run_gift("perceive '" + source("scenes/clutter.xml") + "' --noise on --out " + dir +
                           " --json " + dir + "/stats.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir + "/stats.json");

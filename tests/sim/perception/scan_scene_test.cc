@@ -6,6 +6,9 @@
 #include "gift/mesh/mesh_validation.h"
 #include "gift/perception/scene_scan.h"
 #include "sim/backend/mujoco_robot.h"
+#include "gift/objects/object_catalog.h"
+#include "gift/perception/surface_sampling.h"
+#include "sim/perception/object_reconstruction.h"
 #include "sim/perception/oracle_scan.h"
 #include "sim/perception/scan_evaluation.h"
 #include "sim/world/mjcf_model.h"
@@ -22,7 +25,7 @@ TEST(ScanScene, FindsTheTableBlockWithNoiseOn) {
   sim::MujocoRobot robot(model, options);
   ASSERT_TRUE(robot.start().ok());
   gift::ScanOptions scan_options;
-  scan_options.views.views = 3;
+  scan_options.views.azimuths_deg = {90, 135, 270};
   scan_options.views.look_at_W = {0.5, 0.08, 0.05};
   const gift::SceneScan scan = gift::scan_scene(robot, scan_options);
   EXPECT_GE(scan.views_used, 3);
@@ -47,7 +50,7 @@ TEST(ScanScene, UnreachableViewsAreSkippedWithAWarning) {
   sim::MujocoRobot robot(model, options);
   ASSERT_TRUE(robot.start().ok());
   gift::ScanOptions scan_options;
-  scan_options.views.views = 2;
+  scan_options.views.azimuths_deg = {90, 270};
   scan_options.views.radius_m = 2.5;  // far beyond the arm's reach
   scan_options.views.move_duration_s = 0.5;
   const gift::SceneScan scan = gift::scan_scene(robot, scan_options);
@@ -55,6 +58,27 @@ TEST(ScanScene, UnreachableViewsAreSkippedWithAWarning) {
   for (const std::string& w : scan.warnings) skipped += w.find("skipped") != std::string::npos;
   EXPECT_EQ(skipped, 2);
   EXPECT_EQ(scan.views_used, 1);  // the start view only
+}
+
+
+
+TEST(ReconstructFromRenders, ACategoryObjectComesBackInItsOwnFrame) {
+  // The cube box of the distractors (60 mm), alone on the table, turned 0.4 rad.
+  const std::vector<gift::GeneratedObject> boxes = gift::generate_category(gift::ObjectCategory::kBoxes);
+  const gift::GeneratedObject* cube = nullptr;
+  for (const auto& o : boxes)
+    if (o.name == "boxes_04") cube = &o;
+  ASSERT_NE(cube, nullptr);
+  sim::ObjectReconstructionOptions options;
+  options.yaw_rad = 0.4;
+  options.robot.camera_options.width = 320;
+  options.robot.camera_options.height = 240;
+  const sim::ObjectReconstruction r = sim::reconstruct_from_renders(*cube, options);
+  ASSERT_TRUE(r.ok()) << (r.scan.warnings.empty() ? "" : r.scan.warnings.back());
+  EXPECT_TRUE(gift::validate_mesh(r.mesh_O).is_valid_for_spectral());
+  // In O the reconstruction lies on the clean mesh.
+  const Eigen::VectorXd d = gift::symmetric_surface_distances(r.mesh_O, cube->mesh, 3000);
+  EXPECT_LT(d.mean(), 0.003);
 }
 
 }  // namespace
