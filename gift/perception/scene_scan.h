@@ -19,8 +19,12 @@
 //   6. per cluster: points on the table plane under its footprint are
 //      added (normal pointing down: the data never see the bottom; this
 //      closes the surface the way the paper's Dirichlet boundary does),
-//      screened Poisson (PCL), repair (largest component, closed, outward)
-//      and isotropic remeshing to target_vertices (gift/mesh), so each
+//      screened Poisson (PCL), repair (largest component, closed, outward),
+//      trimming of the surface farther than trim_distance_m from every point
+//      (holes refilled by CGAL fairing; when most of the surface is that far
+//      -- a thin or half-seen object -- the convex hull of the points is used
+//      instead, with a warning) and isotropic remeshing to target_vertices
+//      (gift/mesh), so each
 //      mesh is one watertight manifold component ready for a Laplace-
 //      Beltrami basis; pose frame and size from the mesh.
 // Nothing here knows MuJoCo: the same code runs on a real camera's frames.

@@ -37,6 +37,14 @@ World table_world(const Eigen::Isometry3d& X_WT = Eigen::Isometry3d(Eigen::Trans
   return w;
 }
 
+// Cheaper meshing for the tests that do not check the vertex count (they
+// run under the sanitizers in CI).
+gift::PerceptionOptions quick() {
+  gift::PerceptionOptions o;
+  o.target_vertices = 800;
+  return o;
+}
+
 bool any_contains(const std::vector<std::string>& v, const std::string& s) {
   for (const auto& x : v)
     if (x.find(s) != std::string::npos) return true;
@@ -78,8 +86,8 @@ TEST(ProcessViews, MovingTheSceneMovesThePoseBySameMotion) {
   World b = a;
   b.X_WT = M * a.X_WT;
   b.boxes[0].X_WB = M * a.boxes[0].X_WB;
-  const gift::SceneScan sa = gift::process_views(scan(a, {0.55, 0, 0.04}));
-  const gift::SceneScan sb = gift::process_views(scan(b, M * Eigen::Vector3d(0.55, 0, 0.04)));
+  const gift::SceneScan sa = gift::process_views(scan(a, {0.55, 0, 0.04}), quick());
+  const gift::SceneScan sb = gift::process_views(scan(b, M * Eigen::Vector3d(0.55, 0, 0.04)), quick());
   ASSERT_EQ(sa.objects.size(), 1u);
   ASSERT_EQ(sb.objects.size(), 1u);
   const Eigen::Isometry3d Xa = sa.objects[0].X_WO.isometry(), Xb = sb.objects[0].X_WO.isometry();
@@ -95,7 +103,7 @@ TEST(ProcessViews, ObjectsOneCentimetreApartStaySeparate) {
   World w = table_world();
   w.boxes.push_back(test_views::box_on_table(w, 0.0, -0.025, 0.0, {0.03, 0.015, 0.04}));
   w.boxes.push_back(test_views::box_on_table(w, 0.0, 0.025, 0.0, {0.03, 0.015, 0.03}));
-  const gift::SceneScan s = gift::process_views(scan(w, {0.55, 0, 0.04}));
+  const gift::SceneScan s = gift::process_views(scan(w, {0.55, 0, 0.04}), quick());
   ASSERT_EQ(s.objects.size(), 2u);
   // The -y box is the 80 mm tall one, the +y box 60 mm.
   const bool first_is_minus_y = s.objects[0].X_WO.translation().y() < s.objects[1].X_WO.translation().y();
@@ -181,7 +189,7 @@ TEST(ProcessViews, ObjectCutByTheImageBorderIsFlagged) {
   top.elevation_deg = 90.0;
   top.radius_m = 0.45;
   top.look_at_W = {0.55, 0, 0};
-  const gift::SceneScan s = gift::process_views(test_views::render_views(w, top));
+  const gift::SceneScan s = gift::process_views(test_views::render_views(w, top), quick());
   ASSERT_EQ(s.objects.size(), 1u);
   EXPECT_TRUE(s.objects[0].cut_by_border);
   EXPECT_TRUE(any_contains(s.warnings, "cut by the image border"));
@@ -189,7 +197,7 @@ TEST(ProcessViews, ObjectCutByTheImageBorderIsFlagged) {
   // Seen whole from the planned views it is not cut.
   World inside = table_world();
   inside.boxes.push_back(test_views::box_on_table(inside, 0.0, 0.0, 0.0, {0.03, 0.04, 0.03}));
-  const gift::SceneScan s2 = gift::process_views(test_views::render_views(inside, top));
+  const gift::SceneScan s2 = gift::process_views(test_views::render_views(inside, top), quick());
   ASSERT_EQ(s2.objects.size(), 1u);
   EXPECT_FALSE(s2.objects[0].cut_by_border);
 }
