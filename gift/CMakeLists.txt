@@ -50,6 +50,15 @@ add_library(gift STATIC
   remote/protocol.cc
   remote/curve_keys.cc
   remote/remote_robot.cc
+  perception/point_tree.cc
+  perception/surface_sampling.cc
+  perception/object_frame.cc
+  perception/view_fusion.cc
+  perception/dbscan.cc
+  perception/cloud_steps.cc
+  perception/poisson_mesher.cc
+  perception/cluster_mesher.cc
+  perception/scene_scan.cc
 )
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gift PUBLIC Eigen3::Eigen)
@@ -78,12 +87,34 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GIFT_ZMQ REQUIRED IMPORTED_TARGET libzmq>=4.3)
 target_link_libraries(gift PUBLIC PkgConfig::GIFT_ZMQ nlohmann_json::nlohmann_json)
 
+
+# PCL (perception/cloud_steps.cc, perception/poisson_mesher.cc only): filters,
+# RANSAC plane, normals, screened Poisson.
+# Only those two files see PCL's include directories, and only the PCL libraries
+# themselves are linked: PCL_LIBRARIES would bring VTK and its OpenGL/Qt, which
+# must not meet the OSMesa renderer in one process.
+find_package(PCL 1.10 REQUIRED COMPONENTS common search kdtree filters features sample_consensus
+                                          segmentation surface)
+# (Boost, FLANN, Eigen headers are in the default paths; an explicit /usr/include breaks #include_next.)
+set(GIFT_PCL_INCLUDE_DIRS ${PCL_INCLUDE_DIRS})
+list(FILTER GIFT_PCL_INCLUDE_DIRS INCLUDE REGEX "pcl")
+set_source_files_properties(perception/cloud_steps.cc perception/poisson_mesher.cc PROPERTIES
+                            INCLUDE_DIRECTORIES "${GIFT_PCL_INCLUDE_DIRS}")
+find_library(GIFT_FLANN_LIBRARY flann_cpp)
+foreach(lib common search kdtree octree filters features sample_consensus segmentation surface)
+  find_library(GIFT_PCL_${lib}_LIBRARY pcl_${lib} REQUIRED)
+  target_link_libraries(gift PRIVATE ${GIFT_PCL_${lib}_LIBRARY})
+endforeach()
+if(GIFT_FLANN_LIBRARY)
+  target_link_libraries(gift PRIVATE ${GIFT_FLANN_LIBRARY})
+endif()
+
 # Under GIFT_SANITIZE, translation units that are mostly CGAL/PCL template code
 # are compiled without instrumentation or debug info: mesh_repair.cc alone takes
 # 344 CPU-s and 4.2 GB to compile under ASan -O2 -g (measured 2026-12-14),
 # the largest unit of the sanitizer build. Our code in them still runs in the
 # Release tests.
-set(GIFT_UNSANITIZED_SOURCES mesh/mesh_repair.cc)
+set(GIFT_UNSANITIZED_SOURCES mesh/mesh_repair.cc perception/cloud_steps.cc perception/poisson_mesher.cc)
 if(GIFT_SANITIZE)
   set_source_files_properties(${GIFT_UNSANITIZED_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all;-g0")
 endif()

@@ -25,5 +25,6 @@ void add_bench_fmap_command(CLI::App& bench);   // gift bench fmap
 void add_bench_mesh_command(CLI::App& bench);    // gift bench mesh
 void add_grasp_command(CLI::App& root);         // gift grasp
 void add_bench_grasp_command(CLI::App& bench);   // gift bench grasp
+void add_perceive_command(CLI::App& root);      // gift perceive
 
 }  // namespace gift_cli
