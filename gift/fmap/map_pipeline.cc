@@ -78,16 +78,19 @@ MapPipelineResult estimate_map(const TriangleMesh& src, const TriangleMesh& dst,
   const int k = basis_size(o);
   MapPipelineResult r;
   if (o.parallel_bases) {
+    // One basis per thread; each solves its spectrum slices on one thread.
+    EigenbasisOptions eigen = o.eigen;
+    if (eigen.threads == 0) eigen.threads = 1;
     std::exception_ptr err;
     std::thread worker([&] {
       try {
-        r.dst_basis = compute_laplace_basis(dst, k, o.eigen);
+        r.dst_basis = compute_laplace_basis(dst, k, eigen);
       } catch (...) {
         err = std::current_exception();
       }
     });
     try {
-      r.src_basis = compute_laplace_basis(src, k, o.eigen);
+      r.src_basis = compute_laplace_basis(src, k, eigen);
     } catch (...) {
       worker.join();
       throw;

@@ -7,22 +7,36 @@
 // between meshes of different size; `physical_eigenvalues()` undoes it.
 //
 // Solver: Spectra's implicitly restarted Lanczos in shift-invert mode with a
-// sparse CHOLMOD simplicial LDLᵀ factorisation of (W - σ M), σ < 0 so that
-// the matrix is positive definite. Because M is diagonal the generalised
-// problem is solved as the equivalent standard one
+// sparse CHOLMOD simplicial LDLᵀ factorisation of (W - σ M). Because M is
+// diagonal the generalised problem is solved as the equivalent standard one
 //   A y = λ y,  A = M^{-1/2} W M^{-1/2},  φ = M^{-1/2} y,
-// with the operator (A - σI)^{-1} x = M^{1/2} (W - σM)^{-1} M^{1/2} x. This is
-// exactly what SymGEigsShiftSolver (ShiftInvert mode) computes, with
-// Euclidean instead of M-inner products inside Lanczos (cheaper); the
-// resulting eigenvectors are M-orthonormal: Φᵀ M Φ = I.
+// with the operator (A - σI)^{-1} x = M^{1/2} (W - σM)^{-1} M^{1/2} x (Euclidean
+// inner products inside Lanczos, cheaper than M-products); the resulting
+// eigenvectors are M-orthonormal: Φᵀ M Φ = I.
 //
-// Repeated eigenvalues (symmetric shapes): single-vector Lanczos may miss
-// copies; deflation passes (options below) recover them.
+// Spectrum slicing (default for k >= 40): the cost of one Lanczos run grows
+// like n · ncv², ncv ≈ 2k, and its convergence at the top of [0, λ_k] is slow
+// (relative gaps of 1/λ are tiny there). So [0, x] (x just above λ_{k-1}) is
+// cut into S equal slices (Weyl: eigenvalues are about uniformly spread,
+// N(λ) ≈ λ / 4π on the unit-area mesh), and each slice [a, b) gets its own
+// shift-invert run with σ at its centre, asking for the eigenpairs nearest σ.
+// Sylvester's law of inertia gives the exact number of eigenvalues below any
+// x: the number of negative pivots of the LDLᵀ factorisation of W - x M
+// (a congruence). So x is found by counting, every slice knows how many
+// eigenpairs it must return, and copies of repeated eigenvalues that
+// single-vector Lanczos misses are detected and recovered by a deflated run
+// (orthogonal to those found) instead of blind extra passes. The slices are
+// independent and run on `threads` threads; results do not depend on the
+// thread count. Eigenvectors of neighbouring slices whose eigenvalues nearly
+// coincide at a slice edge are re-orthogonalised by a small Rayleigh–Ritz
+// step. Cost (FAUST, 6890 vertices, k = 200, one thread): 1.2–1.5 s with one
+// shift σ = -0.01, about 0.5 s with 8 slices.
+// W - σM is indefinite for σ > 0: the LDLᵀ pivots without pivoting is what
+// CHOLMOD does; a zero pivot (σ exactly an eigenvalue) is handled by nudging σ.
 //
-// Sign rule (deterministic, independent of vertex order): each eigenvector is
-// flipped so that its M-weighted third moment Σ_i m_i φ_i³ is positive; when
-// that moment is negligible (|·| < 1e-6, e.g. an odd function of a symmetric
-// shape) the entry of largest magnitude (lowest index on ties) is made positive.
+// slices = 1: one run at the negative shift σ = `shift` (W - σM positive
+// definite), followed by the same inertia check and deflation.
+//
 #pragma once
 
 #include <memory>
@@ -63,6 +77,10 @@ struct EigenbasisOptions {
   // eigenpairs orthogonal to those found.
   int max_deflation_rounds = 4;
   int deflation_block = 8;
+  // Spectrum slices (see above): 0 = automatic (about k / 25, 1 below k = 40
+  // or for meshes under 500 vertices), 1 = a single run at `shift`.
+  int slices = 0;
+  int threads = 0;  // threads solving slices in parallel (0 = all cores)
 };
 
 // Stateful solver: builds W and M and factorises (W - σM) once; compute(k)

@@ -119,6 +119,46 @@ TEST(Eigenbasis, StatefulSolverReusesFactorisation) {
   EXPECT_THROW(large.project(Eigen::MatrixXd::Ones(5, 1)), InputError);
 }
 
+// Spectrum slicing (inertia counts + one shift-invert run per slice) must give
+// the same eigenpairs as one run at a negative shift, for any thread count.
+TEST(Eigenbasis, SlicedSolveMatchesSingleShift) {
+  const TriangleMesh mesh = bumpy_sphere(3);  // 642 vertices
+  EigenbasisOptions single;
+  single.slices = 1;
+  EigenbasisOptions sliced;
+  sliced.slices = 4;
+  sliced.threads = 1;
+  const LaplaceBasis a = compute_laplace_basis(mesh, 60, single);
+  const LaplaceBasis b = compute_laplace_basis(mesh, 60, sliced);
+  EXPECT_LT((a.eigenvalues - b.eigenvalues).cwiseAbs().maxCoeff(), 1e-7 * a.eigenvalues[59]);
+  // Same subspace and, with simple eigenvalues and the sign rule, the same vectors.
+  const Eigen::MatrixXd overlap = a.eigenvectors.transpose() * a.mass.asDiagonal() * b.eigenvectors;
+  EXPECT_LT((overlap - Eigen::MatrixXd::Identity(60, 60)).cwiseAbs().maxCoeff(), 1e-5);
+  sliced.threads = 3;
+  const LaplaceBasis c = compute_laplace_basis(mesh, 60, sliced);
+  EXPECT_EQ((b.eigenvectors - c.eigenvectors).cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(Eigenbasis, SlicedSolveRecoversRepeatedEigenvalues) {
+  // Unit sphere, l = 0..7: 64 eigenpairs in groups of 2l + 1 equal values;
+  // every copy must be found (inertia counts tell how many) and Φ M-orthonormal.
+  const TriangleMesh sphere = make_icosphere(4);
+  EigenbasisOptions o;
+  o.slices = 5;
+  const LaplaceBasis b = compute_laplace_basis(sphere, 64, o);
+  const Eigen::VectorXd lambda = b.physical_eigenvalues();
+  int index = 0;
+  for (int l = 0; l <= 7; ++l)
+    for (int m = 0; m < 2 * l + 1; ++m, ++index)
+      EXPECT_NEAR(lambda[index], l * (l + 1), 0.03 * l * (l + 1) + 1e-8) << "l=" << l;
+  EigenbasisOptions single;
+  single.slices = 1;
+  const LaplaceBasis a = compute_laplace_basis(sphere, 64, single);
+  EXPECT_LT((a.eigenvalues - b.eigenvalues).cwiseAbs().maxCoeff(), 1e-7 * a.eigenvalues[63]);
+  const Eigen::MatrixXd gram = b.eigenvectors.transpose() * b.mass.asDiagonal() * b.eigenvectors;
+  EXPECT_LT((gram - Eigen::MatrixXd::Identity(64, 64)).cwiseAbs().maxCoeff(), 1e-8);
+}
+
 TEST(Eigenbasis, BadInputIsAnInputErrorNamingTheMesh) {
   TriangleMesh tiny = make_icosphere(0);  // 12 vertices
   tiny.name = "tiny.off";
