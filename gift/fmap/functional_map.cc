@@ -1,7 +1,10 @@
 #include "gift/fmap/functional_map.h"
 
+#include <algorithm>
 #include <cmath>
+#include <exception>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -22,15 +25,35 @@ Eigen::MatrixXd normalise_descriptors(const Eigen::MatrixXd& D, const Eigen::Vec
   return out;
 }
 
-// Stacked multiplicative operators [X_0 | X_1 | ...], k x (k * count).
+// Stacked multiplicative operators [X_0 | X_1 | ...], k x (k * count),
+// X_d = Φᵀ diag(m ∘ D_d) Φ. All at once as one product over vertex blocks:
+// X_d[a, b] = Σ_i (m D_d)[i] φ_a[i] φ_b[i] = (Dᵀ diag(m) P)[d, (a, b)], P the
+// row-wise products φ_a φ_b (a <= b), which keeps the work in large GEMMs.
 Eigen::MatrixXd multiplicative_operators(const LaplaceBasis& b, const Eigen::MatrixXd& D, int k,
                                          const std::vector<int>& which) {
-  const Eigen::MatrixXd phi = b.eigenvectors.leftCols(k);
-  Eigen::MatrixXd out(k, k * int(which.size()));
-  for (size_t i = 0; i < which.size(); ++i) {
-    const Eigen::VectorXd w = b.mass.cwiseProduct(D.col(which[i]));
-    out.middleCols(int(i) * k, k) = phi.transpose() * (w.asDiagonal() * phi);
+  const int n = b.num_vertices(), m = int(which.size());
+  Eigen::MatrixXd WD(m, n);  // m x n, rows m ∘ D_d
+  for (int i = 0; i < m; ++i) WD.row(i) = b.mass.cwiseProduct(D.col(which[i])).transpose();
+  const int pairs = k * (k + 1) / 2;
+  Eigen::MatrixXd X = Eigen::MatrixXd::Zero(m, pairs);
+  constexpr int kBlock = 256;
+  Eigen::MatrixXd P(kBlock, pairs);
+  for (int r0 = 0; r0 < n; r0 += kBlock) {
+    const int rows = std::min(kBlock, n - r0);
+    for (int a = 0, c = 0; a < k; ++a) {
+      const auto pa = b.eigenvectors.col(a).segment(r0, rows);
+      for (int bb = a; bb < k; ++bb, ++c)
+        P.col(c).head(rows) = pa.cwiseProduct(b.eigenvectors.col(bb).segment(r0, rows));
+    }
+    X.noalias() += WD.middleCols(r0, rows) * P.topRows(rows);
   }
+  Eigen::MatrixXd out(k, k * m);
+  for (int i = 0; i < m; ++i)
+    for (int a = 0, c = 0; a < k; ++a)
+      for (int bb = a; bb < k; ++bb, ++c) {
+        out(a, i * k + bb) = X(i, c);
+        out(bb, i * k + a) = X(i, c);
+      }
   return out;
 }
 
@@ -198,16 +221,32 @@ Eigen::MatrixXd fit_functional_map(const LaplaceBasis& src, const LaplaceBasis& 
   const int m_orient = o.w_orientation > 0 ? int(which.size()) : 0;
   q.ops1.resize(k1, k1 * (m_comm + m_orient));
   q.ops2.resize(k2, k2 * (m_comm + m_orient));
-  if (m_comm) {
-    q.ops1.leftCols(k1 * m_comm) = std::sqrt(o.w_commutativity) * multiplicative_operators(src, D1, k1, which);
-    q.ops2.leftCols(k2 * m_comm) = std::sqrt(o.w_commutativity) * multiplicative_operators(dst, D2, k2, which);
-  }
-  for (int i = 0; i < m_orient; ++i) {
-    const int d = which[i];
-    Eigen::MatrixXd O1 = orientation_operator(*mesh_src, src, D1.col(d), k1);
-    Eigen::MatrixXd O2 = orientation_operator(*mesh_dst, dst, D2.col(d), k2);
-    q.ops1.middleCols(k1 * (m_comm + i), k1) = std::sqrt(o.w_orientation) * O1;
-    q.ops2.middleCols(k2 * (m_comm + i), k2) = std::sqrt(o.w_orientation) * O2;
+  // The two meshes' operators are independent: build SRC's on a second thread.
+  auto build = [&](const LaplaceBasis& b, const Eigen::MatrixXd& D, const TriangleMesh* mesh, int k,
+                   Eigen::MatrixXd& ops) {
+    if (m_comm)
+      ops.leftCols(k * m_comm) = std::sqrt(o.w_commutativity) * multiplicative_operators(b, D, k, which);
+    for (int i = 0; i < m_orient; ++i)
+      ops.middleCols(k * (m_comm + i), k) =
+          std::sqrt(o.w_orientation) * orientation_operator(*mesh, b, D.col(which[i]), k);
+  };
+  {
+    std::exception_ptr err;
+    std::thread worker([&] {
+      try {
+        build(src, D1, mesh_src, k1, q.ops1);
+      } catch (...) {
+        err = std::current_exception();
+      }
+    });
+    try {
+      build(dst, D2, mesh_dst, k2, q.ops2);
+    } catch (...) {
+      worker.join();
+      throw;
+    }
+    worker.join();
+    if (err) std::rethrow_exception(err);
   }
 
   q.symmetric.assign(m_comm + m_orient, false);

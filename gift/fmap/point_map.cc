@@ -180,6 +180,42 @@ std::vector<int> nearest_rows_by_descent(const Eigen::MatrixXd& data, const Eige
   return out;
 }
 
+VertexGraph knn_graph(const Eigen::MatrixXd& points, int neighbours) {
+  const int m = int(points.rows());
+  if (points.cols() != 3) throw InputError("knn_graph", "needs 3D points");
+  RowCloud cloud;
+  cloud.n = m;
+  cloud.dim = 3;
+  cloud.xyz.resize(size_t(m) * 3);
+  Eigen::Map<RowMat>(cloud.xyz.data(), m, 3) = points;
+  Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  tree.buildIndex();
+  const int want = std::min(m, neighbours + 1);  // + the point itself
+  std::vector<std::vector<int>> adj(m);
+  std::vector<uint32_t> idx(want);
+  std::vector<double> d2(want);
+  for (int i = 0; i < m; ++i) {
+    nanoflann::KNNResultSet<double, uint32_t> result(want);
+    result.init(idx.data(), d2.data());
+    tree.findNeighbors(result, &cloud.xyz[size_t(i) * 3], nanoflann::SearchParams(32, 0.0f));
+    for (size_t j = 0; j < result.size(); ++j) {
+      const int v = int(idx[j]);
+      if (v == i) continue;
+      adj[i].push_back(v);
+      adj[v].push_back(i);
+    }
+  }
+  VertexGraph g;
+  g.offsets.assign(1, 0);
+  for (auto& a : adj) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+    g.neighbours.insert(g.neighbours.end(), a.begin(), a.end());
+    g.offsets.push_back(int(g.neighbours.size()));
+  }
+  return g;
+}
+
 std::vector<int> farthest_point_sample(const TriangleMesh& mesh, int count) {
   const int n = mesh.num_vertices();
   count = std::max(1, std::min(count, n));

@@ -45,6 +45,11 @@ std::vector<int> nearest_rows_by_descent(const Eigen::MatrixXd& data, const Eige
                                          const VertexGraph& query_graph,
                                          const std::vector<int>& seed, int threads = 0);
 
+// Graph joining every row of `points` (m x 3) to its `neighbours` nearest
+// other rows (Euclidean, kd-tree), symmetrised: the vertex graph of a point
+// sample, for nearest_rows_by_descent on sampled meshes.
+VertexGraph knn_graph(const Eigen::MatrixXd& points, int neighbours);
+
 // Farthest point sampling (Euclidean, in 3D) of `count` vertices, starting at
 // vertex 0: a deterministic, evenly spread subset.
 std::vector<int> farthest_point_sample(const TriangleMesh& mesh, int count);

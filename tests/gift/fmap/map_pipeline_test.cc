@@ -40,6 +40,22 @@ TEST(MapPipeline, RecoversThePermutationOfAMovedShuffledCopy) {
   EXPECT_GE(r.timings.total_s, r.timings.basis_s);
 }
 
+TEST(MapPipeline, SampledZoomOutRecoversThePermutationToo) {
+  // ZoomOut iterating on 1000 farthest-point samples of each 2562-vertex mesh,
+  // then one full-resolution point map: still the permutation.
+  const TriangleMesh src = testing::deformed(make_icosphere(4));
+  std::vector<int> perm;
+  const TriangleMesh dst = testing::moved_and_shuffled(src, &perm);
+  MapPipelineOptions o = small_options();
+  o.zoomout.samples = 1000;
+  const MapPipelineResult r = estimate_map(src, dst, o);
+  int exact = 0;
+  for (int i = 0; i < dst.num_vertices(); ++i) exact += r.dst_to_src[i] == perm[i];
+  EXPECT_GT(exact, 0.9 * dst.num_vertices()) << exact << " of " << dst.num_vertices();
+  EXPECT_EQ(r.C.rows(), 40);
+  EXPECT_GT(selection_score(r.C), 0.5);
+}
+
 TEST(MapPipeline, TransfersFunctionsOntoADifferentlyTriangulatedCopy) {
   const TriangleMesh src = testing::deformed(make_icosphere(3));              // 642 vertices
   const TriangleMesh dst = testing::deformed(make_uv_sphere(22, 36), 0.0, "uv");  // 758 vertices
