@@ -48,6 +48,8 @@ MapPipelineResult run_from_bases(MapPipelineResult r, const MapPipelineOptions& 
   r.C_fit = fit_functional_map(r.src_basis, r.dst_basis, d_src, d_dst, o.k0, o.k0, o.fit,
                                &r.fit_report, src, dst);
   r.score = selection_score(r.C_fit, o.score);
+  r.score_spectral = selection_score_spectral(r.C_fit, r.src_basis.eigenvalues,
+                                              r.dst_basis.eigenvalues, o.score);
   r.timings.fit_s = seconds_since(t0);
 
   t0 = Clock::now();

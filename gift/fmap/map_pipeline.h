@@ -42,6 +42,7 @@ struct MapPipelineResult {
   Eigen::MatrixXd C;                  // final map (k_final x k_final, or C_fit without ZoomOut)
   std::vector<int> dst_to_src;        // n_dst, matched SRC vertex of each DST vertex
   double score = 0;                   // R(C_fit), at k0
+  double score_spectral = 0;          // selection_score_spectral(C_fit), at k0
   FitReport fit_report;
   int zoomout_iterations = 0;
   MapTimings timings;

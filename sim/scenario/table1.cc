@@ -122,6 +122,7 @@ TransferRecord evaluate_transfer(const gift::GeneratedObject& demo,
   r.timings = map.timings;
   r.timings.basis_s = basis_s;
   r.score = map.score;
+  r.score_spectral = map.score_spectral;
 
   r.rif = score_function(demo, test, rif.values, g.col(0));
   if (r.has_eif) r.eif = score_function(demo, test, eif->values, g.col(1));
@@ -223,20 +224,22 @@ Table1Result run_table1(const Table1Options& options, const Progress& progress) 
       gift::MapPipelineOptions score_only = options.map;
       score_only.k_final = score_only.k0;  // R(C) is read at k0: no ZoomOut needed
       for (size_t d = 0; d < distractors.size(); ++d) {
+        // Ranked by the spectral-band R(C) (selection_score.h); the index-band
+        // R is kept in the per-object table.
         const double distractor_score =
             gift::estimate_map_from_bases(demo_basis, distractor_bases[d], score_only, &demo.mesh,
                                           &distractors[d].mesh)
-                .score;
+                .score_spectral;
         for (const TransferRecord& r : skill.objects) {
           ++result.selection.triples;
           ++skill.selection_triples;
-          if (r.score > distractor_score) {
+          if (r.score_spectral > distractor_score) {
             ++result.selection.correct;
             ++skill.selection_correct;
           } else {
             char line[256];
             std::snprintf(line, sizeof line, "%s: R(%s) = %.4f <= R(%s) = %.4f", skill_name.c_str(),
-                          r.object.c_str(), r.score, distractors[d].name.c_str(), distractor_score);
+                          r.object.c_str(), r.score_spectral, distractors[d].name.c_str(), distractor_score);
             result.selection.failures.push_back(line);
           }
         }
@@ -285,7 +288,7 @@ std::string table1_markdown(const Table1Result& result) {
     }
   }
   out << "\n### Per object\n\n| Skill | Object | Shape | Vertices | RIF MAE | EIF MAE | "
-         "Total MAE (sym.) | R(C) | Time (s) |\n|---|---|---|---|---|---|---|---|---|\n";
+         "Total MAE (sym.) | R(C) index / spectral | Time (s) |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const SkillResult& s : result.skills) {
     for (const TransferRecord& r : s.objects) {
       const double total = r.has_eif ? 0.5 * (r.rif.mae + r.eif.mae) : r.rif.mae;
@@ -293,16 +296,17 @@ std::string table1_markdown(const Table1Result& result) {
           r.has_eif ? 0.5 * (r.rif.mae_symmetric + r.eif.mae_symmetric) : r.rif.mae_symmetric;
       out << "| " << s.skill << " | " << r.object << " | " << r.shape << " | " << r.vertices
           << " | " << num(r.rif.mae) << " | " << (r.has_eif ? num(r.eif.mae) : "-") << " | "
-          << num(total) << " (" << num(total_sym) << ") | " << num(r.score) << " | "
+          << num(total) << " (" << num(total_sym) << ") | " << num(r.score) << " / "
+          << num(r.score_spectral) << " | "
           << num(r.time_s) << " |\n";
     }
   }
   out << "\n";
   if (result.selection_run) {
-    char b[200];
+    char b[240];
     std::snprintf(b, sizeof b,
                   "Selection: %d of %d (demo, test object, distractor) triples rank the test "
-                  "object above the distractor (%.1f %%; target >= 95 %%).\n",
+                  "object above the distractor by the spectral-band R(C) (%.1f %%; target >= 95 %%).\n",
                   result.selection.correct, result.selection.triples,
                   100.0 * result.selection.fraction());
     out << b;

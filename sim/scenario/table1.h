@@ -20,7 +20,8 @@
 // as in the method; its time is reported apart).
 //
 // Selection: for every (demo, test object, distractor) triple, whether
-// R(C_demo->test) > R(C_demo->distractor) at k0 (distractors: the cup, can
+// R(C_demo->test) > R(C_demo->distractor) at k0, R the spectral-band score
+// (gift/fmap/selection_score.h) (distractors: the cup, can
 // and box categories).
 #pragma once
 
@@ -64,7 +65,8 @@ struct TransferRecord {  // one test object
   bool has_eif = false;
   FunctionScore eif;
   double time_s = 0.0;  // basis + descriptors + fit + ZoomOut + transfer
-  double score = 0.0;   // R(C) at k0
+  double score = 0.0;   // R(C) at k0 (index band)
+  double score_spectral = 0.0;  // R(C) at k0, spectral band: used for selection
   gift::MapTimings timings;
 };
 

@@ -78,6 +78,7 @@ nlohmann::json map_stats_json(const gift::TriangleMesh& src, const gift::Triangl
           {"zoomout_s", r.timings.zoomout_s},
           {"total_s", r.timings.total_s},
           {"score", r.score},
+          {"score_spectral", r.score_spectral},
           {"fit_iterations", r.fit_report.iterations},
           {"fit_relative_residual", r.fit_report.relative_residual},
           {"zoomout_iterations", r.zoomout_iterations}};

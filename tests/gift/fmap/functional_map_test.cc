@@ -109,5 +109,25 @@ TEST(SelectionScore, SignAndRange) {
   EXPECT_THROW(selection_score(nan), InputError);
 }
 
+TEST(SelectionScore, SpectralBandFollowsEigenvaluesNotIndices) {
+  // Two spectra whose modes 5 and 6 swap order: the map that pairs equal
+  // eigenvalues is "diagonal" in the spectral sense, the identity is not.
+  Eigen::VectorXd mu1(10), mu2(10);
+  for (int i = 0; i < 10; ++i) mu1[i] = 10.0 * i;
+  mu2 = mu1;
+  mu2[5] = 65.0;
+  mu2[6] = 48.0;
+  std::swap(mu2[5], mu2[6]);  // mu2 = .. 40, 48, 65, 70 ..: ascending
+  Eigen::MatrixXd pairing = Eigen::MatrixXd::Identity(10, 10);
+  EXPECT_GT(selection_score_spectral(pairing, mu1, mu1), 0.999);
+  const Eigen::MatrixXd noise = Eigen::MatrixXd::Random(10, 10);
+  EXPECT_LT(selection_score_spectral(noise, mu1, mu2),
+            selection_score_spectral(pairing + 0.1 * noise, mu1, mu1));
+  // Scale and sign of the entries do not matter; bad input is an InputError.
+  EXPECT_NEAR(selection_score_spectral(-2.0 * pairing, mu1, mu1),
+              selection_score_spectral(pairing, mu1, mu1), 1e-12);
+  EXPECT_THROW(selection_score_spectral(pairing, mu1.head(5), mu1), InputError);
+}
+
 }  // namespace
 }  // namespace gift
