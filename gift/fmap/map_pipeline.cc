@@ -48,6 +48,8 @@ MapPipelineResult run_from_bases(MapPipelineResult r, const MapPipelineOptions& 
   r.C_fit = fit_functional_map(r.src_basis, r.dst_basis, d_src, d_dst, o.k0, o.k0, o.fit,
                                &r.fit_report, src, dst);
   r.score = selection_score(r.C_fit, o.score);
+  r.score_spectral = selection_score_spectral(r.C_fit, r.src_basis.eigenvalues,
+                                              r.dst_basis.eigenvalues, o.score);
   r.timings.fit_s = seconds_since(t0);
 
   t0 = Clock::now();
@@ -78,16 +80,19 @@ MapPipelineResult estimate_map(const TriangleMesh& src, const TriangleMesh& dst,
   const int k = basis_size(o);
   MapPipelineResult r;
   if (o.parallel_bases) {
+    // One basis per thread; each solves its spectrum slices on one thread.
+    EigenbasisOptions eigen = o.eigen;
+    if (eigen.threads == 0) eigen.threads = 1;
     std::exception_ptr err;
     std::thread worker([&] {
       try {
-        r.dst_basis = compute_laplace_basis(dst, k, o.eigen);
+        r.dst_basis = compute_laplace_basis(dst, k, eigen);
       } catch (...) {
         err = std::current_exception();
       }
     });
     try {
-      r.src_basis = compute_laplace_basis(src, k, o.eigen);
+      r.src_basis = compute_laplace_basis(src, k, eigen);
     } catch (...) {
       worker.join();
       throw;
