@@ -1,0 +1,61 @@
+// Physics-measured success of the four skills (issue 7), from the MuJoCo
+// state only (never from what the planner believes).
+//
+// attach() installs an observer (MujocoRobot::set_observer, called after
+// every mj_step1 when positions and contacts are current) that records what
+// the verdict needs; verdict() scores it. Criteria (JudgeParams):
+//   D1 wipe: the object-table contact footprint (contact points of the
+//      object's geoms with the table top while the object is held) swept
+//      over a grid on the marked area (cell area_cell_m, a cell counts when
+//      a contact point fell within half a cell of it); coverage >= 90 % and
+//      the grasp held until the end of the wipe (held_body() == the object).
+//   D2 draw: the tip (the marker's far end, O's (0, 0, z_max), the canonical
+//      tip region) sampled while within contact_height_m of the surface;
+//      >= 90 % of the square's outline (1 mm samples) within 1 cm of the
+//      trace and no trace sample further than 1.5 cm from the outline.
+//   D3 stir: held from the first grasp until the release; drift in hand
+//      (the object's position in the TCP frame, max change from the grasp
+//      settling to the release) <= 1 cm; turns: the winding of the azimuth
+//      of the object's axis about z_W while it is tilted, >= turns_fraction_min
+//      x the demonstrated turns; at the end, the axis tilt <= 10 deg and the
+//      object resting on the table (in contact with it, not held).
+//   D4 button: the button joint's lowest value <= -switch_travel_m.
+//   All: the ground-truth region: the object vertices nearest to where the
+//      fingers' pads touched the object (D4: any gripper geom touching the
+//      button box), in the object frame, must carry the demo function
+//      (demo_regions.h, primary RIF carried by ground_truth_functions) >=
+//      region_min at the majority of touches; reported in figures
+//      (region_hit_fraction) and part of success when require_region.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/backend/mujoco_robot.h"
+#include "sim/scenario/scene_builder.h"
+
+namespace sim {
+
+struct Verdict {
+  bool success = false;
+  std::string failure_reason;        // "" on success
+  nlohmann::json figures;            // the numbers behind it
+};
+
+class SkillJudge {
+ public:
+  virtual ~SkillJudge() = default;
+  virtual void attach(MujocoRobot& robot) = 0;   // installs robot.set_observer(...)
+  virtual Verdict verdict(const MujocoRobot& robot) const = 0;
+};
+
+// The judge of spec.skill for `object_name` (a PlacedObject of `scene`).
+// Throws gift::InputError if the object is not in the scene or its files are
+// missing under objects_dir.
+std::unique_ptr<SkillJudge> make_judge(const ScenarioSpec& spec, const BuiltScene& scene,
+                                       const std::string& object_name,
+                                       const std::string& objects_dir);
+
+}  // namespace sim
