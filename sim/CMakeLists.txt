@@ -14,9 +14,17 @@ add_library(sim STATIC
   camera/depth_noise.cc
   camera/point_cloud.cc
   scenario/table1.cc
+  scenario/scenario_spec.cc
+  scenario/object_rest.cc
+  scenario/scene_builder.cc
+  scenario/skill_judge.cc
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC gift mujoco::mujoco)
+# Scenario files (sim/scenario/scenario_spec.cc); judges report figures as JSON.
+find_package(yaml-cpp REQUIRED)
+target_link_libraries(sim PRIVATE yaml-cpp)
+target_link_libraries(sim PUBLIC nlohmann_json::nlohmann_json)
 # Off-screen rendering (sim/camera): OSMesa for a headless GL context, OpenCV for PNGs.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -74,3 +74,10 @@ gift_test(gift/spectral/descriptors_test.cc LABELS fast)
 gift_test(gift/spectral/basis_io_test.cc LABELS fast)
 gift_test(gift/fmap/fmap_cli_test.cc LABELS fast LIBS nlohmann_json::nlohmann_json)
 gift_test(sim/scenario/table1_test.cc LIBS sim nlohmann_json::nlohmann_json)
+# Scenario layer (sim/scenario): spec, scene builder, judges; the demo tests
+# teach each shipped demonstration and judge it (seconds of physics: not fast).
+gift_test(sim/scenario/scenario_spec_test.cc LABELS fast LIBS sim)
+gift_test(sim/scenario/skill_demo_test.cc LIBS sim)
+if(TARGET sim_scenario_skill_demo_test)
+  add_dependencies(sim_scenario_skill_demo_test gift_objects)
+endif()

@@ -122,11 +122,12 @@ TeachResult teach(const std::string& scene_path, const std::vector<Waypoint>& wa
   });
   long step = 0;
   const int site = robot.tcp_site_id();
-  robot.set_observer([&](const mjModel*, mjData* d) {
+  robot.set_observer([&](const mjModel* m, mjData* d) {
     // After mj_step1: site poses and contacts are those of the state at d->time.
     const Eigen::Vector3d p_tcp(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
     const Eigen::Vector3d p_hand(d->mocap_pos[3 * mocap], d->mocap_pos[3 * mocap + 1], d->mocap_pos[3 * mocap + 2]);
     result.max_hand_offset_m = std::max(result.max_hand_offset_m, (p_tcp - p_hand).norm());
+    if (options.observer) options.observer(m, d);
     if (step++ % stride != 0) return;
     const mjtNum* R = d->site_xmat + 9 * site;
     Eigen::Matrix3d Rm;

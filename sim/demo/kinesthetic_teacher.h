@@ -34,6 +34,8 @@ struct TeachOptions {
   MujocoRobotOptions robot;
   // Called about every simulated second with (t_s, total_s), e.g. to print progress.
   std::function<void(double, double)> progress;
+  // Called after the recorder on every step (after mj_step1), e.g. a skill judge scoring the demo.
+  MujocoRobot::StepHook observer;
 };
 
 struct TeachResult {

@@ -49,6 +49,11 @@ class SkillJudge {
   virtual ~SkillJudge() = default;
   virtual void attach(MujocoRobot& robot) = 0;   // installs robot.set_observer(...)
   virtual Verdict verdict(const MujocoRobot& robot) const = 0;
+  // What the observer calls (after mj_step1): for a loop that owns the
+  // observer itself, e.g. the kinesthetic teacher (TeachOptions::observer).
+  virtual void observe(const mjModel* m, const mjData* d) = 0;
+  // The verdict from what was observed (verdict(robot) is this).
+  virtual Verdict verdict() const = 0;
 };
 
 // The judge of spec.skill for `object_name` (a PlacedObject of `scene`).

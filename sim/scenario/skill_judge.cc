@@ -1,0 +1,444 @@
+#include "sim/scenario/skill_judge.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "gift/core/error.h"
+#include "gift/objects/demo_regions.h"
+#include "gift/objects/object_files.h"
+#include "sim/scenario/object_rest.h"
+
+namespace sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string fmt(const char* f, double a, double b = 0.0) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, f, a, b);
+  return buf;
+}
+
+DualQuaternion body_pose(const mjData* d, int b) {
+  const mjtNum* p = d->xpos + 3 * b;
+  const mjtNum* q = d->xquat + 4 * b;
+  return DualQuaternion::from_position_quaternion(Eigen::Vector3d(p[0], p[1], p[2]),
+                                                  Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized());
+}
+
+DualQuaternion site_pose(const mjData* d, int s) {
+  const mjtNum* R = d->site_xmat + 9 * s;
+  Eigen::Matrix3d Rm;
+  Rm << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
+  return DualQuaternion::from_position_quaternion(
+      Eigen::Vector3d(d->site_xpos[3 * s], d->site_xpos[3 * s + 1], d->site_xpos[3 * s + 2]),
+      Eigen::Quaterniond(Rm).normalized());
+}
+
+// Distance (m) from p to the outline of the square (centre c, side a, yaw).
+double distance_to_square(const Eigen::Vector2d& p, const Eigen::Vector2d& c, double a, double yaw) {
+  const Eigen::Vector2d q = Eigen::Rotation2Dd(-yaw) * (p - c);
+  const double h = 0.5 * a;
+  const double dx = std::abs(q.x()) - h, dy = std::abs(q.y()) - h;
+  if (dx <= 0 && dy <= 0) return -std::max(dx, dy);  // inside: to the nearest side
+  return std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
+}
+
+// The common part: which geoms are the object, the fingers, the robot, the
+// table; contacts by class; touches recorded in O for the region check.
+class JudgeBase : public SkillJudge {
+ public:
+  JudgeBase(const ScenarioSpec& spec, const BuiltScene& scene, const PlacedObject& target,
+            gift::GeneratedObject object, Eigen::VectorXd region)
+      : spec_(spec), j_(spec.judge), target_(target), object_(std::move(object)), region_(std::move(region)) {
+    const mjModel* m = scene.model.get();
+    model_ = scene.model;
+    nbody_ = m->nbody;
+    object_body_.assign(std::size_t(m->nbody), 0);
+    finger_body_.assign(std::size_t(m->nbody), 0);
+    robot_body_.assign(std::size_t(m->nbody), 0);
+    const int fl = mj_name2id(m, mjOBJ_BODY, "pg70_finger_left");
+    const int fr = mj_name2id(m, mjOBJ_BODY, "pg70_finger_right");
+    const int base = mj_name2id(m, mjOBJ_BODY, "iiwa_link0");
+    if (fl < 0 || fr < 0 || base < 0)
+      throw gift::InputError("scene of '" + spec.file + "'", "has no robot (iiwa_link0, pg70_finger_left/right)");
+    for (int b = 1; b < m->nbody; ++b) {
+      for (int a = b; a > 0; a = m->body_parentid[a]) {
+        if (a == target.body_id) object_body_[std::size_t(b)] = 1;
+        if (a == fl) finger_body_[std::size_t(b)] = 1;
+        if (a == fr) finger_body_[std::size_t(b)] = 2;
+        if (a == base) robot_body_[std::size_t(b)] = 1;
+      }
+    }
+    table_geom_ = mj_name2id(m, mjOBJ_GEOM, "table_top");
+    tcp_site_ = mj_name2id(m, mjOBJ_SITE, "tcp");
+  }
+
+  using SkillJudge::verdict;
+  void attach(MujocoRobot& robot) override {
+    robot.set_observer([this](const mjModel* m, mjData* d) { observe(m, d); });
+  }
+  Verdict verdict(const MujocoRobot&) const override { return verdict(); }
+
+  void observe(const mjModel* m, const mjData* d) override {
+    Sample s;
+    s.t = d->time;
+    s.X_WO = body_pose(d, target_.body_id);
+    if (tcp_site_ >= 0) s.X_WG = site_pose(d, tcp_site_);
+    bool finger[2] = {false, false};
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      if (con.dist > 0.0) continue;
+      const int g[2] = {con.geom1, con.geom2};
+      for (int k = 0; k < 2; ++k) {
+        const int mine = g[k], other = g[1 - k];
+        const std::size_t bo = std::size_t(m->geom_bodyid[other]);
+        if (!object_body_[std::size_t(m->geom_bodyid[mine])] || object_body_[bo]) continue;
+        const Eigen::Vector3d p(con.pos[0], con.pos[1], con.pos[2]);
+        if (finger_body_[bo]) finger[finger_body_[bo] - 1] = true;
+        if (other == table_geom_) s.on_table = true;
+        if (other == surface_geom_) s.on_surface = true;
+        const bool toucher = touch_by_any_robot_geom_ ? robot_body_[bo] != 0 : finger_body_[bo] != 0;
+        if (toucher && (sample_count_ % 10 == 0) && touches_O_.size() < 5000)
+          touches_O_.push_back(s.X_WO.conjugate().transform_point(p));
+      }
+    }
+    s.held = finger[0] && finger[1];
+    ++sample_count_;
+    record(m, d, s);
+    last_ = s;
+  }
+
+ protected:
+  struct Sample {
+    double t = 0;
+    DualQuaternion X_WO, X_WG;
+    bool held = false, on_table = false, on_surface = false;
+  };
+  virtual void record(const mjModel* m, const mjData* d, const Sample& s) = 0;
+
+  // Fraction of recorded touches whose nearest object vertex carries the
+  // region function >= region_min.
+  void region_figures(Verdict& v) const {
+    int hits = 0;
+    for (const Eigen::Vector3d& p : touches_O_) {
+      Eigen::Index best = 0;
+      (object_.mesh.V.rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&best);
+      if (region_(best) >= j_.region_min) ++hits;
+    }
+    const double frac = touches_O_.empty() ? 0.0 : double(hits) / double(touches_O_.size());
+    v.figures["region_touches"] = touches_O_.size();
+    v.figures["region_hit_fraction"] = frac;
+    v.figures["region_ok"] = frac >= 0.5;
+  }
+  // Success unless a reason was given, then the region check.
+  Verdict finish(Verdict v, const std::string& reason) const {
+    region_figures(v);
+    v.failure_reason = reason;
+    if (v.failure_reason.empty() && j_.require_region && !v.figures["region_ok"].get<bool>())
+      v.failure_reason = "touch off the ground-truth region (" +
+                         fmt("%.0f %% of touches on it)", 100.0 * v.figures["region_hit_fraction"].get<double>());
+    v.success = v.failure_reason.empty();
+    v.figures["object"] = target_.name;
+    v.figures["skill"] = spec_.skill;
+    return v;
+  }
+
+  ScenarioSpec spec_;
+  JudgeParams j_;
+  PlacedObject target_;
+  gift::GeneratedObject object_;
+  Eigen::VectorXd region_;  // nV, the ground-truth demo function on this object
+  ModelPtr model_;
+  int nbody_ = 0;
+  std::vector<char> object_body_, finger_body_, robot_body_;
+  int table_geom_ = -1, surface_geom_ = -1, tcp_site_ = -1;
+  bool touch_by_any_robot_geom_ = false;
+  long sample_count_ = 0;
+  std::vector<Eigen::Vector3d> touches_O_;
+  Sample last_;
+};
+
+// ---- D1: wipe coverage of the marked area -----------------------------------
+class WipeJudge : public JudgeBase {
+ public:
+  using JudgeBase::JudgeBase;
+  void init() {
+    nx_ = std::max(1, int(std::lround(j_.area_size_m.x() / j_.area_cell_m)));
+    ny_ = std::max(1, int(std::lround(j_.area_size_m.y() / j_.area_cell_m)));
+    covered_.assign(std::size_t(nx_ * ny_), 0);
+  }
+
+ protected:
+  void record(const mjModel*, const mjData*, const Sample& s) override {
+    if (s.held && first_held_ < 0) first_held_ = s.t;
+    if (s.held) last_held_ = s.t;
+    if (first_held_ >= 0 && !s.held && s.t - last_held_ > 0.05) {
+      // a drop after the grasp: remember the first time it let go
+      if (lost_at_ < 0) lost_at_ = s.t;
+    }
+    if (!(s.on_table && s.held)) return;
+    // Footprint: object vertices within 2 mm of the table plane, their xy
+    // convex hull marks the cells whose centres it contains.
+    const Eigen::Matrix3d R = s.X_WO.rotation().toRotationMatrix();
+    const Eigen::Vector3d t = s.X_WO.translation();
+    std::vector<Eigen::Vector2d> pts;
+    for (int i = 0; i < object_.mesh.num_vertices(); ++i) {
+      const Eigen::Vector3d p = R * object_.mesh.V.row(i).transpose() + t;
+      if (p.z() <= 0.002) pts.emplace_back(p.head<2>());
+    }
+    if (pts.size() < 3) return;
+    ++contact_samples_;
+    if (lost_at_ < 0) last_wipe_ = s.t;
+    // Convex hull (monotone chain).
+    std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
+      return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+    });
+    auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+    };
+    std::vector<Eigen::Vector2d> h(2 * pts.size());
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+      h[k++] = pts[i];
+    }
+    for (std::size_t i = pts.size() - 1, lo = k + 1; i-- > 0;) {
+      while (k >= lo && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+      h[k++] = pts[i];
+    }
+    h.resize(k - 1);
+    if (h.size() < 3) return;
+    Eigen::Vector2d lo = h[0], hi = h[0];
+    for (const auto& p : h) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const Eigen::Vector2d a0 = j_.area_centre_m - 0.5 * j_.area_size_m;
+    const double cx = j_.area_size_m.x() / nx_, cy = j_.area_size_m.y() / ny_;
+    const int i0 = std::max(0, int(std::floor((lo.x() - a0.x()) / cx))), i1 = std::min(nx_ - 1, int((hi.x() - a0.x()) / cx));
+    const int k0 = std::max(0, int(std::floor((lo.y() - a0.y()) / cy))), k1 = std::min(ny_ - 1, int((hi.y() - a0.y()) / cy));
+    for (int i = i0; i <= i1; ++i)
+      for (int kk = k0; kk <= k1; ++kk) {
+        const Eigen::Vector2d c = a0 + Eigen::Vector2d((i + 0.5) * cx, (kk + 0.5) * cy);
+        bool inside = true;
+        for (std::size_t e = 0; e < h.size() && inside; ++e) inside = cross(h[e], h[(e + 1) % h.size()], c) >= 0;
+        if (inside) covered_[std::size_t(i * ny_ + kk)] = 1;
+      }
+  }
+
+ public:
+  Verdict verdict() const override {
+    Verdict v;
+    const double coverage = double(std::count(covered_.begin(), covered_.end(), 1)) / double(covered_.size());
+    v.figures["coverage"] = coverage;
+    v.figures["coverage_min"] = j_.coverage_min;
+    v.figures["contact_samples"] = contact_samples_;
+    v.figures["held_from_s"] = first_held_;
+    v.figures["lost_grasp_at_s"] = lost_at_;
+    std::string reason;
+    if (first_held_ < 0) reason = "object never grasped";
+    else if (lost_at_ >= 0 && lost_at_ < last_wipe_) reason = "slip: grasp lost during the wipe";
+    else if (coverage < j_.coverage_min)
+      reason = fmt("wiped %.1f %% of the area (< %.0f %%)", 100 * coverage, 100 * j_.coverage_min);
+    return finish(v, reason);
+  }
+
+ private:
+  int nx_ = 1, ny_ = 1;
+  std::vector<char> covered_;
+  double first_held_ = -1, last_held_ = -1, lost_at_ = -1, last_wipe_ = -1;
+  long contact_samples_ = 0;
+};
+
+// ---- D2: tip trace against the square outline --------------------------------
+class DrawJudge : public JudgeBase {
+ public:
+  DrawJudge(const ScenarioSpec& spec, const BuiltScene& scene, const PlacedObject& target,
+            gift::GeneratedObject object, Eigen::VectorXd region)
+      : JudgeBase(spec, scene, target, std::move(object), std::move(region)) {
+    surface_geom_ = mj_name2id(scene.model.get(), mjOBJ_GEOM, "drawing_surface");
+    if (surface_geom_ < 0) surface_geom_ = table_geom_;
+    tip_O_ = Eigen::Vector3d(0, 0, object_.mesh.V.col(2).maxCoeff());
+  }
+
+ protected:
+  void record(const mjModel*, const mjData*, const Sample& s) override {
+    const Eigen::Vector3d tip = s.X_WO.transform_point(tip_O_);
+    min_tip_height_ = std::min(min_tip_height_, tip.z() - j_.surface_z_m);
+    if (!(s.on_surface && tip.z() - j_.surface_z_m <= j_.contact_height_m)) return;
+    const Eigen::Vector2d p = tip.head<2>();
+    if (!trace_.empty() && (trace_.back() - p).norm() < 0.0005) return;
+    trace_.push_back(p);
+  }
+
+ public:
+  Verdict verdict() const override {
+    Verdict v;
+    const double side = j_.square_side_m;
+    const int n = std::max(4, int(std::lround(4 * side / 0.001)));
+    const Eigen::Rotation2Dd R(j_.square_yaw_rad);
+    int covered = 0;
+    for (int i = 0; i < n; ++i) {
+      const double u = 4.0 * i / n;  // perimeter parameter, 1 per side
+      const int k = int(u);
+      const double f = u - k;
+      const Eigen::Vector2d corners[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+      const Eigen::Vector2d q = 0.5 * side * ((1 - f) * corners[k] + f * corners[(k + 1) % 4]);
+      const Eigen::Vector2d p = j_.square_centre_m + R * q;
+      double best = 1e300;
+      for (const auto& t : trace_) best = std::min(best, (t - p).norm());
+      if (best <= j_.trace_tolerance_m) ++covered;
+    }
+    double stray = 0.0;
+    for (const auto& t : trace_)
+      stray = std::max(stray, distance_to_square(t, j_.square_centre_m, side, j_.square_yaw_rad));
+    const double coverage = double(covered) / n;
+    v.figures["outline_coverage"] = coverage;
+    v.figures["max_stray_m"] = stray;
+    v.figures["trace_points"] = trace_.size();
+    v.figures["min_tip_height_m"] = min_tip_height_;
+    std::string reason;
+    if (trace_.empty()) reason = "the tip never touched the surface";
+    else if (coverage < j_.trace_coverage_min)
+      reason = fmt("traced %.1f %% of the square (< %.0f %%)", 100 * coverage, 100 * j_.trace_coverage_min);
+    else if (stray > j_.stray_max_m) reason = fmt("trace strays %.1f mm from the square (> %.1f mm)", 1e3 * stray, 1e3 * j_.stray_max_m);
+    return finish(v, reason);
+  }
+
+ private:
+  Eigen::Vector3d tip_O_;
+  std::vector<Eigen::Vector2d> trace_;
+  double min_tip_height_ = 1e300;
+};
+
+// ---- D3: stirring: held without drift, turns, upright at the end --------------
+class StirJudge : public JudgeBase {
+ public:
+  using JudgeBase::JudgeBase;
+
+ protected:
+  void record(const mjModel*, const mjData*, const Sample& s) override {
+    if (s.held) {
+      if (first_held_ < 0) first_held_ = s.t;
+      last_held_ = s.t;
+      const Eigen::Vector3d p_GO = (s.X_WG.conjugate() * s.X_WO).translation();
+      // Reference once the grasp has settled (0.5 s after the first hold).
+      if (s.t - first_held_ >= 0.5) {
+        if (!has_ref_) ref_GO_ = p_GO, has_ref_ = true;
+        drift_ = std::max(drift_, (p_GO - ref_GO_).norm());
+      }
+      if (gap_start_ >= 0) max_gap_ = std::max(max_gap_, s.t - gap_start_), gap_start_ = -1;
+    } else if (first_held_ >= 0 && gap_start_ < 0) {
+      gap_start_ = s.t;
+    }
+    const Eigen::Vector3d a = s.X_WO.transform_vector(Eigen::Vector3d::UnitZ());
+    const double tilt = std::acos(std::clamp(a.z(), -1.0, 1.0));
+    max_tilt_ = std::max(max_tilt_, tilt);
+    if (s.held && tilt >= j_.stir_tilt_min_rad) {
+      const double az = std::atan2(a.y(), a.x());
+      if (has_az_) {
+        double d = az - last_az_;
+        while (d > kPi) d -= 2 * kPi;
+        while (d < -kPi) d += 2 * kPi;
+        winding_ += d;
+      }
+      last_az_ = az, has_az_ = true;
+    } else {
+      has_az_ = false;  // untilted: the azimuth is undefined
+    }
+  }
+
+ public:
+  Verdict verdict() const override {
+    Verdict v;
+    const double turns = std::abs(winding_) / (2 * kPi);
+    const Eigen::Vector3d a = last_.X_WO.transform_vector(Eigen::Vector3d::UnitZ());
+    const double end_tilt = std::acos(std::clamp(a.z(), -1.0, 1.0));
+    // A gap in the hold that lasts to the end is the release, not a slip.
+    v.figures["turns"] = turns;
+    v.figures["turns_required"] = j_.turns * j_.turns_fraction_min;
+    v.figures["drift_m"] = drift_;
+    v.figures["max_hold_gap_s"] = max_gap_;
+    v.figures["end_tilt_deg"] = end_tilt * 180 / kPi;
+    v.figures["max_tilt_deg"] = max_tilt_ * 180 / kPi;
+    v.figures["end_on_table"] = last_.on_table;
+    v.figures["end_held"] = last_.held;
+    std::string reason;
+    if (first_held_ < 0) reason = "object never grasped";
+    else if (max_gap_ > 0.1) reason = fmt("slip: the grasp let go for %.2f s before the release", max_gap_);
+    else if (drift_ > j_.drift_max_m) reason = fmt("slip: drift in hand %.1f mm (> %.0f mm)", 1e3 * drift_, 1e3 * j_.drift_max_m);
+    else if (turns < j_.turns * j_.turns_fraction_min)
+      reason = fmt("%.2f turns of %.2f", turns, j_.turns);
+    else if (end_tilt > j_.upright_tilt_max_rad) reason = fmt("not upright at the end: tilt %.1f deg", end_tilt * 180 / kPi);
+    else if (!last_.on_table || last_.held) reason = "not standing on the table at the end";
+    return finish(v, reason);
+  }
+
+ private:
+  double first_held_ = -1, last_held_ = -1, gap_start_ = -1, max_gap_ = 0;
+  bool has_ref_ = false, has_az_ = false;
+  Eigen::Vector3d ref_GO_ = Eigen::Vector3d::Zero();
+  double drift_ = 0, winding_ = 0, last_az_ = 0, max_tilt_ = 0;
+};
+
+// ---- D4: button joint past the switching point --------------------------------
+class ButtonJudge : public JudgeBase {
+ public:
+  ButtonJudge(const ScenarioSpec& spec, const BuiltScene& scene, const PlacedObject& target,
+              gift::GeneratedObject object, Eigen::VectorXd region)
+      : JudgeBase(spec, scene, target, std::move(object), std::move(region)) {
+    touch_by_any_robot_geom_ = true;
+    if (target.button_joint_id < 0)
+      throw gift::InputError("object '" + target.name + "'", "has no button joint in the scene");
+    qadr_ = scene.model->jnt_qposadr[target.button_joint_id];
+  }
+
+ protected:
+  void record(const mjModel*, const mjData* d, const Sample&) override {
+    min_q_ = std::min(min_q_, double(d->qpos[qadr_]));
+  }
+
+ public:
+  Verdict verdict() const override {
+    Verdict v;
+    v.figures["button_min_m"] = min_q_;
+    v.figures["switch_point_m"] = -j_.switch_travel_m;
+    std::string reason;
+    if (!(min_q_ <= -j_.switch_travel_m))
+      reason = fmt("button travelled %.1f mm (< %.1f mm switching point)", -1e3 * std::min(min_q_, 0.0),
+                   1e3 * j_.switch_travel_m);
+    return finish(v, reason);
+  }
+
+ private:
+  int qadr_ = 0;
+  double min_q_ = 1e300;
+};
+
+}  // namespace
+
+std::unique_ptr<SkillJudge> make_judge(const ScenarioSpec& spec, const BuiltScene& scene,
+                                       const std::string& object_name, const std::string& objects_dir) {
+  const PlacedObject* target = nullptr;
+  for (const PlacedObject& o : scene.objects)
+    if (o.name == object_name) target = &o;
+  if (!target) throw gift::InputError("object '" + object_name + "'", "is not in the scene");
+  gift::GeneratedObject object = gift::read_generated_object(objects_dir, target->category, object_name);
+  const gift::GeneratedObject demo = gift::read_generated_object(objects_dir, target->category, spec.demo_object);
+  // Ground truth: the demo's primary RIF carried to this object.
+  Eigen::VectorXd region;
+  for (const gift::DemoFunction& f : gift::ground_truth_functions(demo, object))
+    if (f.kind == gift::FunctionKind::kRif && f.primary) region = f.values;
+  if (region.size() != object.mesh.num_vertices())
+    throw gift::InputError("object '" + object_name + "'", "has no primary RIF (not a skill object)");
+  if (spec.skill == "D1") {
+    auto j = std::make_unique<WipeJudge>(spec, scene, *target, std::move(object), std::move(region));
+    j->init();
+    return j;
+  }
+  if (spec.skill == "D2") return std::make_unique<DrawJudge>(spec, scene, *target, std::move(object), std::move(region));
+  if (spec.skill == "D3") return std::make_unique<StirJudge>(spec, scene, *target, std::move(object), std::move(region));
+  if (spec.skill == "D4") return std::make_unique<ButtonJudge>(spec, scene, *target, std::move(object), std::move(region));
+  throw gift::InputError(spec.file + " 'skill'", "unknown skill '" + spec.skill + "'");
+}
+
+}  // namespace sim
