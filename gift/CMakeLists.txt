@@ -39,9 +39,15 @@ add_library(gift STATIC
   robot/status.cc
   robot/move_to.cc
   robot/urdf_kinematics.cc
+  skill/skill.cc
+  skill/skill_file.cc
+  skill/skill_builder.cc
+  pipeline/goal_pose.cc
+  pipeline/imitation.cc
 )
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gift PUBLIC Eigen3::Eigen)
+target_link_libraries(gift PRIVATE nlohmann_json::nlohmann_json)  # skill files (gift/skill)
 target_link_libraries(gift PRIVATE assimp::assimp CGAL::CGAL)  # mesh I/O, repair
 
 # Spectral / functional maps: Spectra (header-only), SuiteSparse CHOLMOD (no

@@ -18,6 +18,10 @@ add_library(sim STATIC
   scenario/object_rest.cc
   scenario/scene_builder.cc
   scenario/skill_judge.cc
+  pipeline/truth_scan.cc
+  pipeline/pipeline_scan.cc
+  pipeline/demo_record.cc
+  pipeline/imitation_run.cc
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC gift mujoco::mujoco)
@@ -49,6 +53,9 @@ add_executable(gift_cli
   apps/commands/fmap_command.cc
   apps/commands/transfer_command.cc
   apps/commands/bench_fmap_command.cc
+  apps/commands/skill_command.cc
+  apps/commands/demo_command.cc
+  apps/commands/imitate_command.cc
 )
 set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)
 target_link_libraries(gift_cli PRIVATE sim gift CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   gift_cli::add_mesh_command(app);
   gift_cli::add_objects_command(app);
   gift_cli::add_table1_command(app);
+  gift_cli::add_skill_command(app);
+  gift_cli::add_demo_command(app);
+  gift_cli::add_imitate_command(app);
 
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print timing figures");
   bench->require_subcommand(1);

@@ -20,5 +20,8 @@ void add_fmap_command(CLI::App& root);          // gift fmap
 void add_transfer_command(CLI::App& root);      // gift transfer
 void add_bench_fmap_command(CLI::App& bench);   // gift bench fmap
 void add_bench_mesh_command(CLI::App& bench);    // gift bench mesh
+void add_skill_command(CLI::App& root);         // gift skill show
+void add_demo_command(CLI::App& root);          // gift demo record
+void add_imitate_command(CLI::App& root);       // gift imitate
 
 }  // namespace gift_cli

@@ -1,0 +1,275 @@
+#include "gift/pipeline/imitation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "gift/core/error.h"
+#include "gift/fmap/point_map.h"
+#include "gift/fmap/transfer.h"
+#include "gift/motion/blend.h"
+#include "gift/motion/path_rebuild.h"
+#include "gift/spectral/eigenbasis.h"
+
+namespace gift {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Poses of segments [first, last) of the skill, from `from_index` of the first.
+PoseTrajectory concat(const Skill& s, int first, int last, int from_index = 0) {
+  PoseTrajectory out;
+  for (int k = first; k < last; ++k) {
+    const PoseTrajectory& p = s.segments[size_t(k)].poses;
+    for (size_t i = (k == first ? size_t(from_index) : 0); i < p.size(); ++i) out.push_back(p[i]);
+  }
+  return out;
+}
+
+// x'_i = g x_i with g = goal x_ref*.
+PoseTrajectory moved(const PoseTrajectory& path, const DualQuaternion& goal, const DualQuaternion& ref) {
+  const DualQuaternion g = (goal * ref.conjugate()).normalized();
+  PoseTrajectory out = path;
+  for (TimedPose& p : out) p.X_WG = (g * p.X_WG).normalized();
+  return out;
+}
+
+// Blended in from the robot's actual pose, within the speed limits, then followed.
+Status follow_from_here(RobotInterface& robot, PoseTrajectory path, const ImitationOptions& o,
+                        double* robot_s) {
+  RobotState st;
+  Status s = robot.read_state(st);
+  if (!s.ok()) return s;
+  if (path.size() < 2) {
+    const double t0 = path.empty() ? 0.0 : path.front().t_s;
+    const DualQuaternion goal = path.empty() ? st.X_WG : path.front().X_WG;
+    path = screw_segment(st.X_WG, goal, t0, o.limits);
+  } else {
+    const double dur = path.back().t_s - path.front().t_s;
+    BlendOptions b;
+    b.duration_s = std::min(o.blend_s, 0.9 * dur);
+    path = blend_from_start(path, st.X_WG, b);
+  }
+  path = respect_speed_limits(path, o.limits, TimeScaling::kPerSegment);
+  TrackingReport rep;
+  s = robot.follow_pose_trajectory(path, &rep);
+  *robot_s += rep.duration_s;
+  return s;
+}
+
+Eigen::VectorXd max_of(const std::vector<const Eigen::VectorXd*>& fs) {
+  Eigen::VectorXd m = *fs.front();
+  for (const Eigen::VectorXd* f : fs) m = m.cwiseMax(*f);
+  return m;
+}
+
+}  // namespace
+
+std::vector<ObjectMatch> match_objects(const Skill& skill, const SceneObjects& scan,
+                                       const MapPipelineOptions& options) {
+  std::vector<ObjectMatch> out;
+  const int k = std::max(options.k0, options.k_final);
+  if (skill.basis.size() < k)
+    throw InputError("skill '" + skill.name + "' basis", "has " + std::to_string(skill.basis.size()) +
+                                                          " eigenpairs, the map needs " + std::to_string(k));
+  for (size_t i = 0; i < scan.objects.size(); ++i) {
+    ObjectMatch m;
+    m.object = int(i);
+    const TriangleMesh& mesh = scan.objects[i].mesh_W;
+    try {
+      const auto t0 = Clock::now();
+      LaplaceBasis dst = compute_laplace_basis(mesh, k, options.eigen);
+      const double basis_s = since(t0);
+      MapPipelineResult r =
+          estimate_map_from_bases(skill.basis.truncated(k), std::move(dst), options, &skill.mesh_W, &mesh);
+      m.score = r.score;
+      m.dst_to_src = std::move(r.dst_to_src);
+      m.timings = r.timings;
+      m.timings.basis_s = basis_s;
+      m.timings.total_s += basis_s;
+    } catch (const InputError& e) {
+      m.error = e.what();
+      m.score = -std::numeric_limits<double>::infinity();
+    }
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneObjects& scan,
+                         const ImitationOptions& o) {
+  check_skill(skill, "skill '" + skill.name + "'");
+  ImitationOutcome out;
+  const auto fail = [&](const std::string& stage, const Status& s) {
+    out.failure_stage = stage;
+    out.status = s;
+    return out;
+  };
+  const auto plan_fail = [&](const std::string& why) {
+    return fail("plan", Status::Error(StatusCode::kInvalidArgument, why));
+  };
+  if (scan.objects.empty()) return fail("map", Status::Error(StatusCode::kInvalidArgument, "the scan found no object"));
+
+  // 1. Maps and selection.
+  auto t0 = Clock::now();
+  out.matches = match_objects(skill, scan, o.map);
+  out.stage_s.push_back({"map", since(t0)});
+  t0 = Clock::now();
+  for (const ObjectMatch& m : out.matches)
+    if (m.error.empty() && (out.selected < 0 || m.score > out.matches[size_t(out.selected)].score))
+      out.selected = m.object;
+  if (out.selected < 0) return fail("map", Status::Error(StatusCode::kInvalidArgument, "no scanned object could be mapped"));
+  for (ObjectMatch& m : out.matches)
+    if (m.object != out.selected) m.dst_to_src.clear();
+  const ObjectMatch& match = out.matches[size_t(out.selected)];
+  const SceneObject& obj = scan.objects[size_t(out.selected)];
+  for (const SkillFunction& f : skill.functions)
+    out.transferred.push_back(transfer_by_point_map(match.dst_to_src, f.values).col(0));
+  const auto transferred_of = [&](const SkillFunction* f) -> const Eigen::VectorXd& {
+    return out.transferred[size_t(f - skill.functions.data())];
+  };
+  const double delta = skill.parameters.delta;
+  const std::vector<const SkillFunction*> rifs = functions_of_kind(skill, FunctionKind::kRif);
+
+  if (skill.shape == SkillShape::kTouch) {
+    // 2. Goal of the closed gripper relative to the transferred RIF region.
+    std::vector<const Eigen::VectorXd*> demo_f, new_f;
+    for (const SkillFunction* f : rifs) demo_f.push_back(&f->values), new_f.push_back(&transferred_of(f));
+    const WeightedRegion demo_region = weighted_region(skill.mesh_W, max_of(demo_f), delta);
+    const WeightedRegion new_region = weighted_region(obj.mesh_W, max_of(new_f), delta);
+    out.region_vertices = new_region.vertices;
+    if (new_region.vertices == 0) return plan_fail("the transferred RIF has no vertex >= delta");
+    out.X_WG_goal = touch_goal(demo_region, new_region, skill.X_WG_contact);
+    const PoseTrajectory path = moved(concat(skill, 0, int(skill.segments.size())), out.X_WG_goal, skill.X_WG_contact);
+    out.stage_s.push_back({"plan", since(t0)});
+    t0 = Clock::now();
+    RobotState st;
+    Status s = robot.read_state(st);
+    if (s.ok() && std::abs(st.gripper_width_m - skill.contact_width_m) > 0.002) s = robot.move_gripper(skill.contact_width_m);
+    if (s.ok()) s = follow_from_here(robot, path, o, &out.execute_robot_s);
+    out.stage_s.push_back({"execute", since(t0)});
+    if (!s.ok()) return fail("execute", s);
+    out.status = Status::Ok();
+    return out;
+  }
+
+  // 3. Grasp skills.
+  const SkillFunction* left = nullptr;
+  const SkillFunction* right = nullptr;
+  for (const SkillFunction* f : rifs) (f->name == "rif_right" ? right : left) = f;
+  if (!left || !right) return plan_fail("a grasp skill needs rif_left and rif_right");
+  // The grasp lies in the segment that starts with the grasping close; the
+  // release is the first open after it.
+  const int close_segment = skill.contact_segment;
+  int open_segment = int(skill.segments.size());
+  for (int k = close_segment + 1; k < int(skill.segments.size()); ++k)
+    if (skill.segments[size_t(k)].start_event == SkillGripperEvent::kOpen) {
+      open_segment = k;
+      break;
+    }
+  if (skill.segments[size_t(close_segment)].start_event != SkillGripperEvent::kClose)
+    return plan_fail("the grasp skill's contact is not in a segment starting with a close event");
+
+  // Grasp on the transferred RIF.
+  const WeightedRegion rl = weighted_region(obj.mesh_W, transferred_of(left), delta);
+  const WeightedRegion rr = weighted_region(obj.mesh_W, transferred_of(right), delta);
+  out.region_vertices = rl.vertices + rr.vertices;
+  if (o.grasp_proposer) {
+    // The RIF at each cloud point: that of its nearest mesh vertex.
+    const Eigen::VectorXd rif_V = transferred_of(left).cwiseMax(transferred_of(right));
+    const Eigen::MatrixXd verts = obj.mesh_W.V;
+    const std::vector<int> nn = nearest_rows(verts, obj.points_W.transpose(), 1);
+    Eigen::VectorXd rif(Eigen::Index(nn.size()));
+    for (size_t i = 0; i < nn.size(); ++i) rif[Eigen::Index(i)] = rif_V[nn[i]];
+    Eigen::Index total = 0;
+    for (size_t i = 0; i < scan.objects.size(); ++i)
+      if (int(i) != out.selected) total += scan.objects[i].points_W.cols();
+    Eigen::Matrix3Xd scene(3, total);
+    Eigen::Index at = 0;
+    for (size_t i = 0; i < scan.objects.size(); ++i)
+      if (int(i) != out.selected) scene.middleCols(at, scan.objects[i].points_W.cols()) = scan.objects[i].points_W, at += scan.objects[i].points_W.cols();
+    const auto tg = Clock::now();
+    const std::vector<ProposedGrasp> grasps = o.grasp_proposer(obj.points_W, obj.normals_W, rif, delta, scene, skill.approach_W, skill.parameters.theta_rad);
+    out.stage_s.push_back({"grasp", since(tg)});
+    if (grasps.empty()) return fail("grasp", Status::Error(StatusCode::kGraspFailed, "no grasp on the transferred RIF passes the filters"));
+    out.X_WG_goal = grasps.front().X_WG;
+    out.grasp_width_m = grasps.front().opening_m;
+  } else {
+    if (rl.vertices == 0 || rr.vertices == 0) return plan_fail("a transferred finger RIF has no vertex >= delta");
+    try {
+      out.X_WG_goal = grasp_from_finger_regions(rl.centroid_W, rr.centroid_W, skill.X_WG_contact,
+                                                skill.finger_contacts_W[0], skill.finger_contacts_W[1], skill.approach_W);
+    } catch (const InputError& e) {
+      return plan_fail(e.what());
+    }
+    out.grasp_width_m = (rl.centroid_W - rr.centroid_W).norm();
+  }
+
+  // End pose from the EIF alignment (first EIF: the table).
+  const SkillFunction* eif = functions_of_kind(skill, FunctionKind::kEif).front();
+  const DualQuaternion x_e = skill.segments[size_t(eif->segment)].poses[size_t(eif->pose_index)].X_WG;
+  const DualQuaternion M_e = (x_e * skill.X_WG_contact.conjugate()).normalized();  // demo object: init -> end
+  const Eigen::VectorXd& g_eif = transferred_of(eif);
+  std::vector<int> src_idx;
+  std::vector<int> pair_src, pair_dst;
+  for (int i = 0; i < obj.mesh_W.num_vertices(); ++i) {
+    if (!(g_eif[i] >= 0.5)) continue;
+    src_idx.push_back(i);
+    const int j = match.dst_to_src[size_t(i)];
+    if (eif->values[j] >= 0.5) pair_src.push_back(i), pair_dst.push_back(j);
+  }
+  std::vector<int> dst_idx;
+  for (int j = 0; j < skill.mesh_W.num_vertices(); ++j)
+    if (eif->values[j] >= 0.5) dst_idx.push_back(j);
+  if (pair_src.size() < 3) return plan_fail("the transferred EIF and the demo EIF share fewer than 3 point-map pairs");
+  const auto pts_of = [](const TriangleMesh& m, const std::vector<int>& idx, const DualQuaternion& X) {
+    Eigen::Matrix3Xd P(3, idx.size());
+    for (size_t k = 0; k < idx.size(); ++k) P.col(Eigen::Index(k)) = X.transform_point(m.V.row(idx[k]).transpose());
+    return P;
+  };
+  const IcpResult icp = align_regions(pts_of(obj.mesh_W, pair_src, DualQuaternion()), pts_of(skill.mesh_W, pair_dst, M_e),
+                                      pts_of(obj.mesh_W, src_idx, DualQuaternion()), pts_of(skill.mesh_W, dst_idx, M_e), o.icp);
+  out.T_end = icp.T;
+  out.icp_rms_m = icp.rms_m;
+  const DualQuaternion X_INIT = obj.X_WO;
+  const DualQuaternion X_END = (icp.T * X_INIT).normalized();
+  out.X_WG_task_goal = end_effector_goal(X_END, X_INIT, out.X_WG_goal);
+
+  const PoseTrajectory approach = moved(concat(skill, 0, close_segment), out.X_WG_goal, skill.X_WG_contact);
+  const int task_from = close_segment == skill.contact_segment ? skill.contact_index : 0;
+  const PoseTrajectory task = moved(concat(skill, close_segment, open_segment, task_from), out.X_WG_task_goal, x_e);
+  const PoseTrajectory retreat = moved(concat(skill, open_segment, int(skill.segments.size())), out.X_WG_task_goal, x_e);
+  out.stage_s.push_back({"plan", since(t0)});
+
+  // Execute: approach, grasp, task, release, retreat.
+  t0 = Clock::now();
+  RobotState st;
+  Status s = robot.read_state(st);
+  const double open_w = std::min(skill.parameters.open_width_m, out.grasp_width_m + o.open_margin_m + 0.03);
+  if (s.ok() && st.gripper_width_m < out.grasp_width_m + o.open_margin_m) s = robot.move_gripper(std::max(open_w, out.grasp_width_m + o.open_margin_m));
+  if (s.ok() && !approach.empty()) s = follow_from_here(robot, approach, o, &out.execute_robot_s);
+  if (!s.ok()) {
+    out.stage_s.push_back({"execute", since(t0)});
+    return fail("execute", s);
+  }
+  s = robot.grasp(skill.parameters.grasp_force_n);
+  if (s.ok()) s = robot.wait(o.gripper_settle_s);
+  if (!s.ok()) {
+    out.stage_s.push_back({"execute", since(t0)});
+    return fail("grasp", s);
+  }
+  if (!task.empty()) s = follow_from_here(robot, task, o, &out.execute_robot_s);
+  if (s.ok() && open_segment < int(skill.segments.size())) {
+    s = robot.move_gripper(skill.parameters.open_width_m);
+    if (s.ok()) s = robot.wait(o.gripper_settle_s);
+    if (s.ok() && !retreat.empty()) s = follow_from_here(robot, retreat, o, &out.execute_robot_s);
+  }
+  out.stage_s.push_back({"execute", since(t0)});
+  if (!s.ok()) return fail("execute", s);
+  out.status = Status::Ok();
+  return out;
+}
+
+}  // namespace gift

@@ -1,0 +1,93 @@
+// Imitation of a skill on a scanned scene, through any RobotInterface
+// (NOTES.md, imitation steps 2-7):
+//  1. a functional map from the demo mesh (its cached basis) to every
+//     scanned object (estimate_map_from_bases), selection by R(C) (higher is
+//     better, selection_score.h), the functions transferred through the
+//     point map (values stay in [0, 1]);
+//  2. touch skills: the closed gripper's goal relative to the transferred
+//     RIF region (touch_goal), the demonstrated path rebuilt at it and
+//     blended in from the actual start (ScLERP), executed;
+//  3. grasp skills: the grasp on the transferred RIF (a planner callback on
+//     the cloud where RIF >= δ, or the two per-finger regions), the object's
+//     end pose from the EIF alignment (point map + ICP), the end-effector
+//     goal x_eff^n = X_END (X_INIT* x_eff^0); approach rebuilt at the grasp,
+//     grasp at the demonstrated close event, the task rebuilt at x_eff^n,
+//     release at the demonstrated open event, retreat; each part blended in
+//     from the robot's actual pose.
+// Control calls return Status; failures come back in the outcome, never as
+// exceptions (bad skill or options still throw InputError).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gift/fmap/map_pipeline.h"
+#include "gift/motion/time_scaling.h"
+#include "gift/pipeline/goal_pose.h"
+#include "gift/pipeline/scene_objects.h"
+#include "gift/robot/robot_interface.h"
+#include "gift/skill/skill.h"
+
+namespace gift {
+
+// A grasp proposal for the planner callback (a GraspCandidate of the grasp
+// planner, in our own terms so this header does not depend on it).
+struct ProposedGrasp {
+  DualQuaternion X_WG;
+  double opening_m = 0.0;
+  double score = 0.0;
+};
+// points_W / normals_W: 3 x m, the object's cloud; rif: m, the transferred
+// RIF at each point (contacts only where rif >= delta); scene_W: 3 x s,
+// every other scanned point (collision); approach_W, theta_rad: the
+// demonstrated approach and cone. Returns grasps best first.
+using GraspProposer = std::function<std::vector<ProposedGrasp>(
+    const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3Xd& normals_W, const Eigen::VectorXd& rif,
+    double delta, const Eigen::Matrix3Xd& scene_W, const Eigen::Vector3d& approach_W, double theta_rad)>;
+
+struct ImitationOptions {
+  MapPipelineOptions map;          // k0 85 -> k_final 200 (paper), WKS, fit weights
+  double blend_s = 1.5;            // s, ScLERP blend-in from the actual pose per part
+  SpeedLimits limits;              // TCP speed limits of the executed paths
+  double open_margin_m = 0.02;     // grasp: jaws open to the planned width + this before the approach
+  IcpOptions icp;
+  GraspProposer grasp_proposer;    // empty: grasp from the two per-finger RIF regions
+  double gripper_settle_s = 0.2;   // s of hold after each gripper event
+};
+
+struct ObjectMatch {
+  int object = -1;                  // index in the scan
+  double score = 0.0;               // R(C) at k0
+  std::vector<int> dst_to_src;      // object vertex -> demo vertex
+  MapTimings timings;
+  std::string error;                // non-empty: no map (e.g. mesh too small)
+};
+
+struct ImitationOutcome {
+  Status status;                    // first failing robot call, or a planning failure (kInvalidArgument)
+  std::string failure_stage;        // "" | "map" | "plan" | "grasp" | "execute"
+  std::vector<ObjectMatch> matches;  // one per scanned object (dst_to_src cleared except the selected)
+  int selected = -1;
+  std::vector<std::pair<std::string, double>> stage_s;  // wall seconds per stage, in order
+  double execute_robot_s = 0.0;     // robot clock spent executing
+  DualQuaternion X_WG_goal;         // touch: the contact goal; grasp: the grasp
+  DualQuaternion X_WG_task_goal;    // grasp: x_eff^n
+  DualQuaternion T_end;             // grasp: X_END X_INIT* (the object's motion to its end pose)
+  double icp_rms_m = 0.0;
+  int region_vertices = 0;          // touch: RIF region size; grasp: both finger regions
+  double grasp_width_m = 0.0;
+  std::vector<std::string> notes;
+  std::vector<Eigen::VectorXd> transferred;  // on the selected object, one per skill function
+};
+
+// Maps from the demo mesh to every object, sorted by nothing (scan order).
+std::vector<ObjectMatch> match_objects(const Skill& skill, const SceneObjects& scan,
+                                       const MapPipelineOptions& options = {});
+
+ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneObjects& scan,
+                         const ImitationOptions& options = {});
+
+}  // namespace gift

@@ -1,0 +1,81 @@
+// gift imitate SKILL SCENARIO --object NAME [--seed S] [--json OUT] [--objects DIR] [--perception P]
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "gift/core/error.h"
+#include "gift/skill/skill_file.h"
+#include "sim/apps/cli_util.h"
+#include "sim/apps/commands/commands.h"
+#include "sim/pipeline/imitation_run.h"
+
+namespace gift_cli {
+namespace {
+
+struct ImitateArgs {
+  std::string skill, scenario, object, json_out;
+  unsigned seed = 0;
+  std::string objects_dir = "objects";
+  std::string perception = "oracle";
+};
+
+void run_imitate(const ImitateArgs& a) {
+  gift::load_skill(a.skill);  // bad skill files are bad input (exit 2), not trial failures
+  sim::ImitationRequest req;
+  req.skill_path = a.skill;
+  req.scenario = sim::load_scenario(a.scenario);
+  req.object_name = a.object;
+  req.seed = a.seed;
+  req.objects_dir = a.objects_dir;
+  req.perception = a.perception;
+  note("imitate: " + a.object + " seed " + std::to_string(a.seed) + " (" + a.perception + ")");
+  const sim::ImitationResult r = sim::run_imitation(req);
+  nlohmann::json j;
+  j["success"] = r.verdict.success;
+  j["selected_object"] = r.selected_object;
+  j["failure_reason"] = r.verdict.success ? nlohmann::json(nullptr) : nlohmann::json(r.verdict.failure_reason);
+  j["stage_s"] = r.stage_s;
+  j["figures"] = r.verdict.figures;
+  j["imitation_time_sim_s"] = r.imitation_time_sim_s;
+  j["details"] = r.details;
+  j["skill"] = a.skill;
+  j["scenario"] = a.scenario;
+  j["object"] = a.object;
+  j["seed"] = a.seed;
+  if (!a.json_out.empty()) {
+    std::ofstream out(a.json_out);
+    if (!out) throw gift::InputError("--json '" + a.json_out + "'", "cannot be written");
+    out << j.dump(1) << "\n";
+  }
+  std::printf("imitate %s on %s (seed %u): %s\n", a.skill.c_str(), a.object.c_str(), a.seed,
+              r.verdict.success ? "success" : "FAILED");
+  if (!r.verdict.success) std::printf("  reason          %s\n", r.verdict.failure_reason.c_str());
+  std::printf("  selected        %s\n", r.selected_object.c_str());
+  std::printf("  figures         %s\n", r.verdict.figures.dump().c_str());
+  std::printf("  stage wall s    %s (loaded machine)\n", r.stage_s.dump().c_str());
+  std::printf("  robot time      %.2f s\n", r.imitation_time_sim_s);
+  if (!r.verdict.success) set_exit_code(kExitFailure);
+}
+
+}  // namespace
+
+void add_imitate_command(CLI::App& root) {
+  auto a = std::make_shared<ImitateArgs>();
+  CLI::App* cmd = root.add_subcommand(
+      "imitate",
+      "Run one imitation of SKILL on a test scene of SCENARIO (the seed places the object and\n"
+      "the distractors): scan, maps, selection, transfer, goal, rebuilt and blended paths,\n"
+      "executed on the simulated robot and judged from the physics. Exit 1 when the trial fails.");
+  cmd->add_option("SKILL", a->skill, "skill JSON (gift demo record)")->required();
+  cmd->add_option("SCENARIO", a->scenario, "scenario YAML")->required();
+  cmd->add_option("--object", a->object, "test object name (e.g. button_boxes_01)")->required();
+  cmd->add_option("--seed", a->seed, "placement seed")->capture_default_str();
+  cmd->add_option("--json", a->json_out, "write the result as JSON");
+  cmd->add_option("--objects", a->objects_dir, "generated objects directory (<build>/objects)")->capture_default_str();
+  cmd->add_option("--perception", a->perception, "camera | oracle (true geometry: an ablation)")->capture_default_str();
+  cmd->callback([a] { run_imitate(*a); });
+}
+
+}  // namespace gift_cli

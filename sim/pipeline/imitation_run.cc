@@ -1,0 +1,108 @@
+#include "sim/pipeline/imitation_run.h"
+
+#include <chrono>
+#include <exception>
+
+#include "gift/core/error.h"
+#include "gift/pipeline/imitation.h"
+#include "gift/skill/skill_file.h"
+#include "sim/pipeline/pipeline_scan.h"
+#include "sim/scenario/scene_builder.h"
+
+namespace sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+nlohmann::json pose_json(const gift::DualQuaternion& X) {
+  const Eigen::Vector3d p = X.translation();
+  const Eigen::Quaterniond& q = X.rotation();
+  return {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()};
+}
+
+}  // namespace
+
+ImitationResult run_imitation(const ImitationRequest& req) {
+  ImitationResult res;
+  res.stage_s = nlohmann::json::object();
+  res.details = nlohmann::json::object();
+  res.details["perception"] = req.perception;
+  res.details["seed"] = req.seed;
+  res.details["object"] = req.object_name;
+  const auto failed = [&](const std::string& reason) {
+    res.verdict.success = false;
+    res.verdict.failure_reason = reason;
+    return res;
+  };
+  try {
+    auto t0 = Clock::now();
+    const gift::Skill skill = gift::load_skill(req.skill_path);
+    const BuiltScene scene = build_test_scene(req.scenario, req.object_name, req.seed, req.objects_dir);
+    MujocoRobot robot(scene.model);
+    std::unique_ptr<SkillJudge> judge = make_judge(req.scenario, scene, req.object_name, req.objects_dir);
+    judge->attach(robot);
+    gift::Status s = robot.start();
+    res.stage_s["scene"] = since(t0);
+    if (!s.ok()) return failed("robot start: " + s.message());
+    nlohmann::json placed = nlohmann::json::array();
+    for (const PlacedObject& p : scene.objects) placed.push_back({{"name", p.name}, {"X_WO", pose_json(p.X_WO)}});
+    res.details["placed"] = placed;
+
+    t0 = Clock::now();
+    const double t_start = robot.time_s();
+    const gift::SceneObjects scan = scan_for_pipeline(robot, scene, req.perception, req.objects_dir);
+    res.stage_s["scan"] = since(t0);
+    res.details["scan_objects"] = scan.objects.size();
+    res.details["scan_warnings"] = scan.warnings;
+
+    gift::ImitationOptions opt;
+    const gift::ImitationOutcome out = gift::imitate(robot, skill, scan, opt);
+    for (const auto& [name, s_wall] : out.stage_s) res.stage_s[name] = s_wall;
+    res.imitation_time_sim_s = robot.time_s() - t_start;
+    nlohmann::json matches = nlohmann::json::array();
+    for (const gift::ObjectMatch& m : out.matches) {
+      nlohmann::json j = {{"label", scan.objects[size_t(m.object)].label},
+                          {"placed", nearest_placed_object(scene, robot.data(), scan.objects[size_t(m.object)])},
+                          {"map_s", m.timings.total_s}};
+      if (m.error.empty()) j["score"] = m.score; else j["error"] = m.error;
+      matches.push_back(j);
+    }
+    res.details["matches"] = matches;
+    if (out.selected >= 0)
+      res.selected_object = nearest_placed_object(scene, robot.data(), scan.objects[size_t(out.selected)]);
+    res.details["goal_X_WG"] = pose_json(out.X_WG_goal);
+    if (skill.shape == gift::SkillShape::kGrasp) {
+      res.details["task_goal_X_WG"] = pose_json(out.X_WG_task_goal);
+      res.details["T_end"] = pose_json(out.T_end);
+      res.details["icp_rms_m"] = out.icp_rms_m;
+      res.details["grasp_width_m"] = out.grasp_width_m;
+    }
+    res.details["region_vertices"] = out.region_vertices;
+    res.details["execute_robot_s"] = out.execute_robot_s;
+    res.details["notes"] = out.notes;
+    res.details["pipeline_status"] = out.status.message();
+    if (!out.failure_stage.empty()) res.details["failure_stage"] = out.failure_stage;
+
+    t0 = Clock::now();
+    res.verdict = judge->verdict(robot);
+    res.stage_s["judge"] = since(t0);
+    if (!out.status.ok()) {
+      // The physics verdict stands in the figures; the trial failed in the pipeline.
+      res.verdict.success = false;
+      const std::string why = out.failure_stage + ": " + out.status.message();
+      res.verdict.failure_reason = res.verdict.failure_reason.empty() ? why : why + "; judge: " + res.verdict.failure_reason;
+    }
+    if (res.verdict.success && res.selected_object != req.object_name) {
+      res.verdict.success = false;
+      res.verdict.failure_reason = "selected '" + res.selected_object + "', not the test object";
+    }
+    return res;
+  } catch (const gift::InputError& e) {
+    return failed(std::string("input: ") + e.what());
+  } catch (const std::exception& e) {
+    return failed(std::string("error: ") + e.what());
+  }
+}
+
+}  // namespace sim

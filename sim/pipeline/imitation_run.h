@@ -1,0 +1,43 @@
+// One imitation trial on the bench: the single entry point of `gift
+// imitate` and of the scenario runner (contract (6) in skill-contract.md).
+//
+// skill file + scenario + test object + seed -> build_test_scene (the seed
+// places the object and the distractors) -> MujocoRobot (started at home,
+// sensor noise from the scenario) -> the skill's judge attached -> scan
+// (camera, or the oracle ablation) -> gift::imitate (maps, selection,
+// transfer, goal, rebuilt + blended paths, executed through the
+// RobotInterface) -> the judge's verdict from the physics state.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/scenario/scenario_spec.h"
+#include "sim/scenario/skill_judge.h"
+
+namespace sim {
+
+struct ImitationRequest {
+  std::string skill_path;
+  ScenarioSpec scenario;
+  std::string object_name;
+  unsigned seed = 0;
+  std::string objects_dir;
+  std::string perception = "camera";
+};
+
+struct ImitationResult {
+  Verdict verdict;                  // success, failure_reason ("" on success), figures
+  std::string selected_object;      // the placed object the pipeline chose ("" if none)
+  nlohmann::json stage_s;           // {"scene": s, "scan": s, "map": s, "plan": s, "execute": s, "judge": s} wall
+  double imitation_time_sim_s = 0.0;  // robot clock from the start to the end of the execution
+  nlohmann::json details;           // scores per object, goals, grasp, ICP, notes
+};
+
+// Never throws for trial failures (a bad skill file, no placement, a failed
+// motion, a planning failure): they are verdicts with a reason. Throws only
+// for programming errors.
+ImitationResult run_imitation(const ImitationRequest& request);
+
+}  // namespace sim
