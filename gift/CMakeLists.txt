@@ -43,6 +43,7 @@ add_library(gift STATIC
   skill/skill_file.cc
   skill/skill_builder.cc
   pipeline/goal_pose.cc
+  pipeline/aligned_map.cc
   pipeline/imitation.cc
 )
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})

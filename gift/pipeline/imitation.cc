@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "gift/core/error.h"
@@ -65,10 +66,22 @@ Eigen::VectorXd max_of(const std::vector<const Eigen::VectorXd*>& fs) {
   return m;
 }
 
+std::string region_note(const std::string& what, const WeightedRegion& r, const DualQuaternion& X_WO) {
+  const Eigen::Vector3d c = X_WO.conjugate().transform_point(r.centroid_W);
+  const Eigen::Vector3d n = X_WO.conjugate().transform_vector(r.normal_W);
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%s: %d vertices, centroid_O (%.4f %.4f %.4f) m, normal_O (%.2f %.2f %.2f)",
+                what.c_str(), r.vertices, c.x(), c.y(), c.z(), n.x(), n.y(), n.z());
+  return buf;
+}
+
 }  // namespace
 
 std::vector<ObjectMatch> match_objects(const Skill& skill, const SceneObjects& scan,
-                                       const MapPipelineOptions& options) {
+                                       const MatchOptions& match_options) {
+  if (match_options.init != "aligned" && match_options.init != "descriptors")
+    throw InputError("map init '" + match_options.init + "'", "is not aligned or descriptors");
+  const MapPipelineOptions& options = match_options.map;
   std::vector<ObjectMatch> out;
   const int k = std::max(options.k0, options.k_final);
   if (skill.basis.size() < k)
@@ -86,6 +99,16 @@ std::vector<ObjectMatch> match_objects(const Skill& skill, const SceneObjects& s
           estimate_map_from_bases(skill.basis.truncated(k), std::move(dst), options, &skill.mesh_W, &mesh);
       m.score = r.score;
       m.dst_to_src = std::move(r.dst_to_src);
+      if (match_options.init == "aligned") {
+        AlignedMapOptions ao = match_options.aligned;
+        ao.zoomout.k_final = options.k_final;
+        const auto ta = Clock::now();
+        AlignedMapResult a = aligned_point_map(skill.mesh_W, r.src_basis, mesh, r.dst_basis, ao);
+        m.dst_to_src = std::move(a.dst_to_src);
+        m.chamfer_m = a.chamfer_m[size_t(a.chosen)];
+        m.timings.zoomout_s += since(ta);
+        m.timings.total_s += since(ta);
+      }
       m.timings = r.timings;
       m.timings.basis_s = basis_s;
       m.timings.total_s += basis_s;
@@ -114,7 +137,7 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
 
   // 1. Maps and selection.
   auto t0 = Clock::now();
-  out.matches = match_objects(skill, scan, o.map);
+  out.matches = match_objects(skill, scan, o.match);
   out.stage_s.push_back({"map", since(t0)});
   t0 = Clock::now();
   for (const ObjectMatch& m : out.matches)
@@ -141,6 +164,8 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     const WeightedRegion new_region = weighted_region(obj.mesh_W, max_of(new_f), delta);
     out.region_vertices = new_region.vertices;
     if (new_region.vertices == 0) return plan_fail("the transferred RIF has no vertex >= delta");
+    out.notes.push_back(region_note("demo RIF region", demo_region, skill.X_WO));
+    out.notes.push_back(region_note("transferred RIF region", new_region, obj.X_WO));
     out.X_WG_goal = touch_goal(demo_region, new_region, skill.X_WG_contact);
     const PoseTrajectory path = moved(concat(skill, 0, int(skill.segments.size())), out.X_WG_goal, skill.X_WG_contact);
     out.stage_s.push_back({"plan", since(t0)});

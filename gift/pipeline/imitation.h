@@ -26,6 +26,7 @@
 
 #include "gift/fmap/map_pipeline.h"
 #include "gift/motion/time_scaling.h"
+#include "gift/pipeline/aligned_map.h"
 #include "gift/pipeline/goal_pose.h"
 #include "gift/pipeline/scene_objects.h"
 #include "gift/robot/robot_interface.h"
@@ -48,8 +49,18 @@ using GraspProposer = std::function<std::vector<ProposedGrasp>(
     const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3Xd& normals_W, const Eigen::VectorXd& rif,
     double delta, const Eigen::Matrix3Xd& scene_W, const Eigen::Vector3d& approach_W, double theta_rad)>;
 
-struct ImitationOptions {
+// How the demo -> object point map is made. Selection always uses R(C) of
+// the paper's descriptor fit at k0.
+//   "aligned": principal-axes initial map + ZoomOut (aligned_map.h), default;
+//   "descriptors": the paper's WKS fit + ZoomOut (map_pipeline.h), an ablation.
+struct MatchOptions {
   MapPipelineOptions map;          // k0 85 -> k_final 200 (paper), WKS, fit weights
+  std::string init = "aligned";
+  AlignedMapOptions aligned;
+};
+
+struct ImitationOptions {
+  MatchOptions match;
   double blend_s = 1.5;            // s, ScLERP blend-in from the actual pose per part
   SpeedLimits limits;              // TCP speed limits of the executed paths
   double open_margin_m = 0.02;     // grasp: jaws open to the planned width + this before the approach
@@ -64,6 +75,7 @@ struct ObjectMatch {
   std::vector<int> dst_to_src;      // object vertex -> demo vertex
   MapTimings timings;
   std::string error;                // non-empty: no map (e.g. mesh too small)
+  double chamfer_m = 0.0;           // "aligned": chamfer of the chosen initial alignment
 };
 
 struct ImitationOutcome {
@@ -84,8 +96,9 @@ struct ImitationOutcome {
 };
 
 // Maps from the demo mesh to every object, sorted by nothing (scan order).
+// Throws InputError for an unknown init.
 std::vector<ObjectMatch> match_objects(const Skill& skill, const SceneObjects& scan,
-                                       const MapPipelineOptions& options = {});
+                                       const MatchOptions& options = {});
 
 ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneObjects& scan,
                          const ImitationOptions& options = {});

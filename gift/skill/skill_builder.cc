@@ -76,12 +76,16 @@ Skill build_skill(const DemoRecording& rec, const SceneObjects& scan, const std:
   s.parameters = opt.parameters;
   s.table_plane_W = scan.table_plane_W;
   s.table_plane_W /= s.table_plane_W.head<3>().norm();
-  // Grasp: a close event after which the fingers hold something; a close
-  // without holding (closing the jaws to press) keeps the touch shape.
+  // Grasp: a close event after which the fingers hold something between
+  // them; a closed gripper pressing with both fingertips (pads together,
+  // both touching the object) is a touch.
+  const auto holds = [&](int i) {
+    return rec.object_held[size_t(i)] && rec.gripper_width_m[size_t(i)] > opt.min_grasp_width_m;
+  };
   bool grasps = false;
   for (const auto& e : rec.events) {
     if (e.action != SkillGripperEvent::kClose) continue;
-    for (int i = 0; i < n && !grasps; ++i) grasps = rec.poses[size_t(i)].t_s >= e.t_s && rec.object_held[size_t(i)];
+    for (int i = 0; i < n && !grasps; ++i) grasps = rec.poses[size_t(i)].t_s >= e.t_s && holds(i);
   }
   s.shape = grasps ? SkillShape::kGrasp : SkillShape::kTouch;
 
@@ -107,7 +111,7 @@ Skill build_skill(const DemoRecording& rec, const SceneObjects& scan, const std:
     if (s.shape == SkillShape::kGrasp && seg.start_event == SkillGripperEvent::kClose && close_segment < 0) {
       // The grasping close: the first close followed by holding.
       for (int i = start[k]; i < n && close_segment < 0; ++i)
-        if (rec.object_held[size_t(i)]) close_segment = int(k);
+        if (holds(i)) close_segment = int(k);
     }
     for (int i = start[k]; i < start[k + 1]; ++i) {
       seg.poses.push_back(rec.poses[size_t(i)]);
@@ -139,7 +143,7 @@ Skill build_skill(const DemoRecording& rec, const SceneObjects& scan, const std:
     for (int i = start[size_t(close_segment)]; i + win < n; ++i) {
       bool ok = true;
       for (int k = i; k <= i + win && ok; ++k)
-        ok = rec.object_held[size_t(k)] &&
+        ok = holds(k) &&
              std::abs(rec.gripper_width_m[size_t(k)] - rec.gripper_width_m[size_t(i)]) < 5e-4;
       if (ok) {
         contact = i;
@@ -186,7 +190,7 @@ Skill build_skill(const DemoRecording& rec, const SceneObjects& scan, const std:
   s.mesh_W.name = so.label;
   locate(contact, &s.contact_segment, &s.contact_index);
   const DualQuaternion X_c = rec.poses[size_t(contact)].X_WG;
-  const double w_c = rec.gripper_width_m[size_t(contact)];
+  const double w_c = std::max(0.0, rec.gripper_width_m[size_t(contact)]);  // closed pads squeeze to slightly < 0
   s.X_WG_contact = X_c;
   s.contact_width_m = w_c;
   s.approach_W = X_c.transform_vector(Eigen::Vector3d::UnitZ()).normalized();
@@ -229,7 +233,7 @@ Skill build_skill(const DemoRecording& rec, const SceneObjects& scan, const std:
       double best = kInf;
       int best_i = -1;
       for (int i = contact; i < n; ++i) {
-        if (!rec.object_held[size_t(i)]) break;  // released: no longer moved by the hand
+        if (!holds(i)) break;  // released: no longer moved by the hand
         const DualQuaternion M = rec.poses[size_t(i)].X_WG * X_cinv;  // x(t) x_c*
         const Eigen::Matrix3d R = M.rotation().toRotationMatrix();
         const Eigen::Vector3d t = M.translation();

@@ -57,6 +57,8 @@ ImitationResult run_imitation(const ImitationRequest& req) {
     res.details["scan_warnings"] = scan.warnings;
 
     gift::ImitationOptions opt;
+    opt.match.init = req.map_init;
+    res.details["map_init"] = req.map_init;
     const gift::ImitationOutcome out = gift::imitate(robot, skill, scan, opt);
     for (const auto& [name, s_wall] : out.stage_s) res.stage_s[name] = s_wall;
     res.imitation_time_sim_s = robot.time_s() - t_start;
@@ -64,7 +66,7 @@ ImitationResult run_imitation(const ImitationRequest& req) {
     for (const gift::ObjectMatch& m : out.matches) {
       nlohmann::json j = {{"label", scan.objects[size_t(m.object)].label},
                           {"placed", nearest_placed_object(scene, robot.data(), scan.objects[size_t(m.object)])},
-                          {"map_s", m.timings.total_s}};
+                          {"map_s", m.timings.total_s}, {"chamfer_m", m.chamfer_m}};
       if (m.error.empty()) j["score"] = m.score; else j["error"] = m.error;
       matches.push_back(j);
     }

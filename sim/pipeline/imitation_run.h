@@ -25,6 +25,7 @@ struct ImitationRequest {
   unsigned seed = 0;
   std::string objects_dir;
   std::string perception = "camera";
+  std::string map_init = "aligned";  // "aligned" | "descriptors" (gift/pipeline/imitation.h MatchOptions)
 };
 
 struct ImitationResult {

@@ -19,6 +19,7 @@ struct ImitateArgs {
   unsigned seed = 0;
   std::string objects_dir = "objects";
   std::string perception = "oracle";
+  std::string map_init = "aligned";
 };
 
 void run_imitate(const ImitateArgs& a) {
@@ -30,6 +31,7 @@ void run_imitate(const ImitateArgs& a) {
   req.seed = a.seed;
   req.objects_dir = a.objects_dir;
   req.perception = a.perception;
+  req.map_init = a.map_init;
   note("imitate: " + a.object + " seed " + std::to_string(a.seed) + " (" + a.perception + ")");
   const sim::ImitationResult r = sim::run_imitation(req);
   nlohmann::json j;
@@ -75,6 +77,9 @@ void add_imitate_command(CLI::App& root) {
   cmd->add_option("--json", a->json_out, "write the result as JSON");
   cmd->add_option("--objects", a->objects_dir, "generated objects directory (<build>/objects)")->capture_default_str();
   cmd->add_option("--perception", a->perception, "camera | oracle (true geometry: an ablation)")->capture_default_str();
+  cmd->add_option("--map-init", a->map_init,
+                  "aligned (principal axes + ZoomOut) | descriptors (the paper's WKS fit + ZoomOut)")
+      ->capture_default_str();
   cmd->callback([a] { run_imitate(*a); });
 }
 

@@ -1,0 +1,78 @@
+#include "gift/pipeline/aligned_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include "gift/fmap/point_map.h"
+#include "gift/mesh/mesh_geometry.h"
+
+namespace gift {
+namespace {
+
+struct Frame {
+  Eigen::Vector3d c;
+  Eigen::Matrix3d R;      // columns: principal axes, descending variance, det +1
+  Eigen::Vector3d sigma;  // standard deviation along each axis (m)
+};
+
+Frame principal_frame(const TriangleMesh& m) {
+  const Eigen::VectorXd a = lumped_vertex_areas(m);
+  const double A = a.sum();
+  Frame f;
+  f.c = (m.V.transpose() * a) / A;
+  const Eigen::MatrixX3d X = m.V.rowwise() - f.c.transpose();
+  const Eigen::Matrix3d C = (X.transpose() * a.asDiagonal() * X) / A;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  for (int k = 0; k < 3; ++k) {  // descending
+    f.R.col(k) = es.eigenvectors().col(2 - k);
+    f.sigma[k] = std::sqrt(std::max(es.eigenvalues()[2 - k], 1e-12));
+  }
+  if (f.R.determinant() < 0) f.R.col(2) *= -1.0;
+  return f;
+}
+
+double mean_nn(const Eigen::MatrixXd& data, const Eigen::MatrixXd& queries) {
+  const std::vector<int> nn = nearest_rows(data, queries, 1);
+  double s = 0;
+  for (size_t i = 0; i < nn.size(); ++i) s += (queries.row(Eigen::Index(i)) - data.row(nn[i])).norm();
+  return s / double(nn.size());
+}
+
+}  // namespace
+
+AlignedMapResult aligned_point_map(const TriangleMesh& src, const LaplaceBasis& src_basis, const TriangleMesh& dst,
+                                   const LaplaceBasis& dst_basis, const AlignedMapOptions& o) {
+  check_basis_matches(src_basis, src.num_vertices(), src.name);
+  check_basis_matches(dst_basis, dst.num_vertices(), dst.name);
+  const Frame fs = principal_frame(src), fd = principal_frame(dst);
+  const Eigen::MatrixXd dst_V = dst.V;
+  const Eigen::Vector3d signs[4] = {{1, 1, 1}, {-1, -1, 1}, {-1, 1, -1}, {1, -1, -1}};
+  AlignedMapResult r;
+  std::vector<Eigen::MatrixXd> moved(4);
+  std::vector<double> angle(4);
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Matrix3d S = signs[k].asDiagonal();
+    const Eigen::Matrix3d A = fd.R * S * fd.sigma.cwiseQuotient(fs.sigma).asDiagonal() * fs.R.transpose();
+    moved[size_t(k)] = ((src.V.rowwise() - fs.c.transpose()) * A.transpose()).rowwise() + fd.c.transpose();
+    r.chamfer_m.push_back(0.5 * (mean_nn(dst_V, moved[size_t(k)]) + mean_nn(moved[size_t(k)], dst_V)));
+    angle[size_t(k)] = Eigen::AngleAxisd(Eigen::Matrix3d(fd.R * S * fs.R.transpose())).angle();
+  }
+  const double best = *std::min_element(r.chamfer_m.begin(), r.chamfer_m.end());
+  for (int k = 0; k < 4; ++k)
+    if (r.chamfer_m[size_t(k)] <= best * (1.0 + o.tie_fraction) &&
+        (r.chosen < 0 || angle[size_t(k)] < angle[size_t(r.chosen)]))
+      r.chosen = k;
+  r.rotation_rad = angle[size_t(r.chosen)];
+  const std::vector<int> init = nearest_rows(moved[size_t(r.chosen)], dst_V, 1);
+  const int k0 = std::min({o.k_init, src_basis.size(), dst_basis.size()});
+  const Eigen::MatrixXd C0 = functional_map_from_point_map(init, src_basis, dst_basis, k0, k0);
+  ZoomOutResult z = zoomout(C0, src_basis, dst_basis, src, dst, o.zoomout);
+  r.dst_to_src = std::move(z.dst_to_src);
+  return r;
+}
+
+}  // namespace gift

@@ -1,0 +1,52 @@
+// A point map demo -> object initialised from the shapes' principal axes and
+// refined by ZoomOut: the bench's default map for imitation.
+//
+// Why (measured with `gift fmap` on button_boxes_demo -> button_boxes_01):
+// the paper's fit from WKS descriptors alone cannot
+// tell the symmetric copies of box-like objects apart, and on button boxes
+// it returns maps whose mapped coordinates barely correlate with the true
+// ones (corr(z) 0.2), which puts the transferred button RIF on the walls.
+// Here the functional map is still what carries the functions, but its
+// initial point map comes from the geometry:
+//  1. principal frames of both meshes (centroid and axes of the
+//     area-weighted vertex covariance, right-handed), per-axis scales
+//     (standard deviations);
+//  2. the four proper sign choices of the axes (det +1) map the demo onto
+//     the object (anisotropic scaling per axis); each is scored by the
+//     symmetric mean nearest-neighbour (chamfer) distance;
+//  3. among candidates within tie_fraction of the best chamfer, the one
+//     with the smallest rotation wins (both objects rest upright on a
+//     table, so a near-tie between a shape and its upside-down copy is
+//     decided by keeping up up);
+//  4. C0 = the functional map of that point map at k_init, ZoomOut to
+//     k_final; the point map of the final C.
+#pragma once
+
+#include <vector>
+
+#include "gift/fmap/zoomout.h"
+#include "gift/mesh/triangle_mesh.h"
+#include "gift/spectral/eigenbasis.h"
+
+namespace gift {
+
+struct AlignedMapOptions {
+  int k_init = 20;            // size of the functional map of the initial point map
+  ZoomOutOptions zoomout;     // k_final 200
+  double tie_fraction = 0.15; // chamfer within this fraction of the best counts as a tie
+};
+
+struct AlignedMapResult {
+  std::vector<int> dst_to_src;       // n_dst, matched SRC vertex
+  std::vector<double> chamfer_m;     // per candidate (4)
+  int chosen = -1;
+  double rotation_rad = 0.0;         // of the chosen candidate
+};
+
+// Meshes in any common frame (W); bases with >= zoomout.k_final eigenpairs.
+// Throws InputError for mismatched bases.
+AlignedMapResult aligned_point_map(const TriangleMesh& src, const LaplaceBasis& src_basis,
+                                   const TriangleMesh& dst, const LaplaceBasis& dst_basis,
+                                   const AlignedMapOptions& options = {});
+
+}  // namespace gift
