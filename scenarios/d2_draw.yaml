@@ -10,23 +10,24 @@ demo:
   xy: [0.45, 0.25]
   yaw_deg: -90                 # lying, tip towards -y_W (the board)
 rest: lying
-# Top grasp across the body at mid-length (71 mm from the cap end), jaws along x_W
+# Top grasp across the body where the ground-truth RIF puts the pads (31 mm from
+# the cap end: demo_regions.h, canonical mid-body s = 0.375), jaws along x_W
 # (quaternion 0 0.7071068 0.7071068 0, x_G = +y_W: the camera away from the tip);
 # then rotated 90 deg about x_W (0.5 -0.5 -0.5 -0.5: approach +y_W, tip down).
-# Tip = TCP + 13.5 mm y_W - 59 mm z_W; the square's corners (0.52..0.58, -0.13..-0.07).
+# Measured in the demo: tip = TCP + 16.5 mm y_W - 90.5 mm z_W (the hand 3 mm lower presses); the square's corners (0.52..0.58, -0.13..-0.07).
 hand_path:
-  - {t: 2.50, pose: "0.45 0.179 0.12  0 0.7071068 0.7071068 0"}
-  - {t: 4.00, pose: "0.45 0.179 0.022  0 0.7071068 0.7071068 0"}
-  - {t: 4.30, pose: "0.45 0.179 0.022  0 0.7071068 0.7071068 0", gripper: close}
-  - {t: 5.30, pose: "0.45 0.179 0.022  0 0.7071068 0.7071068 0"}
-  - {t: 6.50, pose: "0.45 0.179 0.12  0 0.7071068 0.7071068 0"}
-  - {t: 9.00, pose: "0.52 -0.1435 0.102  0.5 -0.5 -0.5 -0.5"}
-  - {t: 10.00, pose: "0.52 -0.1435 0.062  0.5 -0.5 -0.5 -0.5"}
-  - {t: 12.00, pose: "0.58 -0.1435 0.062  0.5 -0.5 -0.5 -0.5"}
-  - {t: 14.00, pose: "0.58 -0.0835 0.062  0.5 -0.5 -0.5 -0.5"}
-  - {t: 16.00, pose: "0.52 -0.0835 0.062  0.5 -0.5 -0.5 -0.5"}
-  - {t: 18.00, pose: "0.52 -0.1435 0.062  0.5 -0.5 -0.5 -0.5"}
-  - {t: 19.00, pose: "0.52 -0.1435 0.112  0.5 -0.5 -0.5 -0.5"}
+  - {t: 2.50, pose: "0.45 0.219 0.12  0 0.7071068 0.7071068 0"}
+  - {t: 4.00, pose: "0.45 0.219 0.022  0 0.7071068 0.7071068 0"}
+  - {t: 4.30, pose: "0.45 0.219 0.022  0 0.7071068 0.7071068 0", gripper: close}
+  - {t: 5.30, pose: "0.45 0.219 0.022  0 0.7071068 0.7071068 0"}
+  - {t: 6.50, pose: "0.45 0.219 0.16  0 0.7071068 0.7071068 0"}
+  - {t: 9.00, pose: "0.52 -0.1465 0.1365  0.5 -0.5 -0.5 -0.5"}
+  - {t: 10.00, pose: "0.52 -0.1465 0.0965  0.5 -0.5 -0.5 -0.5"}
+  - {t: 13.00, pose: "0.58 -0.1465 0.0965  0.5 -0.5 -0.5 -0.5"}
+  - {t: 16.00, pose: "0.58 -0.0865 0.0965  0.5 -0.5 -0.5 -0.5"}
+  - {t: 19.00, pose: "0.52 -0.0865 0.0965  0.5 -0.5 -0.5 -0.5"}
+  - {t: 22.00, pose: "0.52 -0.1465 0.0965  0.5 -0.5 -0.5 -0.5"}
+  - {t: 23.00, pose: "0.52 -0.1465 0.1465  0.5 -0.5 -0.5 -0.5"}
 test_objects: [markers_01, markers_03, markers_04, markers_05]
 distractors: [cans_02]
 placement: {x: [0.36, 0.62], y: [0.12, 0.40], yaw_deg: [-110, -70]}

@@ -91,7 +91,7 @@ struct JudgeParams {
   double trace_tolerance_m = 0.01;
   double stray_max_m = 0.015;
   double trace_coverage_min = 0.90;
-  double contact_height_m = 0.003;
+  double contact_height_m = 0.002;
   // D3 stirring: the demonstrated number of turns (of the object's axis
   // about z_W while tilted), turns_fraction_min of them must be completed;
   // in-hand drift bound, the axis tilt bound at the end, min axis tilt for a

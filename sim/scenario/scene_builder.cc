@@ -42,19 +42,30 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
-// Every <include file="..."> made absolute (MuJoCo 2.2.2 resolves includes
-// relative to the main file: the built XML must load from anywhere).
-std::string absolute_includes(const std::string& xml, const fs::path& dir) {
-  static const std::regex include(R"re((<include\s+file=")([^"]+)("))re");
+// Every <include file="..."> replaced by the included file's children
+// (MuJoCo 2.2.2 prefixes include paths with the main file's directory, even
+// absolute ones: the built XML must load from anywhere, so it includes
+// nothing).
+std::string inline_includes(const std::string& xml, const fs::path& dir, int depth = 0) {
+  if (depth > 8) throw gift::InputError("MJCF includes under '" + dir.string() + "'", "nest too deep");
+  static const std::regex include(R"re(<include\s+file="([^"]+)"\s*/>)re");
+  static const std::regex open_root(R"re(<mujoco[^>]*>)re");
   std::string out;
-  auto begin = std::sregex_iterator(xml.begin(), xml.end(), include);
   std::size_t last = 0;
-  for (auto it = begin; it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), include); it != std::sregex_iterator(); ++it) {
     const std::smatch& m = *it;
     out += xml.substr(last, std::size_t(m.position(0)) - last);
-    fs::path p(m[2].str());
-    if (p.is_relative()) p = fs::weakly_canonical(dir / p);
-    out += m[1].str() + p.string() + m[3].str();
+    fs::path p(m[1].str());
+    if (p.is_relative()) p = dir / p;
+    std::string inner = read_text(p.string());
+    std::smatch root;
+    if (!std::regex_search(inner, root, open_root))
+      throw gift::InputError("MJCF '" + p.string() + "'", "has no <mujoco> root");
+    inner = inner.substr(std::size_t(root.position(0) + root.length(0)));
+    const auto close = inner.rfind("</mujoco>");
+    if (close == std::string::npos) throw gift::InputError("MJCF '" + p.string() + "'", "has no closing </mujoco>");
+    inner.resize(close);
+    out += "<!-- from " + p.filename().string() + " -->" + inline_includes(inner, dir, depth + 1);
     last = std::size_t(m.position(0) + m.length(0));
   }
   out += xml.substr(last);
@@ -194,6 +205,12 @@ ObjectXml object_xml(const gift::GeneratedObject& o, const std::string& stl, con
   // object_mjcf writes pos only: add the orientation.
   const auto pos_end = body.find('"', body.find("pos=\"") + 5);
   body.insert(pos_end + 1, " quat=\"" + nums({q.w(), q.x(), q.y(), q.z()}) + "\"");
+  // Stiffer contacts than MuJoCo's defaults (timeconst 0.02 s lets a resting
+  // object sink ~7 mm into the table): priority 1 makes these win against the
+  // table; against the pads (also priority 1, solref 0.004) they mix.
+  const std::string contact = " priority=\"1\" solref=\"0.005 1\" solimp=\"0.95 0.99 0.001\"";
+  const std::string geom_tag = "<geom name=\"" + o.name + "_geom\"";
+  body.insert(body.find(geom_tag) + geom_tag.size(), contact);
   x.assets = m.asset;
   if (o.category != gift::ObjectCategory::kButtonBoxes) {
     x.body = body;
@@ -205,7 +222,6 @@ ObjectXml object_xml(const gift::GeneratedObject& o, const std::string& stl, con
   const ButtonGeometry b = button_geometry(o);
   x.button_top_z_O = b.top_z_O;
   x.button_radius_m = b.radius_m;
-  const std::string geom_tag = "<geom name=\"" + o.name + "_geom\"";
   body.insert(body.find(geom_tag) + geom_tag.size(), " contype=\"0\" conaffinity=\"0\" group=\"0\"");
   std::string hull_vertices;
   for (const Eigen::Vector3d& v : b.hull_vertices_O) hull_vertices += nums({v.x(), v.y(), v.z()}) + " ";
@@ -215,13 +231,13 @@ ObjectXml object_xml(const gift::GeneratedObject& o, const std::string& stl, con
   const std::string friction = nums({info.friction_slide, info.friction_torsion, info.friction_roll});
   std::string extra =
       "  <geom name=\"" + o.name + "_hull\" type=\"mesh\" mesh=\"" + o.name +
-      "_hull\" density=\"0\" friction=\"" + friction + "\" rgba=\"0 0 0 0\" group=\"3\"/>\n"
+      "_hull\" density=\"0\"" + contact + " friction=\"" + friction + "\" rgba=\"0 0 0 0\" group=\"3\"/>\n"
       "  <body name=\"" + o.name + "_button\" pos=\"0 0 " + num(b.top_z_O) + "\">\n"
       "    <joint name=\"" + o.name + "_button_joint\" type=\"slide\" axis=\"0 0 1\" limited=\"true\" "
       "range=\"" + nums({-std::max(0.012, judge.switch_travel_m + 0.004), 0.0}) +
       "\" stiffness=\"300\" springref=\"0.003\" damping=\"2\" armature=\"0.001\"/>\n"
       "    <geom name=\"" + o.name + "_button_cap\" type=\"cylinder\" size=\"" +
-      nums({b.radius_m, cap_half}) + "\" pos=\"0 0 " + num(-cap_half) + "\" mass=\"0.02\" friction=\"" +
+      nums({b.radius_m, cap_half}) + "\" pos=\"0 0 " + num(-cap_half) + "\" mass=\"0.02\"" + contact + " friction=\"" +
       friction + "\" rgba=\"0.9 0.15 0.1 1\"/>\n"
       "    <site name=\"" + o.name + "_button_top\" pos=\"0 0 0\" size=\"0.003\" rgba=\"1 1 0 0.3\"/>\n"
       "  </body>\n";
@@ -270,7 +286,7 @@ struct Placement {
 BuiltScene compose(const ScenarioSpec& spec, const std::vector<Placement>& placed,
                    const std::string& objects_dir, unsigned seed) {
   BaseHome home;
-  std::string xml = strip_keyframe(absolute_includes(read_text(spec.demo_scene),
+  std::string xml = strip_keyframe(inline_includes(read_text(spec.demo_scene),
                                                      fs::path(spec.demo_scene).parent_path()),
                                    home);
   std::string assets, bodies, qpos_objects;

@@ -1,7 +1,7 @@
 // Scenes for a scenario: the skill's base scene plus generated category
 // objects (gift/objects) placed at rest on the table.
 //
-// The XML is the base scene's text with every include and mesh path made
+// The XML is the base scene's text with its includes inlined, mesh paths made
 // absolute, the objects' assets and bodies added and a keyframe "home"
 // (arm at home, jaws open, objects at their resting poses) replacing the
 // base scene's: it loads from any directory (write_built_scene) and the

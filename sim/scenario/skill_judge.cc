@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "gift/core/error.h"
 #include "gift/objects/demo_regions.h"
@@ -73,6 +74,8 @@ class JudgeBase : public SkillJudge {
     }
     table_geom_ = mj_name2id(m, mjOBJ_GEOM, "table_top");
     tcp_site_ = mj_name2id(m, mjOBJ_SITE, "tcp");
+    pad_geom_[0] = mj_name2id(m, mjOBJ_GEOM, "pg70_pad_left");
+    pad_geom_[1] = mj_name2id(m, mjOBJ_GEOM, "pg70_pad_right");
   }
 
   using SkillJudge::verdict;
@@ -87,6 +90,7 @@ class JudgeBase : public SkillJudge {
     s.X_WO = body_pose(d, target_.body_id);
     if (tcp_site_ >= 0) s.X_WG = site_pose(d, tcp_site_);
     bool finger[2] = {false, false};
+    bool pad_touch[2] = {false, false}, tool_touch = false;
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& con = d->contact[c];
       if (con.dist > 0.0) continue;
@@ -95,16 +99,41 @@ class JudgeBase : public SkillJudge {
         const int mine = g[k], other = g[1 - k];
         const std::size_t bo = std::size_t(m->geom_bodyid[other]);
         if (!object_body_[std::size_t(m->geom_bodyid[mine])] || object_body_[bo]) continue;
-        const Eigen::Vector3d p(con.pos[0], con.pos[1], con.pos[2]);
         if (finger_body_[bo]) finger[finger_body_[bo] - 1] = true;
         if (other == table_geom_) s.on_table = true;
         if (other == surface_geom_) s.on_surface = true;
-        const bool toucher = touch_by_any_robot_geom_ ? robot_body_[bo] != 0 : finger_body_[bo] != 0;
-        if (toucher && (sample_count_ % 10 == 0) && touches_O_.size() < 5000)
-          touches_O_.push_back(s.X_WO.conjugate().transform_point(p));
+        if (robot_body_[bo]) tool_touch = true;
+        for (int k = 0; k < 2; ++k)
+          if (other == pad_geom_[k]) pad_touch[k] = true;
+      }
+    }
+    // Where the robot touched, as the RIF defines it (demo_regions.h: the pad
+    // centres; D4 the closed gripper's finger-tip centre, TCP + 2 cm along the
+    // approach). MuJoCo's convex-convex contact points lie at arbitrary
+    // corners of the patch, so they are not used. Every 10th step is enough.
+    if (sample_count_ % 10 == 0 && touches_O_.size() < 5000) {
+      const DualQuaternion X_OW = s.X_WO.conjugate();
+      if (touch_by_any_robot_geom_) {
+        if (tool_touch) touches_O_.push_back(X_OW.transform_point(s.X_WG.transform_point(Eigen::Vector3d(0, 0, 0.02))));
+      } else {
+        for (int k = 0; k < 2; ++k)
+          if (pad_touch[k] && pad_geom_[k] >= 0) {
+            const mjtNum* x = d->geom_xpos + 3 * pad_geom_[k];
+            touches_O_.push_back(X_OW.transform_point(Eigen::Vector3d(x[0], x[1], x[2])));
+          }
       }
     }
     s.held = finger[0] && finger[1];
+    if (std::getenv("GIFT_JUDGE_DEBUG") && sample_count_ % 250 == 0) {
+      std::fprintf(stderr, "t %.2f tcp %.4f %.4f %.4f obj %.4f %.4f %.4f\n", d->time, s.X_WG.translation().x(),
+                   s.X_WG.translation().y(), s.X_WG.translation().z(), s.X_WO.translation().x(),
+                   s.X_WO.translation().y(), s.X_WO.translation().z());
+      for (int c = 0; c < d->ncon; ++c)
+        std::fprintf(stderr, "   %s - %s at %.4f %.4f %.4f dist %.4f\n", mj_id2name(m, mjOBJ_GEOM, d->contact[c].geom1),
+                     mj_id2name(m, mjOBJ_GEOM, d->contact[c].geom2), d->contact[c].pos[0], d->contact[c].pos[1],
+                     d->contact[c].pos[2], d->contact[c].dist);
+    }
+    if (tcp_site_ >= 0) min_tcp_z_ = std::min(min_tcp_z_, s.X_WG.translation().z());
     ++sample_count_;
     record(m, d, s);
     last_ = s;
@@ -129,6 +158,12 @@ class JudgeBase : public SkillJudge {
     }
     const double frac = touches_O_.empty() ? 0.0 : double(hits) / double(touches_O_.size());
     v.figures["region_touches"] = touches_O_.size();
+    v.figures["tcp_min_z_m"] = min_tcp_z_;
+    if (!touches_O_.empty()) {
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const Eigen::Vector3d& p : touches_O_) mean += p / double(touches_O_.size());
+      v.figures["touch_mean_O"] = {mean.x(), mean.y(), mean.z()};
+    }
     v.figures["region_hit_fraction"] = frac;
     v.figures["region_ok"] = frac >= 0.5;
   }
@@ -154,8 +189,10 @@ class JudgeBase : public SkillJudge {
   int nbody_ = 0;
   std::vector<char> object_body_, finger_body_, robot_body_;
   int table_geom_ = -1, surface_geom_ = -1, tcp_site_ = -1;
+  int pad_geom_[2] = {-1, -1};
   bool touch_by_any_robot_geom_ = false;
   long sample_count_ = 0;
+  double min_tcp_z_ = 1e300;
   std::vector<Eigen::Vector3d> touches_O_;
   Sample last_;
 };
@@ -264,7 +301,11 @@ class DrawJudge : public JudgeBase {
   void record(const mjModel*, const mjData*, const Sample& s) override {
     const Eigen::Vector3d tip = s.X_WO.transform_point(tip_O_);
     min_tip_height_ = std::min(min_tip_height_, tip.z() - j_.surface_z_m);
-    if (!(s.on_surface && tip.z() - j_.surface_z_m <= j_.contact_height_m)) return;
+    if (std::getenv("GIFT_JUDGE_DEBUG") && sample_count_ % 100 == 0)
+      std::fprintf(stderr, "t %.2f tip %.4f %.4f %.4f surface contact %d\n", s.t, tip.x(), tip.y(), tip.z(), int(s.on_surface));
+    // On the surface: the tip within contact_height of it (MuJoCo's contact
+    // between the nib and the board flickers at zero distance).
+    if (!(tip.z() - j_.surface_z_m <= j_.contact_height_m)) return;
     const Eigen::Vector2d p = tip.head<2>();
     if (!trace_.empty() && (trace_.back() - p).norm() < 0.0005) return;
     trace_.push_back(p);

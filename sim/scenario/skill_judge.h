@@ -10,7 +10,7 @@
 //      a contact point fell within half a cell of it); coverage >= 90 % and
 //      the grasp held until the end of the wipe (held_body() == the object).
 //   D2 draw: the tip (the marker's far end, O's (0, 0, z_max), the canonical
-//      tip region) sampled while within contact_height_m of the surface;
+//      tip region) sampled while within contact_height_m (2 mm) of the surface;
 //      >= 90 % of the square's outline (1 mm samples) within 1 cm of the
 //      trace and no trace sample further than 1.5 cm from the outline.
 //   D3 stir: held from the first grasp until the release; drift in hand
@@ -21,8 +21,9 @@
 //      object resting on the table (in contact with it, not held).
 //   D4 button: the button joint's lowest value <= -switch_travel_m.
 //   All: the ground-truth region: the object vertices nearest to where the
-//      fingers' pads touched the object (D4: any gripper geom touching the
-//      button box), in the object frame, must carry the demo function
+//      fingers' pads touched the object (the pad centres while in contact;
+//      D4: the closed gripper's finger-tip centre while any robot geom
+//      touches the box), in the object frame, must carry the demo function
 //      (demo_regions.h, primary RIF carried by ground_truth_functions) >=
 //      region_min at the majority of touches; reported in figures
 //      (region_hit_fraction) and part of success when require_region.

@@ -31,8 +31,8 @@ TEST_P(SkillDemo, DemonstrationPassesItsJudge) {
   const TeachResult taught = teach(path, spec.hand_path, options);
   ASSERT_TRUE(taught.status.ok()) << taught.status.message();
   const Verdict v = judge->verdict();
-  std::printf("%s demo: %s %s\n", spec.skill.c_str(), v.success ? "success" : "FAILURE",
-              v.figures.dump().c_str());
+  std::printf("%s demo: %s (hand offset max %.1f mm) %s\n", spec.skill.c_str(), v.success ? "success" : "FAILURE",
+              1e3 * taught.max_hand_offset_m, v.figures.dump().c_str());
   EXPECT_TRUE(v.success) << v.failure_reason << "\n" << v.figures.dump(2);
   fs::remove(path);
 }
