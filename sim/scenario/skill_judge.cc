@@ -445,7 +445,7 @@ class ButtonJudge : public JudgeBase {
     v.figures["switch_point_m"] = -j_.switch_travel_m;
     std::string reason;
     if (!(min_q_ <= -j_.switch_travel_m))
-      reason = fmt("button travelled %.1f mm (< %.1f mm switching point)", -1e3 * std::min(min_q_, 0.0),
+      reason = fmt("button travelled %.1f mm (< %.1f mm switching point)", std::max(0.0, -1e3 * min_q_),
                    1e3 * j_.switch_travel_m);
     return finish(v, reason);
   }

@@ -37,6 +37,44 @@ TEST_P(SkillDemo, DemonstrationPassesItsJudge) {
   fs::remove(path);
 }
 
+// The same demonstrations, spoilt so that the skill is NOT performed: the
+// judge must say failure, for the right reason.
+TEST_P(SkillDemo, SpoiltDemonstrationFails) {
+  ScenarioSpec spec = load_scenario(testing::scenario_path(GetParam()));
+  std::string expect;
+  std::vector<Waypoint> path;
+  for (Waypoint w : spec.hand_path) {
+    const Eigen::Vector3d p = w.X_WG.translation();
+    if (spec.skill == "D1") {  // one stroke only, then lift: too little of the area
+      if (w.t_s > 11.3) continue;
+      expect = "wiped";
+    } else if (spec.skill == "D2") {  // the square drawn 2.5 cm off in x
+      if (w.t_s >= 9.0) w.X_WG = DualQuaternion::from_translation(Eigen::Vector3d(0.025, 0, 0)) * w.X_WG;
+      expect = "traced";
+    } else if (spec.skill == "D3") {  // no swirl: the hand keeps the grasp orientation
+      w.X_WG = DualQuaternion::from_position_quaternion(p, spec.hand_path[3].X_WG.rotation());
+      expect = "turns";
+    } else if (spec.skill == "D4") {  // stops 12 mm higher: the button barely moves
+      if (p.z() < 0.08) w.X_WG = DualQuaternion::from_translation(Eigen::Vector3d(0, 0, 0.012)) * w.X_WG;
+      expect = "button travelled";
+    }
+    path.push_back(w);
+  }
+  const BuiltScene scene = build_demo_scene(spec, testing::objects_dir());
+  const std::string file = (fs::temp_directory_path() / ("gift_spoilt_" + spec.skill + ".xml")).string();
+  write_built_scene(scene, file);
+  std::unique_ptr<SkillJudge> judge = make_judge(spec, scene, spec.demo_object, testing::objects_dir());
+  TeachOptions options;
+  options.observer = [&](const mjModel* m, mjData* d) { judge->observe(m, d); };
+  const TeachResult taught = teach(file, path, options);
+  ASSERT_TRUE(taught.status.ok()) << taught.status.message();
+  const Verdict v = judge->verdict();
+  std::printf("%s spoilt: %s: %s\n", spec.skill.c_str(), v.success ? "success" : "failure", v.failure_reason.c_str());
+  EXPECT_FALSE(v.success) << v.figures.dump(2);
+  EXPECT_NE(v.failure_reason.find(expect), std::string::npos) << v.failure_reason;
+  fs::remove(file);
+}
+
 INSTANTIATE_TEST_SUITE_P(Shipped, SkillDemo,
                          ::testing::Values("d1_wipe.yaml", "d2_draw.yaml", "d3_stir.yaml", "d4_button.yaml"));
 
