@@ -8,6 +8,7 @@
 
 #include "gift/core/error.h"
 #include "gift/fmap/point_map.h"
+#include "gift/fmap/selection_score.h"
 #include "gift/fmap/transfer.h"
 #include "gift/motion/blend.h"
 #include "gift/motion/path_rebuild.h"
@@ -106,6 +107,9 @@ std::vector<ObjectMatch> match_objects(const Skill& skill, const SceneObjects& s
         AlignedMapResult a = aligned_point_map(skill.mesh_W, r.src_basis, mesh, r.dst_basis, ao);
         m.dst_to_src = std::move(a.dst_to_src);
         m.chamfer_m = a.chamfer_m[size_t(a.chosen)];
+        // R(C) of the aligned map's own functional map at k0.
+        m.aligned_score = selection_score(
+            functional_map_from_point_map(m.dst_to_src, r.src_basis, r.dst_basis, options.k0, options.k0), options.score);
         m.timings.zoomout_s += since(ta);
         m.timings.total_s += since(ta);
       }
@@ -140,8 +144,17 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   out.matches = match_objects(skill, scan, o.match);
   out.stage_s.push_back({"map", since(t0)});
   t0 = Clock::now();
+  const auto key = [&](const ObjectMatch& m) {
+    if (o.select == "aligned_score") return m.aligned_score;
+    if (o.select == "chamfer") return -m.chamfer_m;
+    return m.score;
+  };
+  if (o.select != "score" && o.select != "aligned_score" && o.select != "chamfer")
+    throw InputError("selection '" + o.select + "'", "is not score, aligned_score or chamfer");
+  if (o.select != "score" && o.match.init != "aligned")
+    throw InputError("selection '" + o.select + "'", "needs the aligned map init");
   for (const ObjectMatch& m : out.matches)
-    if (m.error.empty() && (out.selected < 0 || m.score > out.matches[size_t(out.selected)].score))
+    if (m.error.empty() && (out.selected < 0 || key(m) > key(out.matches[size_t(out.selected)])))
       out.selected = m.object;
   if (out.selected < 0) return fail("map", Status::Error(StatusCode::kInvalidArgument, "no scanned object could be mapped"));
   for (ObjectMatch& m : out.matches)
@@ -272,8 +285,9 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   t0 = Clock::now();
   RobotState st;
   Status s = robot.read_state(st);
-  const double open_w = std::min(skill.parameters.open_width_m, out.grasp_width_m + o.open_margin_m + 0.03);
-  if (s.ok() && st.gripper_width_m < out.grasp_width_m + o.open_margin_m) s = robot.move_gripper(std::max(open_w, out.grasp_width_m + o.open_margin_m));
+  // Open at least to the planned width + margin (never beyond the demo's open width).
+  const double open_w = std::min(skill.parameters.open_width_m, out.grasp_width_m + o.open_margin_m);
+  if (s.ok() && st.gripper_width_m < open_w - 1e-3) s = robot.move_gripper(open_w);
   if (s.ok() && !approach.empty()) s = follow_from_here(robot, approach, o, &out.execute_robot_s);
   if (!s.ok()) {
     out.stage_s.push_back({"execute", since(t0)});

@@ -61,6 +61,14 @@ struct MatchOptions {
 
 struct ImitationOptions {
   MatchOptions match;
+  // Which object is the match, highest first: "aligned_score" (default) =
+  // R(C) (selection_score.h) of the functional map of the point map that is
+  // used for the transfer, at k0; "score" = R(C) of the paper's descriptor
+  // fit at k0 (the paper; measured on the D1 scene blocks_01 seed 1 it
+  // prefers the can cans_06, 0.912 vs 0.884, as issue 4's notes found for
+  // every box-like object); "chamfer" = the smallest chamfer of the aligned
+  // initial alignment.
+  std::string select = "aligned_score";
   double blend_s = 1.5;            // s, ScLERP blend-in from the actual pose per part
   SpeedLimits limits;              // TCP speed limits of the executed paths
   double open_margin_m = 0.02;     // grasp: jaws open to the planned width + this before the approach
@@ -76,6 +84,7 @@ struct ObjectMatch {
   MapTimings timings;
   std::string error;                // non-empty: no map (e.g. mesh too small)
   double chamfer_m = 0.0;           // "aligned": chamfer of the chosen initial alignment
+  double aligned_score = 0.0;       // "aligned": R(C) of the aligned point map's functional map at k0
 };
 
 struct ImitationOutcome {

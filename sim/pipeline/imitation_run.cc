@@ -55,9 +55,14 @@ ImitationResult run_imitation(const ImitationRequest& req) {
     res.stage_s["scan"] = since(t0);
     res.details["scan_objects"] = scan.objects.size();
     res.details["scan_warnings"] = scan.warnings;
+    // Which placed object each scanned one is, from the poses at the scan (they move later).
+    std::vector<std::string> placed_name;
+    for (const gift::SceneObject& o : scan.objects) placed_name.push_back(nearest_placed_object(scene, robot.data(), o));
 
     gift::ImitationOptions opt;
     opt.match.init = req.map_init;
+    opt.select = req.select;
+    res.details["select"] = req.select;
     res.details["map_init"] = req.map_init;
     const gift::ImitationOutcome out = gift::imitate(robot, skill, scan, opt);
     for (const auto& [name, s_wall] : out.stage_s) res.stage_s[name] = s_wall;
@@ -65,14 +70,15 @@ ImitationResult run_imitation(const ImitationRequest& req) {
     nlohmann::json matches = nlohmann::json::array();
     for (const gift::ObjectMatch& m : out.matches) {
       nlohmann::json j = {{"label", scan.objects[size_t(m.object)].label},
-                          {"placed", nearest_placed_object(scene, robot.data(), scan.objects[size_t(m.object)])},
-                          {"map_s", m.timings.total_s}, {"chamfer_m", m.chamfer_m}};
+                          {"placed", placed_name[size_t(m.object)]},
+                          {"map_s", m.timings.total_s}, {"chamfer_m", m.chamfer_m},
+                          {"aligned_score", m.aligned_score}};
       if (m.error.empty()) j["score"] = m.score; else j["error"] = m.error;
       matches.push_back(j);
     }
     res.details["matches"] = matches;
     if (out.selected >= 0)
-      res.selected_object = nearest_placed_object(scene, robot.data(), scan.objects[size_t(out.selected)]);
+      res.selected_object = placed_name[size_t(out.selected)];
     res.details["goal_X_WG"] = pose_json(out.X_WG_goal);
     if (skill.shape == gift::SkillShape::kGrasp) {
       res.details["task_goal_X_WG"] = pose_json(out.X_WG_task_goal);

@@ -26,6 +26,7 @@ struct ImitationRequest {
   std::string objects_dir;
   std::string perception = "camera";
   std::string map_init = "aligned";  // "aligned" | "descriptors" (gift/pipeline/imitation.h MatchOptions)
+  std::string select = "aligned_score";  // "aligned_score" | "score" | "chamfer" (ImitationOptions)
 };
 
 struct ImitationResult {

@@ -20,6 +20,7 @@ struct ImitateArgs {
   std::string objects_dir = "objects";
   std::string perception = "oracle";
   std::string map_init = "aligned";
+  std::string select = "aligned_score";
 };
 
 void run_imitate(const ImitateArgs& a) {
@@ -32,6 +33,7 @@ void run_imitate(const ImitateArgs& a) {
   req.objects_dir = a.objects_dir;
   req.perception = a.perception;
   req.map_init = a.map_init;
+  req.select = a.select;
   note("imitate: " + a.object + " seed " + std::to_string(a.seed) + " (" + a.perception + ")");
   const sim::ImitationResult r = sim::run_imitation(req);
   nlohmann::json j;
@@ -79,6 +81,9 @@ void add_imitate_command(CLI::App& root) {
   cmd->add_option("--perception", a->perception, "camera | oracle (true geometry: an ablation)")->capture_default_str();
   cmd->add_option("--map-init", a->map_init,
                   "aligned (principal axes + ZoomOut) | descriptors (the paper's WKS fit + ZoomOut)")
+      ->capture_default_str();
+  cmd->add_option("--select", a->select,
+                  "aligned_score (R(C) of the transfer map) | score (R(C) of the paper's fit) | chamfer")
       ->capture_default_str();
   cmd->callback([a] { run_imitate(*a); });
 }
