@@ -18,6 +18,7 @@ add_library(sim STATIC
   scenario/object_rest.cc
   scenario/scene_builder.cc
   scenario/skill_judge.cc
+  scenario/runner.cc
   pipeline/truth_scan.cc
   pipeline/pipeline_scan.cc
   pipeline/demo_record.cc
@@ -53,6 +54,8 @@ add_executable(gift_cli
   apps/commands/fmap_command.cc
   apps/commands/transfer_command.cc
   apps/commands/bench_fmap_command.cc
+  apps/commands/run_command.cc
+  apps/commands/report_command.cc
   apps/commands/skill_command.cc
   apps/commands/demo_command.cc
   apps/commands/imitate_command.cc

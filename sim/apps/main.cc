@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   gift_cli::add_skill_command(app);
   gift_cli::add_demo_command(app);
   gift_cli::add_imitate_command(app);
+  gift_cli::add_run_command(app);
+  gift_cli::add_report_command(app);
   gift_cli::add_grasp_command(app);
 
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print timing figures");

@@ -23,6 +23,8 @@ void add_bench_mesh_command(CLI::App& bench);    // gift bench mesh
 void add_skill_command(CLI::App& root);         // gift skill show
 void add_demo_command(CLI::App& root);          // gift demo record
 void add_imitate_command(CLI::App& root);       // gift imitate
+void add_run_command(CLI::App& root);           // gift run
+void add_report_command(CLI::App& root);        // gift report
 void add_grasp_command(CLI::App& root);         // gift grasp
 void add_bench_grasp_command(CLI::App& bench);   // gift bench grasp
 

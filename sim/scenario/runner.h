@@ -1,0 +1,99 @@
+// The scenario runner (issue 8): seeded imitation trials over a scenario's
+// test objects, one JSON line per trial, resumable, shardable, summarised
+// per skill.
+//
+// Trial plan: per scenario (in the order given), per test object (in the
+// file's order), per repetition k < trials: seed = base + 1000 k + i (i the
+// object's index; base = --seed if given, else the scenario's seed). The
+// plan is numbered in that order; shard I/N keeps the trials whose number
+// is I mod N. A trial's key is (scenario file name, object, seed).
+//
+// Records (OUT/trials.jsonl, appended and flushed as each trial ends):
+//   {"scenario": "d1_wipe.yaml", "skill": "D1", "object": "blocks_01",
+//    "seed": 1, "success": true, "failure_reason": null,
+//    "selected_object": "blocks_01", "selection_correct": true,
+//    "stage_s": {...}, "imitation_time_sim_s": 41.2, "wall_s": 63.0,
+//    "figures": {...}}
+// --resume DIR reads DIR/trials.jsonl and skips trials whose key is there.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/scenario/scenario_spec.h"
+
+namespace sim {
+
+struct TrialPlan {
+  int index = 0;                 // in the whole plan (before sharding)
+  std::string scenario_path;     // as given
+  std::string scenario;          // file name, the record's key
+  std::string skill;
+  std::string object;
+  unsigned seed = 0;
+};
+
+struct RunOptions {
+  std::vector<std::string> scenarios;
+  int trials = 0;                // per object; 0 = the scenario's `trials`
+  bool seed_given = false;
+  unsigned seed = 0;
+  int shard_index = 0, shard_count = 1;
+  int jobs = 1;
+  std::string out_dir = "gift_run";
+  std::string json_path;         // RESULTS JSON ("" = none)
+  std::string resume_dir;        // "" = none (resuming OUT itself: pass the same DIR)
+  std::string objects_dir;
+  std::string perception = "camera";
+  std::string program;           // the gift binary, for --jobs > 1 (re-invoked per trial)
+  bool progress = true;          // a progress bar on stderr when it is a terminal
+};
+
+// A suite file (scenarios/ci.yaml, paper.yaml) lists scenarios with
+// overrides:
+//   suite:
+//     - {scenario: d1_wipe.yaml, trials: 1, test_objects: [blocks_01], seed: 5}
+// Any other file is one scenario. Paths relative to the suite file.
+struct SweepEntry {
+  std::string scenario_path;
+  std::vector<std::string> test_objects;  // empty = the scenario's
+  int trials = 0;                         // 0 = the scenario's
+  long seed = -1;                         // -1 = the scenario's
+};
+std::vector<SweepEntry> expand_suites(const std::vector<std::string>& files);
+
+// The trial plan of the scenarios (before resume); throws gift::InputError
+// for a bad scenario or shard. --trials / --seed override suites and files.
+std::vector<TrialPlan> plan_trials(const RunOptions& options);
+
+// One trial record from run_imitation (the skill file is recorded on
+// demand by run_sweep). Never throws for trial failures.
+nlohmann::json run_trial(const TrialPlan& trial, const std::string& skill_path,
+                         const std::string& objects_dir, const std::string& perception);
+
+// The skill of a scenario under OUT/skills/<stem>.skill.json, recorded
+// through the kinesthetic demonstrator if missing.
+std::string ensure_skill(const std::string& scenario_path, const std::string& out_dir,
+                         const std::string& objects_dir, const std::string& perception);
+
+// Reads JSON lines (skips blank lines); throws gift::InputError naming
+// file:line on a malformed line.
+std::vector<nlohmann::json> read_records(const std::string& path);
+
+// Per skill: success_rate, trials, objects, imitation_time_mean_s,
+// imitation_time_std_s (of all trials' simulated imitation times),
+// selection_accuracy; plus "trials": the records. Duplicate keys count once
+// (the last record wins).
+nlohmann::json summarise(const std::vector<nlohmann::json>& records);
+
+// Runs the sweep: returns the summary (written to json_path if set).
+nlohmann::json run_sweep(const RunOptions& options);
+
+// Markdown Table II (ours next to the paper's) and CSV rows of a summary.
+std::string table2_markdown(const nlohmann::json& summary);
+std::string table2_csv(const nlohmann::json& summary);
+
+}  // namespace sim
