@@ -45,6 +45,7 @@ add_library(gift STATIC
   pipeline/goal_pose.cc
   pipeline/aligned_map.cc
   pipeline/imitation.cc
+  pipeline/planner_grasps.cc
   grasp/point_index.cc
   grasp/gripper_model.cc
   grasp/oriented_cloud.cc

@@ -269,10 +269,26 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   };
   const IcpResult icp = align_regions(pts_of(obj.mesh_W, pair_src, DualQuaternion()), pts_of(skill.mesh_W, pair_dst, M_e),
                                       pts_of(obj.mesh_W, src_idx, DualQuaternion()), pts_of(skill.mesh_W, dst_idx, M_e), o.icp);
-  out.T_end = icp.T;
+  // The EIF is a contact with a plane: put the aligned region at the demo's
+  // height above that plane (its lowest point where the demo's was), which
+  // the point-to-point fit of two differently shaped patches leaves loose.
+  DualQuaternion T_fit = icp.T;
+  {
+    const Eigen::Vector3d nrm = eif->normal_W;
+    const double d0 = -nrm.dot(eif->point_W);
+    const Eigen::Matrix3Xd demo_pts = pts_of(skill.mesh_W, dst_idx, M_e);
+    const Eigen::Matrix3Xd new_pts = pts_of(obj.mesh_W, src_idx, T_fit);
+    const double h_demo = (nrm.transpose() * demo_pts).minCoeff() + d0;
+    const double h_new = (nrm.transpose() * new_pts).minCoeff() + d0;
+    T_fit = (DualQuaternion::from_translation((h_demo - h_new) * nrm) * T_fit).normalized();
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "EIF plane snap: %.2f mm along the plane normal", 1e3 * (h_demo - h_new));
+    out.notes.push_back(buf);
+  }
+  out.T_end = T_fit;
   out.icp_rms_m = icp.rms_m;
   const DualQuaternion X_INIT = obj.X_WO;
-  const DualQuaternion X_END = (icp.T * X_INIT).normalized();
+  const DualQuaternion X_END = (T_fit * X_INIT).normalized();
   out.X_WG_task_goal = end_effector_goal(X_END, X_INIT, out.X_WG_goal);
 
   const PoseTrajectory approach = moved(concat(skill, 0, close_segment), out.X_WG_goal, skill.X_WG_contact);

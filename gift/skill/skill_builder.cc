@@ -230,17 +230,24 @@ Skill build_skill(const DemoRecording& rec, const SceneObjects& scan, const std:
     for (size_t pl = 0; pl < planes.size(); ++pl) {
       const Eigen::Vector3d nrm = planes[pl].head<3>();
       const double d0 = planes[pl][3];
-      double best = kInf;
-      int best_i = -1;
+      // Lowest vertex above the plane at every held pose; the EIF pose is the
+      // LAST pose within 1 mm of the deepest approach ("the faces touching the
+      // table at the end": a put-down, or the end of a pressed wipe).
+      std::vector<double> dmins;
       for (int i = contact; i < n; ++i) {
         if (!holds(i)) break;  // released: no longer moved by the hand
         const DualQuaternion M = rec.poses[size_t(i)].X_WG * X_cinv;  // x(t) x_c*
         const Eigen::Matrix3d R = M.rotation().toRotationMatrix();
         const Eigen::Vector3d t = M.translation();
         // min over vertices of n·(R p + t) + d
-        const double dmin = ((mesh.V * R.transpose()) * nrm).minCoeff() + nrm.dot(t) + d0;
-        if (dmin < best) best = dmin, best_i = i;
+        dmins.push_back(((mesh.V * R.transpose()) * nrm).minCoeff() + nrm.dot(t) + d0);
       }
+      double best = kInf;
+      int best_i = -1;
+      for (double d : dmins) best = std::min(best, d);
+      for (size_t k = 0; k < dmins.size(); ++k)
+        if (dmins[k] <= best + 0.001) best_i = contact + int(k);
+      if (best_i >= 0) best = dmins[size_t(best_i - contact)];
       if (best_i < 0 || best > opt.parameters.lambda_p) continue;
       const DualQuaternion M = rec.poses[size_t(best_i)].X_WG * X_cinv;
       SkillFunction f;

@@ -2,9 +2,12 @@
 
 #include <chrono>
 #include <exception>
+#include <filesystem>
+#include <memory>
 
 #include "gift/core/error.h"
 #include "gift/pipeline/imitation.h"
+#include "gift/pipeline/planner_grasps.h"
 #include "gift/skill/skill_file.h"
 #include "sim/pipeline/pipeline_scan.h"
 #include "sim/scenario/scene_builder.h"
@@ -62,6 +65,21 @@ ImitationResult run_imitation(const ImitationRequest& req) {
     gift::ImitationOptions opt;
     opt.match.init = req.map_init;
     opt.select = req.select;
+    res.details["grasp_method"] = req.grasp;
+    if (req.grasp == "planner") {
+      gift::PlannerProposerOptions po;
+      po.table_plane_W = scan.table_plane_W;
+      // The bench's robot: the URDF beside the scenes (models/, scenes/README.md).
+      const std::string urdf =
+          (std::filesystem::path(req.scenario.demo_scene).parent_path() / ".." / "models" / "iiwa14_pg70.urdf").string();
+      po.kinematics = std::make_shared<const gift::UrdfKinematics>(
+          gift::UrdfKinematics::from_file(urdf, "iiwa_link0", "pg70_tcp"));
+      gift::RobotState st;
+      if (robot.read_state(st).ok()) po.reachability.q_seed = st.joints.q;
+      opt.grasp_proposer = gift::planner_grasp_proposer(po);
+    } else if (req.grasp != "fingers") {
+      return failed("input: grasp '" + req.grasp + "' is not planner or fingers");
+    }
     res.details["select"] = req.select;
     res.details["map_init"] = req.map_init;
     const gift::ImitationOutcome out = gift::imitate(robot, skill, scan, opt);

@@ -27,6 +27,10 @@ struct ImitationRequest {
   std::string perception = "camera";
   std::string map_init = "aligned";  // "aligned" | "descriptors" (gift/pipeline/imitation.h MatchOptions)
   std::string select = "aligned_score";  // "aligned_score" | "score" | "chamfer" (ImitationOptions)
+  // Grasp skills: "planner" (gift/grasp on the cloud where the transferred
+  // RIF >= delta, with the collision, table, cone and reachability filters) or
+  // "fingers" (the two transferred per-finger RIF regions, goal_pose.h).
+  std::string grasp = "planner";
 };
 
 struct ImitationResult {

@@ -21,6 +21,7 @@ struct ImitateArgs {
   std::string perception = "oracle";
   std::string map_init = "aligned";
   std::string select = "aligned_score";
+  std::string grasp = "planner";
 };
 
 void run_imitate(const ImitateArgs& a) {
@@ -34,6 +35,7 @@ void run_imitate(const ImitateArgs& a) {
   req.perception = a.perception;
   req.map_init = a.map_init;
   req.select = a.select;
+  req.grasp = a.grasp;
   note("imitate: " + a.object + " seed " + std::to_string(a.seed) + " (" + a.perception + ")");
   const sim::ImitationResult r = sim::run_imitation(req);
   nlohmann::json j;
@@ -84,6 +86,9 @@ void add_imitate_command(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--select", a->select,
                   "aligned_score (R(C) of the transfer map) | score (R(C) of the paper's fit) | chamfer")
+      ->capture_default_str();
+  cmd->add_option("--grasp", a->grasp,
+                  "grasp skills: planner (gift/grasp on the transferred RIF, filtered) | fingers (the two per-finger RIF regions)")
       ->capture_default_str();
   cmd->callback([a] { run_imitate(*a); });
 }
