@@ -1,0 +1,63 @@
+// `gift run` end to end on one D4 trial (oracle perception: no OSMesa; still
+// seconds of physics, so not `fast`): the record is written with its keys,
+// the same seed gives the same verdict and figures, --resume runs nothing
+// new, --jobs 2 gives the same records as one process.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "sim/scenario/runner.h"
+#include "tests/sim/scenario/scenario_test_support.h"
+#include "tests/support/run_command.h"
+
+namespace sim {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::vector<json> records_in(const fs::path& dir) { return read_records((dir / "trials.jsonl").string()); }
+
+TEST(RunCli, RecordsResumesAndIsDeterministic) {
+  const fs::path base = fs::path(::testing::TempDir()) / "gift_run_cli";
+  fs::remove_all(base);
+  fs::create_directories(base);
+  const std::string suite = (base / "suite.yaml").string();
+  std::ofstream(suite) << "suite:\n  - {scenario: " << testing::scenario_path("d4_button.yaml")
+                       << ", trials: 1, test_objects: [button_boxes_01]}\n";
+  const std::string common = suite + " --perception oracle --objects " + testing::objects_dir();
+  const auto a = gift::testing::run_gift("run " + common + " --out " + (base / "a").string() + " --json " +
+                                         (base / "a.json").string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const std::vector<json> ra = records_in(base / "a");
+  ASSERT_EQ(ra.size(), 1u);
+  for (const char* k : {"scenario", "skill", "object", "seed", "success", "failure_reason", "stage_s",
+                        "imitation_time_sim_s", "selected_object"})
+    EXPECT_TRUE(ra[0].contains(k)) << k;
+  EXPECT_EQ(ra[0]["skill"], "D4");
+  std::ifstream in(base / "a.json");
+  const json results = json::parse(in);
+  EXPECT_EQ(results["D4"]["trials"], 1);
+  EXPECT_EQ(results["trials"].size(), 1u);
+
+  // Resume: nothing left to run, the file keeps its one record.
+  const auto again = gift::testing::run_gift("run " + common + " --out " + (base / "a").string() + " --resume " +
+                                             (base / "a").string());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(records_in(base / "a").size(), 1u);
+
+  // Same seed, separate processes (--jobs 2): the same verdict and figures.
+  const auto b = gift::testing::run_gift("run " + common + " --jobs 2 --out " + (base / "b").string());
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const std::vector<json> rb = records_in(base / "b");
+  ASSERT_EQ(rb.size(), 1u);
+  EXPECT_EQ(rb[0]["success"], ra[0]["success"]);
+  EXPECT_EQ(rb[0]["failure_reason"], ra[0]["failure_reason"]);
+  EXPECT_EQ(rb[0]["figures"].dump(), ra[0]["figures"].dump());
+  EXPECT_EQ(rb[0]["imitation_time_sim_s"], ra[0]["imitation_time_sim_s"]);
+}
+
+}  // namespace
+}  // namespace sim
