@@ -232,7 +232,12 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     const std::vector<ProposedGrasp> grasps = o.grasp_proposer(obj.points_W, obj.normals_W, rif, delta, scene, skill.approach_W, skill.parameters.theta_rad);
     out.stage_s.push_back({"grasp", since(tg)});
     if (grasps.empty()) return fail("grasp", Status::Error(StatusCode::kGraspFailed, "no grasp on the transferred RIF passes the filters"));
-    out.X_WG_goal = grasps.front().X_WG;
+    // A parallel gripper grasps the same way turned by π about its approach:
+    // take the turn nearer the demonstrated grasp, or the rebuilt task path
+    // (x'_i = g x_i) would be turned by π about the contact as well.
+    const DualQuaternion turn = DualQuaternion::from_rotation(Eigen::Quaterniond(0, 0, 0, 1));
+    const DualQuaternion a = grasps.front().X_WG, b = (grasps.front().X_WG * turn).normalized();
+    out.X_WG_goal = rotation_angle_between(a, skill.X_WG_contact) <= rotation_angle_between(b, skill.X_WG_contact) ? a : b;
     out.grasp_width_m = grasps.front().opening_m;
   } else {
     if (rl.vertices == 0 || rr.vertices == 0) return plan_fail("a transferred finger RIF has no vertex >= delta");
