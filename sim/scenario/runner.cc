@@ -1,6 +1,7 @@
 #include "sim/scenario/runner.h"
 
 #include <spawn.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -329,7 +330,7 @@ json run_sweep(const RunOptions& o) {
     // Parallel processes: `gift run SCENARIO --single OBJECT:SEED --skill S --record FILE` per trial.
     const fs::path tmp = fs::path(o.out_dir) / "running";
     fs::create_directories(tmp);
-    struct Child { pid_t pid; TrialPlan t; std::string file; };
+    struct Child { pid_t pid; TrialPlan t; std::string file; double start_s, budget_s; };
     std::vector<Child> running;
     std::size_t next = 0;
     while (next < todo.size() || !running.empty()) {
@@ -346,11 +347,30 @@ json run_sweep(const RunOptions& o) {
         pid_t pid = 0;
         if (posix_spawn(&pid, o.program.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
           throw std::runtime_error("cannot start '" + o.program + "' for a trial");
-        running.push_back({pid, t, file});
+        running.push_back({pid, t, file, now_s(), load_scenario(t.scenario_path).budgets.total_s});
       }
       int status = 0;
-      const pid_t pid = waitpid(-1, &status, 0);
+      const pid_t pid = waitpid(-1, &status, WNOHANG);
       if (pid < 0) break;
+      if (pid == 0) {
+        // A trial past its total budget is stopped and recorded as a timeout.
+        for (Child& c : running)
+          if (c.budget_s > 0 && now_s() - c.start_s > c.budget_s && !c.file.empty()) {
+            kill(c.pid, SIGKILL);
+            std::ofstream(c.file) << json({{"scenario", c.t.scenario}, {"skill", c.t.skill}, {"object", c.t.object},
+                                           {"seed", c.t.seed}, {"success", false}, {"selected_object", ""},
+                                           {"selection_correct", false}, {"stage_s", json::object()},
+                                           {"imitation_time_sim_s", 0.0}, {"figures", json::object()},
+                                           {"wall_s", now_s() - c.start_s},
+                                           {"failure_reason", "timeout: stopped after the total budget of " +
+                                                                  std::to_string(int(c.budget_s)) + " s"}})
+                                          .dump()
+                                   << '\n';
+            c.budget_s = 0;  // recorded; reaped below when it exits
+          }
+        usleep(50000);
+        continue;
+      }
       for (std::size_t i = 0; i < running.size(); ++i) {
         if (running[i].pid != pid) continue;
         const Child c = running[i];

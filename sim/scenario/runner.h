@@ -15,6 +15,9 @@
 //    "stage_s": {...}, "imitation_time_sim_s": 41.2, "wall_s": 63.0,
 //    "figures": {...}}
 // --resume DIR reads DIR/trials.jsonl and skips trials whose key is there.
+// Budgets: with --jobs > 1 a trial process running past the scenario's
+// budgets_s.total is killed and recorded as a timeout; in one process a
+// trial that ends past it is recorded as a timeout (it cannot be stopped).
 #pragma once
 
 #include <functional>
