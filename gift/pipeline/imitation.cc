@@ -236,9 +236,32 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     // take the turn nearer the demonstrated grasp, or the rebuilt task path
     // (x'_i = g x_i) would be turned by π about the contact as well.
     const DualQuaternion turn = DualQuaternion::from_rotation(Eigen::Quaterniond(0, 0, 0, 1));
-    const DualQuaternion a = grasps.front().X_WG, b = (grasps.front().X_WG * turn).normalized();
-    out.X_WG_goal = rotation_angle_between(a, skill.X_WG_contact) <= rotation_angle_between(b, skill.X_WG_contact) ? a : b;
-    out.grasp_width_m = grasps.front().opening_m;
+    const auto nearer_turn = [&](const DualQuaternion& X, const DualQuaternion& ref) {
+      const DualQuaternion b = (X * turn).normalized();
+      return rotation_angle_between(X, ref) <= rotation_angle_between(b, ref) ? X : b;
+    };
+    // Of the planner's filtered grasps, the one nearest the grasp the two
+    // per-finger RIF regions imply (the demonstrated pads' place and height
+    // on the object; 5 cm per rad), when those regions exist; else its best.
+    size_t pick = 0;
+    if (rl.vertices > 0 && rr.vertices > 0) {
+      try {
+        const DualQuaternion G_f = grasp_from_finger_regions(rl.centroid_W, rr.centroid_W, skill.X_WG_contact,
+                                                             skill.finger_contacts_W[0], skill.finger_contacts_W[1],
+                                                             skill.approach_W);
+        double best = std::numeric_limits<double>::infinity();
+        for (size_t k = 0; k < grasps.size(); ++k) {
+          const DualQuaternion X = nearer_turn(grasps[k].X_WG, G_f);
+          const double c = translation_distance(X, G_f) + 0.05 * rotation_angle_between(X, G_f);
+          if (c < best) best = c, pick = k;
+        }
+        out.notes.push_back("planner grasp " + std::to_string(pick) + " of " + std::to_string(grasps.size()) +
+                            " (nearest the finger-region grasp, cost " + std::to_string(best) + ")");
+      } catch (const InputError&) {
+      }
+    }
+    out.X_WG_goal = nearer_turn(grasps[pick].X_WG, skill.X_WG_contact);
+    out.grasp_width_m = grasps[pick].opening_m;
   } else {
     if (rl.vertices == 0 || rr.vertices == 0) return plan_fail("a transferred finger RIF has no vertex >= delta");
     try {
