@@ -27,6 +27,8 @@
 //      (demo_regions.h, primary RIF carried by ground_truth_functions) >=
 //      region_min at the majority of touches; reported in figures
 //      (region_hit_fraction) and part of success when require_region.
+// Debugging: GIFT_JUDGE_DEBUG=1 in the environment prints the TCP, object
+// pose and contact list every 0.5 s (D2 also the tip) to stderr.
 #pragma once
 
 #include <memory>
