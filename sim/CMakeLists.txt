@@ -21,9 +21,22 @@ add_library(sim STATIC
   perception/scene_loader.cc
   perception/scan_evaluation.cc
   perception/object_reconstruction.cc
+  scenario/scenario_spec.cc
+  scenario/object_rest.cc
+  scenario/scene_builder.cc
+  scenario/skill_judge.cc
+  scenario/runner.cc
+  pipeline/truth_scan.cc
+  pipeline/pipeline_scan.cc
+  pipeline/demo_record.cc
+  pipeline/imitation_run.cc
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC gift mujoco::mujoco)
+# Scenario files (sim/scenario/scenario_spec.cc); judges report figures as JSON.
+find_package(yaml-cpp REQUIRED)
+target_link_libraries(sim PRIVATE yaml-cpp)
+target_link_libraries(sim PUBLIC nlohmann_json::nlohmann_json)
 # Off-screen rendering (sim/camera): OSMesa for a headless GL context, OpenCV for PNGs.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
@@ -48,6 +61,11 @@ add_executable(gift_cli
   apps/commands/fmap_command.cc
   apps/commands/transfer_command.cc
   apps/commands/bench_fmap_command.cc
+  apps/commands/run_command.cc
+  apps/commands/report_command.cc
+  apps/commands/skill_command.cc
+  apps/commands/demo_command.cc
+  apps/commands/imitate_command.cc
   apps/commands/grasp_command.cc
   apps/commands/bench_grasp_command.cc
   apps/commands/sim_serve_command.cc

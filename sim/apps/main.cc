@@ -20,6 +20,11 @@ int main(int argc, char** argv) {
   gift_cli::add_mesh_command(app);
   gift_cli::add_objects_command(app);
   gift_cli::add_table1_command(app);
+  gift_cli::add_skill_command(app);
+  gift_cli::add_demo_command(app);
+  gift_cli::add_imitate_command(app);
+  gift_cli::add_run_command(app);
+  gift_cli::add_report_command(app);
   gift_cli::add_grasp_command(app);
   gift_cli::add_perceive_command(app);
 

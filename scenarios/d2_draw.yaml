@@ -1,0 +1,45 @@
+# D2 drawing a box (paper Sec. V): grasp a marker lying on the table, turn it tip
+# down and trace a 6 cm square on the drawing board. Success
+# (sim/scenario/skill_judge.h): the tip's contact trace covers >= 90 % of the
+# square's outline within 1 cm and strays no further than 1.5 cm.
+description: "D2 drawing: whiteboard marker demonstration, top grasp, tip down, 6 cm square"
+skill: D2
+demo:
+  scene: ../scenes/skill_drawing.xml   # board centred (0.55, -0.10), surface z = 5 mm
+  object: markers_demo         # whiteboard marker, 130 mm, body r 8.4 mm
+  xy: [0.45, 0.25]
+  yaw_deg: -90                 # lying, tip towards -y_W (the board)
+rest: lying
+# Top grasp across the body where the ground-truth RIF puts the pads (31 mm from
+# the cap end: demo_regions.h, canonical mid-body s = 0.375), jaws along x_W
+# (quaternion 0 0.7071068 0.7071068 0, x_G = +y_W: the camera away from the tip);
+# then rotated 90 deg about x_W (0.5 -0.5 -0.5 -0.5: approach +y_W, tip down).
+# Measured in the demo: tip = TCP + 16.5 mm y_W - 90.5 mm z_W (the hand 3 mm lower presses); the square's corners (0.52..0.58, -0.13..-0.07).
+hand_path:
+  - {t: 2.50, pose: "0.45 0.219 0.12  0 0.7071068 0.7071068 0"}
+  - {t: 4.00, pose: "0.45 0.219 0.022  0 0.7071068 0.7071068 0"}
+  - {t: 4.30, pose: "0.45 0.219 0.022  0 0.7071068 0.7071068 0", gripper: close}
+  - {t: 5.30, pose: "0.45 0.219 0.022  0 0.7071068 0.7071068 0"}
+  - {t: 6.50, pose: "0.45 0.219 0.16  0 0.7071068 0.7071068 0"}
+  - {t: 9.00, pose: "0.52 -0.1465 0.1365  0.5 -0.5 -0.5 -0.5"}
+  - {t: 10.00, pose: "0.52 -0.1465 0.0965  0.5 -0.5 -0.5 -0.5"}
+  - {t: 13.00, pose: "0.58 -0.1465 0.0965  0.5 -0.5 -0.5 -0.5"}
+  - {t: 16.00, pose: "0.58 -0.0865 0.0965  0.5 -0.5 -0.5 -0.5"}
+  - {t: 19.00, pose: "0.52 -0.0865 0.0965  0.5 -0.5 -0.5 -0.5"}
+  - {t: 22.00, pose: "0.52 -0.1465 0.0965  0.5 -0.5 -0.5 -0.5"}
+  - {t: 23.00, pose: "0.52 -0.1465 0.1465  0.5 -0.5 -0.5 -0.5"}
+test_objects: [markers_01, markers_03, markers_04, markers_05]
+distractors: [cans_02]
+placement: {x: [0.36, 0.62], y: [0.12, 0.40], yaw_deg: [-110, -70]}
+keep_out:
+  - [0.39, -0.215, 0.71, 0.015]  # the drawing board
+sensor_noise: true
+trials: 5
+seed: 2
+budgets_s: {scan: 120, map: 120, grasp: 60, plan: 60, execute: 180, total: 600}
+judge:
+  square_centre: [0.55, -0.10]
+  square_side: 0.06
+  surface_z: 0.005
+  trace_tolerance: 0.01
+  stray_max: 0.015
