@@ -1,5 +1,7 @@
 #include "gift/grasp/oriented_cloud.h"
 
+#include "gift/perception/surface_sampling.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -295,37 +297,9 @@ void write_oriented_cloud(const OrientedCloud& c, const std::string& path) {
   std::fclose(f);
 }
 
-OrientedCloud sample_surface(const TriangleMesh& mesh, int n, std::uint64_t seed) {
-  if (mesh.num_faces() == 0) throw InputError("mesh '" + mesh.name + "'", "has no faces");
-  if (n < 0) throw InputError("n", "must be >= 0");
-  const int nf = mesh.num_faces();
-  std::vector<double> cdf(nf);
-  double total = 0.0;
-  for (int f = 0; f < nf; ++f) {
-    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)),
-                          c = mesh.V.row(mesh.F(f, 2));
-    total += 0.5 * (b - a).cross(c - a).norm();
-    cdf[f] = total;
-  }
-  if (!(total > 0.0)) throw InputError("mesh '" + mesh.name + "'", "has zero area");
-  std::mt19937_64 rng(seed);
-  auto unit = [&rng] { return double(rng() >> 11) * 0x1.0p-53; };
-  OrientedCloud out;
-  out.points.resize(3, n);
-  out.normals.resize(3, n);
-  for (int i = 0; i < n; ++i) {
-    const int f = int(std::min<ptrdiff_t>(std::lower_bound(cdf.begin(), cdf.end(), unit() * total) - cdf.begin(), nf - 1));
-    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)),
-                          c = mesh.V.row(mesh.F(f, 2));
-    double r1 = unit(), r2 = unit();
-    if (r1 + r2 > 1.0) {
-      r1 = 1.0 - r1;
-      r2 = 1.0 - r2;
-    }
-    out.points.col(i) = a + r1 * (b - a) + r2 * (c - a);
-    out.normals.col(i) = (b - a).cross(c - a).normalized();
-  }
-  return out;
+OrientedCloud sample_oriented_cloud(const TriangleMesh& mesh, int n, std::uint64_t seed) {
+  SurfaceSamples samples = sample_surface(mesh, n, seed);
+  return OrientedCloud{std::move(samples.points), std::move(samples.normals)};
 }
 
 }  // namespace gift

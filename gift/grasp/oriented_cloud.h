@@ -28,8 +28,9 @@ OrientedCloud read_oriented_cloud(const std::string& path);
 // PLY, else text). Throws InputError when the file cannot be written.
 void write_oriented_cloud(const OrientedCloud& cloud, const std::string& path);
 
-// n points drawn uniformly by area on the mesh surface (seeded), each with
-// its face's normal (outward for counter-clockwise faces).
-OrientedCloud sample_surface(const TriangleMesh& mesh, int n, std::uint64_t seed = 1);
+// n >= 1 points drawn uniformly by area on the mesh surface (seeded), each
+// with its face's normal (outward for counter-clockwise faces): the
+// perception's sampler (gift/perception/surface_sampling.h) as a cloud.
+OrientedCloud sample_oriented_cloud(const TriangleMesh& mesh, int n, std::uint64_t seed = 1);
 
 }  // namespace gift

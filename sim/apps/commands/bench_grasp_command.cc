@@ -52,7 +52,7 @@ void run_bench_grasp(const BenchGraspArgs& a) {
   if (a.points < 10) throw gift::InputError("--points", "must be at least 10");
   const gift::CategoryInfo& info = gift::category_by_name(a.category, "--category");
   const gift::GeneratedObject object = gift::generate_category(info.id).front();  // the demo object first
-  const gift::OrientedCloud cloud = gift::sample_surface(object.mesh, a.points, 1);
+  const gift::OrientedCloud cloud = gift::sample_oriented_cloud(object.mesh, a.points, 1);
   const double rss_before = peak_rss_mb();
   std::vector<double> times, cpu_times;
   size_t grasps = 0;

@@ -68,8 +68,8 @@ TEST(Icp, RefinesAPerturbedGuessToTheTruth) {
   // An asymmetric object: a box with unequal sides, sampled twice (different
   // points: no exact correspondences).
   const TriangleMesh box = make_box(0.08, 0.05, 0.03, 4);
-  const OrientedCloud target = sample_surface(box, 3000, 1);
-  const OrientedCloud source_O = sample_surface(box, 1000, 2);
+  const OrientedCloud target = sample_oriented_cloud(box, 3000, 1);
+  const OrientedCloud source_O = sample_oriented_cloud(box, 1000, 2);
   std::mt19937_64 rng(3);
   for (bool plane : {true, false}) {
     const DualQuaternion X_TS = testing::random_pose(rng, 0.2);

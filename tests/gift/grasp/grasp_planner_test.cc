@@ -19,7 +19,7 @@ namespace gift {
 namespace {
 
 OrientedCloud box_cloud(double sx, double sy, double sz, int n, std::uint64_t seed = 3) {
-  return sample_surface(make_box(sx, sy, sz, 4), n, seed);
+  return sample_oriented_cloud(make_box(sx, sy, sz, 4), n, seed);
 }
 
 OrientedCloud moved(const OrientedCloud& c, const DualQuaternion& X) {
@@ -80,7 +80,7 @@ TEST(GraspPlanner, BoxGraspsAreAntipodalAcrossParallelFaces) {
 
 TEST(GraspPlanner, RigidMotionMovesEveryGraspByTheSameMotion) {
   const GeneratedObject bottle = generate_demo_object(ObjectCategory::kBottles);
-  const OrientedCloud c = sample_surface(bottle.mesh, 3000, 5);
+  const OrientedCloud c = sample_oriented_cloud(bottle.mesh, 3000, 5);
   std::mt19937_64 rng(11);
   const DualQuaternion X = testing::random_pose(rng, 0.5);
   const std::vector<GraspCandidate> a = plan_grasps(c.points, c.normals);
@@ -99,7 +99,7 @@ TEST(GraspPlanner, RigidMotionMovesEveryGraspByTheSameMotion) {
 
 TEST(GraspPlanner, ApproachConeKeepsGraspsNearTheReferenceAndMovesWithTheCloud) {
   const GeneratedObject bottle = generate_demo_object(ObjectCategory::kBottles);
-  const OrientedCloud c = sample_surface(bottle.mesh, 3000, 5);
+  const OrientedCloud c = sample_oriented_cloud(bottle.mesh, 3000, 5);
   GraspPlannerOptions o;
   o.approach_W = Eigen::Vector3d(0.1, 0.0, -1.0);  // from above, slightly tilted
   o.approach_max_angle_rad = 0.35;
@@ -125,7 +125,7 @@ TEST(GraspPlanner, ApproachConeKeepsGraspsNearTheReferenceAndMovesWithTheCloud) 
 TEST(GraspPlanner, TablePlaneKeepsTheGripperAboveTheTable) {
   // A flat sponge on the table (object frame: bottom at z = 0).
   const GeneratedObject block = generate_demo_object(ObjectCategory::kBlocks);
-  const OrientedCloud c = sample_surface(block.mesh, 3000, 8);
+  const OrientedCloud c = sample_oriented_cloud(block.mesh, 3000, 8);
   GraspPlannerOptions o;
   o.max_grasps = 40;
   const std::vector<GraspCandidate> free_grasps = plan_grasps(c.points, c.normals, o);
@@ -166,7 +166,7 @@ TEST(GraspPlanner, ObjectWiderThanTheStrokeHasNoGrasp) {
 TEST(GraspPlanner, EveryGraspIsCollisionFreeOnCategoryObjects) {
   for (ObjectCategory cat : {ObjectCategory::kCups, ObjectCategory::kMarkers, ObjectCategory::kBlocks}) {
     const GeneratedObject obj = generate_category(cat).front();
-    const OrientedCloud c = sample_surface(obj.mesh, 2500, 7);
+    const OrientedCloud c = sample_oriented_cloud(obj.mesh, 2500, 7);
     GraspPlannerOptions o;
     const GraspPlan plan = plan_grasps_report(c.points, c.normals, o);
     EXPECT_FALSE(plan.grasps.empty()) << obj.name << ": " << plan.message;
@@ -180,7 +180,7 @@ TEST(GraspPlanner, EveryGraspIsCollisionFreeOnCategoryObjects) {
 
 TEST(GraspPlanner, RegionRestrictsBothContacts) {
   const GeneratedObject bottle = generate_demo_object(ObjectCategory::kBottles);
-  const OrientedCloud c = sample_surface(bottle.mesh, 3000, 9);
+  const OrientedCloud c = sample_oriented_cloud(bottle.mesh, 3000, 9);
   // Region: the upper part of the bottle (the neck and shoulder).
   const double z_max = c.points.row(2).maxCoeff(), z_min = c.points.row(2).minCoeff();
   const double z_cut = z_min + 0.6 * (z_max - z_min);

@@ -15,7 +15,7 @@ namespace {
 std::string temp(const std::string& name) { return ::testing::TempDir() + "/oriented_cloud_" + name; }
 
 TEST(OrientedCloud, SamplesLieOnTheBoxWithOutwardNormals) {
-  const OrientedCloud c = sample_surface(make_box(0.04, 0.06, 0.08, 2), 2000, 4);
+  const OrientedCloud c = sample_oriented_cloud(make_box(0.04, 0.06, 0.08, 2), 2000, 4);
   ASSERT_EQ(c.points.cols(), 2000);
   const Eigen::Vector3d half(0.02, 0.03, 0.04);
   for (int i = 0; i < 2000; ++i) {
@@ -30,7 +30,7 @@ TEST(OrientedCloud, SamplesLieOnTheBoxWithOutwardNormals) {
 }
 
 TEST(OrientedCloud, TextAndPlyRoundTrip) {
-  const OrientedCloud c = sample_surface(make_icosphere(2, 0.05), 300, 1);
+  const OrientedCloud c = sample_oriented_cloud(make_icosphere(2, 0.05), 300, 1);
   for (const std::string ext : {"xyz", "ply"}) {
     const std::string path = temp("rt." + ext);
     write_oriented_cloud(c, path);

@@ -17,7 +17,7 @@ std::string temp(const std::string& name) { return ::testing::TempDir() + "/gras
 
 TEST(GraspCommand, WritesRankedGraspsAsJson) {
   const std::string cloud = temp("box.xyz"), out = temp("box.json");
-  write_oriented_cloud(sample_surface(make_box(0.05, 0.04, 0.09, 3), 2500, 2), cloud);
+  write_oriented_cloud(sample_oriented_cloud(make_box(0.05, 0.04, 0.09, 3), 2500, 2), cloud);
   const testing::CommandResult r = testing::run_gift("grasp '" + cloud + "' --json '" + out + "' --max-grasps 8");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("rank  score"), std::string::npos) << r.out;
@@ -47,7 +47,7 @@ TEST(GraspCommand, WritesRankedGraspsAsJson) {
 
 TEST(GraspCommand, WideObjectGivesAClearMessage) {
   const std::string cloud = temp("wide.ply"), out = temp("wide.json");
-  write_oriented_cloud(sample_surface(make_box(0.15, 0.12, 0.1, 3), 2000, 2), cloud);
+  write_oriented_cloud(sample_oriented_cloud(make_box(0.15, 0.12, 0.1, 3), 2000, 2), cloud);
   const testing::CommandResult r = testing::run_gift("grasp '" + cloud + "' --json '" + out + "'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("no grasp: no antipodal contact pair"), std::string::npos) << r.out;
