@@ -26,7 +26,7 @@ struct DemoRecordRequest {
   std::string scenario;            // scenarios/*.yaml
   std::string objects_dir;         // <build>/objects
   std::string out;                 // skill JSON path
-  std::string perception = "oracle";  // "camera" | "oracle"
+  std::string perception = "camera";  // "camera" | "oracle"
   TeachOptions teach;
   gift::SkillBuildOptions build;
 };

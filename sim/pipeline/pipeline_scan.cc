@@ -1,19 +1,68 @@
 #include "sim/pipeline/pipeline_scan.h"
 
+#include <algorithm>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_geometry.h"
+#include "gift/perception/scene_scan.h"
 #include "sim/pipeline/truth_scan.h"
 
 namespace sim {
+namespace {
+
+// The wrist-camera scan (gift/perception/scene_scan.h) in the pipeline's
+// terms. The free bodies are held still while the arm moves the camera
+// around (as `gift perceive` does: MuJoCo 2.2.2 rocks flat mesh bottoms on
+// the table during the scan's seconds of arm motion) and let go afterwards.
+gift::SceneObjects camera_scan(MujocoRobot& robot) {
+  const mjModel* m = robot.model();
+  std::vector<std::pair<int, std::vector<double>>> held;
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] != mjJNT_FREE) continue;
+    const int a = m->jnt_qposadr[j];
+    held.emplace_back(j, std::vector<double>(robot.data()->qpos + a, robot.data()->qpos + a + 7));
+  }
+  robot.set_pre_step([held](const mjModel* m, mjData* d) {
+    for (const auto& [j, q] : held) {
+      std::copy(q.begin(), q.end(), d->qpos + m->jnt_qposadr[j]);
+      std::fill(d->qvel + m->jnt_dofadr[j], d->qvel + m->jnt_dofadr[j] + 6, 0.0);
+    }
+  });
+  gift::SceneScan scan;
+  try {
+    scan = gift::scan_scene(robot, gift::ScanOptions{});
+  } catch (...) {
+    robot.set_pre_step(nullptr);
+    throw;
+  }
+  robot.set_pre_step(nullptr);
+
+  gift::SceneObjects out;
+  out.table_plane_W = scan.table_plane_W;
+  if (scan.table_plane_W.head<3>().norm() == 0.0) out.table_plane_W = Eigen::Vector4d(0, 0, 1, 0);
+  out.warnings = scan.warnings;
+  for (gift::PerceivedObject& p : scan.objects) {
+    gift::SceneObject o;
+    o.label = p.label;
+    o.mesh_W = std::move(p.mesh_W);
+    o.points_W = std::move(p.points_W);
+    o.normals_W = std::move(p.normals_W);
+    o.X_WO = p.X_WO;
+    for (const std::string& w : p.warnings) out.warnings.push_back(o.label + ": " + w);
+    out.objects.push_back(std::move(o));
+  }
+  return out;
+}
+
+}  // namespace
 
 gift::SceneObjects scan_for_pipeline(MujocoRobot& robot, const BuiltScene& scene,
                                      const std::string& perception, const std::string& objects_dir) {
   if (perception == "oracle") return truth_scan(scene, robot.data(), objects_dir);
-  if (perception == "camera")
-    throw gift::InputError("perception 'camera'", "is not available in this build (branch percep not merged)",
-                           "use --perception oracle");
+  if (perception == "camera") return camera_scan(robot);
   throw gift::InputError("perception '" + perception + "'", "is not camera or oracle");
 }
 

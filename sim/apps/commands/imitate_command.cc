@@ -18,7 +18,7 @@ struct ImitateArgs {
   std::string skill, scenario, object, json_out;
   unsigned seed = 0;
   std::string objects_dir = "objects";
-  std::string perception = "oracle";
+  std::string perception = "camera";
   std::string map_init = "aligned";
   std::string select = "aligned_score";
   std::string grasp = "planner";
