@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Sets up (packages + build) and runs the main job, headless.
-# Today: the motion module on the bundled demonstration path, the generated
-# category objects, and the paper's Table I on them (Table II needs the
-# end-to-end skills and the scenario runner, not built yet).
+# The motion module on the bundled demonstration path, the generated category
+# objects, the paper's Table I on them, and the paper's Table II: the sweep of
+# scenarios/paper.yaml (all four skills, every test object, five randomised
+# trials each, wrist-camera perception with sensor noise), two trials at a time.
+# The sweep is long (see README.md); an interrupted one goes on with
+#   build/bin/gift run scenarios/paper.yaml --jobs 2 --resume build/run/paper
 #   scripts/run.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -34,3 +37,9 @@ echo "== motion benchmark"
 echo "== Table I: function transfer on the generated category objects (a few minutes)"
 "$gift" table1 --objects "$root/build/objects" --json "$out/table1.json" --markdown "$out/table1.md"
 echo "Table I written to $out/table1.md and $out/table1.json"
+
+echo "== Table II: the paper sweep (scenarios/paper.yaml, --jobs 2; long)"
+"$gift" run "$root/scenarios/paper.yaml" --jobs 2 --objects "$root/build/objects" \
+  --out "$out/paper" --json "$out/paper/results.json"
+"$gift" report "$out/paper" --csv "$out/paper/table2.csv" | tee "$out/table2.md"
+echo "Table II written to $out/table2.md, $out/paper/table2.csv and $out/paper/results.json"
