@@ -116,13 +116,3 @@ endforeach()
 if(GIFT_FLANN_LIBRARY)
   target_link_libraries(gift PRIVATE ${GIFT_FLANN_LIBRARY})
 endif()
-
-# Under GIFT_SANITIZE, translation units that are mostly CGAL/PCL template code
-# are compiled without instrumentation or debug info: mesh_repair.cc alone takes
-# 344 CPU-s and 4.2 GB to compile under ASan -O2 -g (measured 2026-12-14),
-# the largest unit of the sanitizer build. Our code in them still runs in the
-# Release tests.
-set(GIFT_UNSANITIZED_SOURCES mesh/mesh_repair.cc perception/cloud_steps.cc perception/poisson_mesher.cc)
-if(GIFT_SANITIZE)
-  set_source_files_properties(${GIFT_UNSANITIZED_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all;-g0")
-endif()
