@@ -5,6 +5,7 @@ add_library(gift STATIC
   core/screw.cc
   core/pose_text.cc
   core/text_lines.cc
+  core/convex_hull_2d.cc
   motion/pose_trajectory.cc
   motion/path_rebuild.cc
   motion/time_scaling.cc

@@ -30,6 +30,7 @@ target_link_libraries(gift_test_support INTERFACE gift)
 
 gift_test(gift/core/dual_quaternion_test.cc LABELS fast)
 gift_test(gift/core/screw_test.cc LABELS fast)
+gift_test(gift/core/convex_hull_2d_test.cc LABELS fast)
 gift_test(gift/core/pose_text_test.cc LABELS fast)
 gift_test(gift/motion/pose_trajectory_test.cc LABELS fast)
 gift_test(gift/motion/path_rebuild_test.cc LABELS fast)

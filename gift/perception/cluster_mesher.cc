@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "gift/core/convex_hull_2d.h"
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_repair.h"
 #include "gift/mesh/mesh_validation.h"
@@ -15,33 +16,9 @@
 namespace gift {
 namespace {
 
-double cross2(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-// Andrew's monotone chain: counter-clockwise hull, no repeated end point.
-std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  if (p.size() < 3) return p;
-  std::vector<Eigen::Vector2d> h(2 * p.size());
-  size_t k = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross2(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
 bool inside_ccw(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& q) {
   for (size_t i = 0; i < hull.size(); ++i)
-    if (cross2(hull[i], hull[(i + 1) % hull.size()], q) < 0) return false;
+    if (cross_2d(hull[i], hull[(i + 1) % hull.size()], q) < 0) return false;
   return true;
 }
 
@@ -63,7 +40,7 @@ Eigen::Matrix3Xd footprint_points(const Eigen::Matrix3Xd& points_W, const Eigen:
     all.push_back(q);
     if (n.dot(p) + plane_W[3] < clearance_m + band_m) low.push_back(q);
   }
-  const std::vector<Eigen::Vector2d> hull = convex_hull(low.size() >= 3 ? low : all);
+  const std::vector<Eigen::Vector2d> hull = convex_hull_2d(low.size() >= 3 ? low : all);
   if (hull.size() < 3) return Eigen::Matrix3Xd(3, 0);
   Eigen::Vector2d lo = hull[0], hi = hull[0];
   for (const auto& h : hull) {

@@ -7,37 +7,10 @@
 
 #include <Eigen/Geometry>
 
+#include "gift/core/convex_hull_2d.h"
 #include "gift/core/error.h"
 
 namespace gift {
-namespace {
-
-double cross2(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-// Counter-clockwise convex hull (Andrew's monotone chain).
-std::vector<Eigen::Vector2d> hull2(std::vector<Eigen::Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  p.erase(std::unique(p.begin(), p.end()), p.end());
-  if (p.size() < 3) return p;
-  std::vector<Eigen::Vector2d> h(2 * p.size());
-  size_t k = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross2(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
-}  // namespace
 
 ObjectFrame object_frame(const TriangleMesh& mesh_W, const Eigen::Vector3d& up_W) {
   if (!(up_W.norm() > 0)) throw InputError("object frame 'up' direction", "must be non-zero");
@@ -77,7 +50,7 @@ ObjectFrame object_frame(const TriangleMesh& mesh_W, const Eigen::Vector3d& up_W
   }
   // Minimum-area bounding rectangle (its sides lie along a hull edge):
   // x along its longer side.
-  const std::vector<Eigen::Vector2d> hull = hull2(footprint);
+  const std::vector<Eigen::Vector2d> hull = convex_hull_2d(footprint);
   Eigen::Vector2d best_dir(1, 0);
   double best_area = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < hull.size(); ++i) {

@@ -9,6 +9,7 @@
 #include <regex>
 #include <sstream>
 
+#include "gift/core/convex_hull_2d.h"
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_geometry.h"
 #include "gift/objects/box_mesher.h"
@@ -99,29 +100,6 @@ std::string strip_keyframe(const std::string& xml, BaseHome& home) {
 // ---- 2-D geometry: footprints as convex polygons (counter-clockwise) -----
 using Polygon = std::vector<Eigen::Vector2d>;
 
-double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-}
-
-Polygon convex_hull(std::vector<Eigen::Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  if (p.size() < 3) return p;
-  Polygon h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
 // True if the polygons are separated by more than `gap` along one of their
 // edge normals (then their distance is > gap).
 bool separated(const Polygon& a, const Polygon& b, double gap) {
@@ -162,7 +140,7 @@ Candidate make_candidate(const gift::GeneratedObject& o, RestPose rest) {
   const Eigen::Matrix3d R = c.q_rest.toRotationMatrix();
   for (int i = 0; i < o.mesh.num_vertices(); ++i)
     xy.push_back((R * o.mesh.V.row(i).transpose()).head<2>());
-  c.footprint_O = convex_hull(xy);
+  c.footprint_O = gift::convex_hull_2d(xy);
   return c;
 }
 
