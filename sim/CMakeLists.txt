@@ -18,6 +18,7 @@ add_library(sim STATIC
   remote/robot_factory.cc
   remote/server_process.cc
   perception/oracle_scan.cc
+  perception/hold_free_bodies.cc
   perception/scene_loader.cc
   perception/scan_evaluation.cc
   perception/object_reconstruction.cc

@@ -1,13 +1,12 @@
 #include "sim/pipeline/pipeline_scan.h"
 
-#include <algorithm>
 #include <limits>
 #include <utility>
-#include <vector>
 
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_geometry.h"
 #include "gift/perception/scene_scan.h"
+#include "sim/perception/hold_free_bodies.h"
 #include "sim/pipeline/truth_scan.h"
 
 namespace sim {
@@ -15,22 +14,9 @@ namespace {
 
 // The wrist-camera scan (gift/perception/scene_scan.h) in the pipeline's
 // terms. The free bodies are held still while the arm moves the camera
-// around (as `gift perceive` does: MuJoCo 2.2.2 rocks flat mesh bottoms on
-// the table during the scan's seconds of arm motion) and let go afterwards.
+// around, as `gift perceive` does (hold_free_bodies.h), and let go afterwards.
 gift::SceneObjects camera_scan(MujocoRobot& robot) {
-  const mjModel* m = robot.model();
-  std::vector<std::pair<int, std::vector<double>>> held;
-  for (int j = 0; j < m->njnt; ++j) {
-    if (m->jnt_type[j] != mjJNT_FREE) continue;
-    const int a = m->jnt_qposadr[j];
-    held.emplace_back(j, std::vector<double>(robot.data()->qpos + a, robot.data()->qpos + a + 7));
-  }
-  robot.set_pre_step([held](const mjModel* m, mjData* d) {
-    for (const auto& [j, q] : held) {
-      std::copy(q.begin(), q.end(), d->qpos + m->jnt_qposadr[j]);
-      std::fill(d->qvel + m->jnt_dofadr[j], d->qvel + m->jnt_dofadr[j] + 6, 0.0);
-    }
-  });
+  hold_free_bodies(robot);
   gift::SceneScan scan;
   try {
     scan = gift::scan_scene(robot, gift::ScanOptions{});

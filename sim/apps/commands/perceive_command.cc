@@ -23,6 +23,7 @@
 #include "sim/apps/cli_util.h"
 #include "sim/apps/commands/commands.h"
 #include "sim/backend/mujoco_robot.h"
+#include "sim/perception/hold_free_bodies.h"
 #include "sim/perception/oracle_scan.h"
 #include "sim/perception/scan_evaluation.h"
 #include "sim/perception/scene_loader.h"
@@ -127,25 +128,7 @@ void run_perceive(const PerceiveArgs& args) {
     if (!settled.ok()) throw std::runtime_error("robot wait: " + settled.message());
   }
   mj_forward(model.get(), robot.data());
-  if (args.hold_objects) {
-    // Perception measures a static scene: the free objects are held where they
-    // are for the scan. (MuJoCo 2.2.2 gives a flat mesh bottom on the table box
-    // a single contact point, so light flat objects rock and sink mm over the
-    // scan's ~10 s of robot motion.)
-    std::vector<std::pair<int, std::vector<double>>> held;
-    const mjModel* m = model.get();
-    for (int j = 0; j < m->njnt; ++j) {
-      if (m->jnt_type[j] != mjJNT_FREE) continue;
-      const int a = m->jnt_qposadr[j];
-      held.emplace_back(j, std::vector<double>(robot.data()->qpos + a, robot.data()->qpos + a + 7));
-    }
-    robot.set_pre_step([held](const mjModel* m, mjData* d) {
-      for (const auto& [j, q] : held) {
-        std::copy(q.begin(), q.end(), d->qpos + m->jnt_qposadr[j]);
-        std::fill(d->qvel + m->jnt_dofadr[j], d->qvel + m->jnt_dofadr[j] + 6, 0.0);
-      }
-    });
-  }
+  if (args.hold_objects) sim::hold_free_bodies(robot);  // a static scene for the scan
   const gift::SceneScan truth_before = sim::oracle_scan(model.get(), robot.data());
 
   gift::SceneScan scan;
