@@ -1,7 +1,7 @@
 // `gift run` end to end on one D4 trial (oracle perception: no OSMesa; still
-// seconds of physics, so not `fast`): the record is written with its keys,
-// the same seed gives the same verdict and figures, --resume runs nothing
-// new, --jobs 2 gives the same records as one process.
+// seconds of physics, so not `fast`): the record is written with its keys and
+// --resume runs nothing new. Same seed -> same figures across sweeps (and with
+// --jobs 2) is a known bug: the disabled test at the end.
 #include <filesystem>
 #include <fstream>
 
@@ -20,14 +20,20 @@ using nlohmann::json;
 
 std::vector<json> records_in(const fs::path& dir) { return read_records((dir / "trials.jsonl").string()); }
 
-TEST(RunCli, RecordsAndResumes) {
-  const fs::path base = fs::path(::testing::TempDir()) / "gift_run_cli";
+// A fresh directory `base` with a one-trial D4 suite (button_boxes_01) in it;
+// returns the `gift run` arguments for that suite with oracle perception.
+std::string d4_suite_arguments(const fs::path& base) {
   fs::remove_all(base);
   fs::create_directories(base);
   const std::string suite = (base / "suite.yaml").string();
   std::ofstream(suite) << "suite:\n  - {scenario: " << testing::scenario_path("d4_button.yaml")
                        << ", trials: 1, test_objects: [button_boxes_01]}\n";
-  const std::string common = suite + " --perception oracle --objects " + testing::objects_dir();
+  return suite + " --perception oracle --objects " + testing::objects_dir();
+}
+
+TEST(RunCli, RecordsAndResumes) {
+  const fs::path base = fs::path(::testing::TempDir()) / "gift_run_cli";
+  const std::string common = d4_suite_arguments(base);
   const auto a = gift::testing::run_gift("run " + common + " --out " + (base / "a").string() + " --json " +
                                          (base / "a.json").string());
   ASSERT_EQ(a.exit_code, 0) << a.err;
@@ -60,12 +66,7 @@ TEST(RunCli, RecordsAndResumes) {
 // run with --gtest_also_run_disabled_tests.
 TEST(RunCli, DISABLED_SameSeedSameFiguresAcrossSweeps) {
   const fs::path base = fs::path(::testing::TempDir()) / "gift_run_cli_jobs";
-  fs::remove_all(base);
-  fs::create_directories(base);
-  const std::string suite = (base / "suite.yaml").string();
-  std::ofstream(suite) << "suite:\n  - {scenario: " << testing::scenario_path("d4_button.yaml")
-                       << ", trials: 1, test_objects: [button_boxes_01]}\n";
-  const std::string common = suite + " --perception oracle --objects " + testing::objects_dir();
+  const std::string common = d4_suite_arguments(base);
   const auto a = gift::testing::run_gift("run " + common + " --out " + (base / "a").string());
   ASSERT_EQ(a.exit_code, 0) << a.err;
   const auto b = gift::testing::run_gift("run " + common + " --jobs 2 --out " + (base / "b").string());
