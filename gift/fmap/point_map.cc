@@ -4,6 +4,7 @@
 #include <limits>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include <nanoflann.hpp>
 
@@ -99,6 +100,18 @@ std::vector<int> nearest_rows(const Eigen::MatrixXd& data, const Eigen::MatrixXd
   return out;
 }
 
+VertexGraph VertexGraph::from_adjacency(std::vector<std::vector<int>> adj) {
+  VertexGraph g;
+  g.offsets.assign(1, 0);
+  for (auto& a : adj) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+    g.neighbours.insert(g.neighbours.end(), a.begin(), a.end());
+    g.offsets.push_back(int(g.neighbours.size()));
+  }
+  return g;
+}
+
 VertexGraph VertexGraph::of(const TriangleMesh& mesh) {
   const int n = mesh.num_vertices();
   std::vector<std::vector<int>> adj(n);
@@ -109,15 +122,7 @@ VertexGraph VertexGraph::of(const TriangleMesh& mesh) {
       adj[a].push_back(b);
       adj[b].push_back(a);
     }
-  VertexGraph g;
-  g.offsets.assign(1, 0);
-  for (auto& a : adj) {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-    g.neighbours.insert(g.neighbours.end(), a.begin(), a.end());
-    g.offsets.push_back(int(g.neighbours.size()));
-  }
-  return g;
+  return VertexGraph::from_adjacency(std::move(adj));
 }
 
 std::vector<int> nearest_rows_by_descent(const Eigen::MatrixXd& data, const Eigen::MatrixXd& queries,
@@ -205,15 +210,7 @@ VertexGraph knn_graph(const Eigen::MatrixXd& points, int neighbours) {
       adj[v].push_back(i);
     }
   }
-  VertexGraph g;
-  g.offsets.assign(1, 0);
-  for (auto& a : adj) {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-    g.neighbours.insert(g.neighbours.end(), a.begin(), a.end());
-    g.offsets.push_back(int(g.neighbours.size()));
-  }
-  return g;
+  return VertexGraph::from_adjacency(std::move(adj));
 }
 
 std::vector<int> farthest_point_sample(const TriangleMesh& mesh, int count) {

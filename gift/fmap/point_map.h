@@ -30,6 +30,8 @@ struct VertexGraph {
   std::vector<int> offsets;     // nV + 1
   std::vector<int> neighbours;  // 2 * nE
   static VertexGraph of(const TriangleMesh& mesh);
+  // From per-vertex neighbour lists (any order, repeats allowed): sorted, unique.
+  static VertexGraph from_adjacency(std::vector<std::vector<int>> adjacency);
   int num_vertices() const { return int(offsets.size()) - 1; }
 };
 
