@@ -40,7 +40,7 @@ TriangleMesh poisson_surface(const Eigen::Matrix3Xd& points, const Eigen::Matrix
   poisson.setScale(float(options.scale));
   poisson.setManifold(true);
   poisson.setOutputPolygons(false);
-  poisson.setThreads(std::max(1, options.threads));
+  poisson.setThreads(1);  // deterministic: see the header
   poisson.setInputCloud(cloud);
   pcl::PointCloud<pcl::PointNormal> vertices;
   std::vector<pcl::Vertices> polygons;

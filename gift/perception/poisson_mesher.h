@@ -13,14 +13,15 @@ struct PoissonOptions {
   double point_weight = 4.0;      // screening: weight of the interpolation term (0 = plain Poisson)
   double samples_per_node = 2.0;  // minimum points per octree node (higher = smoother)
   double scale = 1.1;             // reconstruction cube / bounding cube of the points
-  int threads = 1;
 };
 
 // points, normals: 3 x n (normals unit, outward). The raw output: may have
 // several components or a non-manifold spot; repair it (gift/mesh). Throws
 // InputError if there are fewer than 10 points; returns an empty mesh if
 // the reconstruction produced no triangle. Thread-safe: calls are
-// serialised (PCL's Poisson has static state).
+// serialised (PCL's Poisson has static state). Single-threaded: PCL's
+// OpenMP solver sums in a varying order, and two runs with 2 threads gave
+// different meshes of the same cloud (the sweep determinism bug, issue 8).
 TriangleMesh poisson_surface(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
                              const PoissonOptions& options = {});
 

@@ -256,7 +256,6 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   mo.poisson.depth = o.poisson_depth;
   mo.poisson.point_weight = o.poisson_point_weight;
   mo.poisson.samples_per_node = o.poisson_samples_per_node;
-  mo.poisson.threads = o.threads;
   mo.target_vertices = o.target_vertices;
   mo.trim_distance_m = o.trim_distance_m;
   std::vector<ClusterMesh> meshes(kept.size());

@@ -103,8 +103,19 @@ TEST(ProcessViews, ObjectsOneCentimetreApartStaySeparate) {
   World w = table_world();
   w.boxes.push_back(test_views::box_on_table(w, 0.0, -0.025, 0.0, {0.03, 0.015, 0.04}));
   w.boxes.push_back(test_views::box_on_table(w, 0.0, 0.025, 0.0, {0.03, 0.015, 0.03}));
-  const gift::SceneScan s = gift::process_views(scan(w, {0.55, 0, 0.04}), quick());
+  const std::vector<gift::DepthImage> views = scan(w, {0.55, 0, 0.04});
+  const gift::SceneScan s = gift::process_views(views, quick());
   ASSERT_EQ(s.objects.size(), 2u);
+  // Determinism: the same images give the same meshes bit for bit, with the
+  // objects meshed on two threads (PCL's threaded Poisson did not: issue 8).
+  gift::PerceptionOptions two_threads = quick();
+  two_threads.threads = 2;
+  const gift::SceneScan again = gift::process_views(views, two_threads);
+  ASSERT_EQ(again.objects.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_TRUE(again.objects[i].mesh_W.V == s.objects[i].mesh_W.V) << "object " << i;
+    EXPECT_TRUE(again.objects[i].mesh_W.F == s.objects[i].mesh_W.F) << "object " << i;
+  }
   // The -y box is the 80 mm tall one, the +y box 60 mm.
   const bool first_is_minus_y = s.objects[0].X_WO.translation().y() < s.objects[1].X_WO.translation().y();
   const gift::PerceivedObject& minus_y = s.objects[first_is_minus_y ? 0 : 1];

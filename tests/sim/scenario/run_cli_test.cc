@@ -1,7 +1,7 @@
 // `gift run` end to end on one D4 trial (oracle perception: no OSMesa; still
 // seconds of physics, so not `fast`): the record is written with its keys and
-// --resume runs nothing new. Same seed -> same figures across sweeps (and with
-// --jobs 2) is a known bug: the disabled test at the end.
+// --resume runs nothing new; the same seed gives the same figures across
+// sweeps, in process and with --jobs 2.
 #include <filesystem>
 #include <fstream>
 
@@ -17,6 +17,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+bool same_bytes(const fs::path& a, const fs::path& b) {
+  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+  const std::string sa((std::istreambuf_iterator<char>(fa)), {}), sb((std::istreambuf_iterator<char>(fb)), {});
+  return !sa.empty() && sa == sb;
+}
 
 std::vector<json> records_in(const fs::path& dir) { return read_records((dir / "trials.jsonl").string()); }
 
@@ -53,18 +59,13 @@ TEST(RunCli, RecordsAndResumes) {
                                              (base / "a").string());
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(records_in(base / "a").size(), 1u);
-
-  // Determinism across sweeps: see DISABLED_SameSeedSameFiguresAcrossSweeps.
 }
 
-// KNOWN BUG (2026-12-14, seen after merging the fmap speed-ups, perception and
-// the skill branch into main): two sweeps of the same trial give different
-// figures (D4 on button_boxes_01, seed 1: touch up to 8 mm apart, region hits
-// 0.84-1.0; the verdict stayed a success), in-process and with --jobs 2 alike,
-// although two `gift imitate` runs of one skill file agreed bit for bit and
-// two `gift demo record` runs wrote identical skills. Disabled until found;
-// run with --gtest_also_run_disabled_tests.
-TEST(RunCli, DISABLED_SameSeedSameFiguresAcrossSweeps) {
+// Each sweep records its own demonstration (camera scan) and runs the trial
+// in process (a) or in a child process (b): same skill, same figures. Found
+// 2026-12-14: PCL's OpenMP Poisson made the demo object's mesh differ
+// run to run (now single-threaded, gift/perception/poisson_mesher.h).
+TEST(RunCli, SameSeedSameFiguresAcrossSweeps) {
   const fs::path base = fs::path(::testing::TempDir()) / "gift_run_cli_jobs";
   const std::string common = d4_suite_arguments(base);
   const auto a = gift::testing::run_gift("run " + common + " --out " + (base / "a").string());
@@ -77,6 +78,8 @@ TEST(RunCli, DISABLED_SameSeedSameFiguresAcrossSweeps) {
   EXPECT_EQ(rb[0]["success"], ra[0]["success"]);
   EXPECT_EQ(rb[0]["figures"].dump(), ra[0]["figures"].dump());
   EXPECT_EQ(rb[0]["imitation_time_sim_s"], ra[0]["imitation_time_sim_s"]);
+  for (const char* f : {"d4_button.skill.json", "d4_button.skill.mesh.obj", "d4_button.skill.basis"})
+    EXPECT_TRUE(same_bytes(base / "a" / "skills" / f, base / "b" / "skills" / f)) << f;
 }
 
 }  // namespace
