@@ -12,6 +12,7 @@
 #include "gift/fmap/transfer.h"
 #include "gift/motion/blend.h"
 #include "gift/motion/path_rebuild.h"
+#include "gift/pipeline/axial_symmetry.h"
 #include "gift/spectral/eigenbasis.h"
 
 namespace gift {
@@ -229,9 +230,38 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     for (size_t i = 0; i < scan.objects.size(); ++i)
       if (int(i) != out.selected) scene.middleCols(at, scan.objects[i].points_W.cols()) = scan.objects[i].points_W, at += scan.objects[i].points_W.cols();
     const auto tg = Clock::now();
-    const std::vector<ProposedGrasp> grasps = o.grasp_proposer(obj.points_W, obj.normals_W, rif, delta, scene, skill.approach_W, skill.parameters.theta_rad);
+    const auto propose = [&](const Eigen::VectorXd& f) {
+      return o.grasp_proposer(obj.points_W, obj.normals_W, f, delta, scene, skill.approach_W, skill.parameters.theta_rad);
+    };
+    GraspProposals proposals = propose(rif);
+    out.notes.push_back("grasp filters: " + proposals.filter_counts);
+    // A body of revolution: the map left the RIF's azimuth to chance; turn it
+    // (axial_symmetry.h) by the symmetries of the cloud, nearest turns first.
+    double turn_rad = 0.0;
+    const Eigen::Vector3d axis_W = obj.X_WO.rotation() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d centre_W = obj.X_WO.translation();
+    const double step = o.symmetric_turn_step_deg * M_PI / 180.0;
+    for (int k = 1; proposals.grasps.empty() && step > 0 && k * step <= M_PI + 1e-9; ++k)
+      for (const double a : {k * step, -k * step}) {
+        if (a < -M_PI + 1e-9) continue;  // +pi already tried
+        const double asym = axial_asymmetry_m(obj.points_W, centre_W, axis_W, a);
+        if (asym > o.symmetry_tolerance_m) continue;
+        GraspProposals turned = propose(turned_about_axis(obj.points_W, rif, centre_W, axis_W, a));
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "RIF turned %.0f deg about z_O (turned cloud %.2f mm off): ", a * 180 / M_PI,
+                      1e3 * asym);
+        out.notes.push_back(buf + turned.filter_counts);
+        if (!turned.grasps.empty()) {
+          proposals = std::move(turned);
+          turn_rad = a;
+          break;
+        }
+      }
+    const std::vector<ProposedGrasp>& grasps = proposals.grasps;
     out.stage_s.push_back({"grasp", since(tg)});
-    if (grasps.empty()) return fail("grasp", Status::Error(StatusCode::kGraspFailed, "no grasp on the transferred RIF passes the filters"));
+    if (grasps.empty())
+      return fail("grasp", Status::Error(StatusCode::kGraspFailed, "no grasp on the transferred RIF passes the filters (" +
+                                                                        proposals.filter_counts + ")"));
     // A parallel gripper grasps the same way turned by π about its approach:
     // take the turn nearer the demonstrated grasp, or the rebuilt task path
     // (x'_i = g x_i) would be turned by π about the contact as well.
@@ -246,7 +276,11 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     size_t pick = 0;
     if (rl.vertices > 0 && rr.vertices > 0) {
       try {
-        const DualQuaternion G_f = grasp_from_finger_regions(rl.centroid_W, rr.centroid_W, skill.X_WG_contact,
+        // The finger regions turned with the RIF (identity when not turned).
+        const Eigen::Matrix3d R_turn = Eigen::AngleAxisd(turn_rad, axis_W.normalized()).toRotationMatrix();
+        const Eigen::Vector3d cl = R_turn * (rl.centroid_W - centre_W) + centre_W;
+        const Eigen::Vector3d cr = R_turn * (rr.centroid_W - centre_W) + centre_W;
+        const DualQuaternion G_f = grasp_from_finger_regions(cl, cr, skill.X_WG_contact,
                                                              skill.finger_contacts_W[0], skill.finger_contacts_W[1],
                                                              skill.approach_W);
         double best = std::numeric_limits<double>::infinity();

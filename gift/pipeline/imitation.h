@@ -44,8 +44,13 @@ struct ProposedGrasp {
 // points_W / normals_W: 3 x m, the object's cloud; rif: m, the transferred
 // RIF at each point (contacts only where rif >= delta); scene_W: 3 x s,
 // every other scanned point (collision); approach_W, theta_rad: the
-// demonstrated approach and cone. Returns grasps best first.
-using GraspProposer = std::function<std::vector<ProposedGrasp>(
+// demonstrated approach and cone. Returns grasps best first, and how many
+// candidates each filter left (said in the failure when none is left).
+struct GraspProposals {
+  std::vector<ProposedGrasp> grasps;
+  std::string filter_counts;  // e.g. "planned 120, region 80, approach 12, ..."
+};
+using GraspProposer = std::function<GraspProposals(
     const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3Xd& normals_W, const Eigen::VectorXd& rif,
     double delta, const Eigen::Matrix3Xd& scene_W, const Eigen::Vector3d& approach_W, double theta_rad)>;
 
@@ -72,6 +77,12 @@ struct ImitationOptions {
   double blend_s = 1.5;            // s, ScLERP blend-in from the actual pose per part
   SpeedLimits limits;              // TCP speed limits of the executed paths
   double open_margin_m = 0.02;     // grasp: jaws open to the planned width + this before the approach
+  // Grasp skills: when no planner grasp passes the filters and the object is
+  // a body of revolution about its z_O axis (or has a turn symmetry), try the
+  // transferred RIF turned about that axis by multiples of this step, nearest
+  // turns first (axial_symmetry.h: the map cannot fix the azimuth). 0 = off.
+  double symmetric_turn_step_deg = 30.0;
+  double symmetry_tolerance_m = 0.0025;  // mean turned-cloud distance under which a turn is a symmetry
   IcpOptions icp;
   GraspProposer grasp_proposer;    // empty: grasp from the two per-finger RIF regions
   double gripper_settle_s = 0.2;   // s of hold after each gripper event
