@@ -19,7 +19,9 @@ hand_path:
   - {t: 8.0,  pose: "0.55 0.05 0.15  0 0 1 0"}
 test_objects: [button_boxes_01, button_boxes_02, button_boxes_04, button_boxes_06]
 distractors: [boxes_04, cups_01]
-placement: {x: [0.40, 0.62], y: [-0.25, 0.25], yaw_deg: [-30, 30]}
+# x from 0.45: a top-down press at x = 0.40 (button top z ~ 0.07) needs the
+# elbow past its 120 deg limit (IK misses by 9 mm; the press stalled on joint 4).
+placement: {x: [0.45, 0.62], y: [-0.25, 0.25], yaw_deg: [-30, 30]}
 sensor_noise: true
 trials: 5
 seed: 4

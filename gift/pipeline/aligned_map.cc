@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include "gift/core/error.h"
 #include "gift/fmap/point_map.h"
 #include "gift/mesh/mesh_geometry.h"
 
@@ -35,6 +36,22 @@ Frame principal_frame(const TriangleMesh& m) {
   return f;
 }
 
+// The principal frame with z = the principal axis nearest `up` (turned to
+// point up), x, y = the other two by descending variance (right-handed).
+Frame upright_frame(const TriangleMesh& m, const Eigen::Vector3d& up) {
+  Frame f = principal_frame(m);
+  int kz = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(f.R.col(k).dot(up)) > std::abs(f.R.col(kz).dot(up))) kz = k;
+  const int kx = kz == 0 ? 1 : 0, ky = kz == 2 ? 1 : 2;
+  Frame g = f;
+  g.R.col(2) = f.R.col(kz) * (f.R.col(kz).dot(up) < 0 ? -1.0 : 1.0);
+  g.R.col(0) = f.R.col(kx);
+  g.R.col(1) = g.R.col(2).cross(g.R.col(0));
+  g.sigma = Eigen::Vector3d(f.sigma[kx], f.sigma[ky], f.sigma[kz]);
+  return g;
+}
+
 double mean_nn(const Eigen::MatrixXd& data, const Eigen::MatrixXd& queries) {
   const std::vector<int> nn = nearest_rows(data, queries, 1);
   double s = 0;
@@ -48,13 +65,18 @@ AlignedMapResult aligned_point_map(const TriangleMesh& src, const LaplaceBasis& 
                                    const LaplaceBasis& dst_basis, const AlignedMapOptions& o) {
   check_basis_matches(src_basis, src.num_vertices(), src.name);
   check_basis_matches(dst_basis, dst.num_vertices(), dst.name);
-  const Frame fs = principal_frame(src), fd = principal_frame(dst);
+  const bool upright = o.up_W.norm() > 0;
+  if (upright && !o.up_W.allFinite()) throw InputError("aligned map up direction", "must be finite");
+  const Frame fs = upright ? upright_frame(src, o.up_W.normalized()) : principal_frame(src);
+  const Frame fd = upright ? upright_frame(dst, o.up_W.normalized()) : principal_frame(dst);
   const Eigen::MatrixXd dst_V = dst.V;
+  // Upright: z stays up, so only the half turn about it is a candidate.
   const Eigen::Vector3d signs[4] = {{1, 1, 1}, {-1, -1, 1}, {-1, 1, -1}, {1, -1, -1}};
+  const int candidates = upright ? 2 : 4;
   AlignedMapResult r;
-  std::vector<Eigen::MatrixXd> moved(4);
-  std::vector<double> angle(4);
-  for (int k = 0; k < 4; ++k) {
+  std::vector<Eigen::MatrixXd> moved(static_cast<size_t>(candidates));
+  std::vector<double> angle(static_cast<size_t>(candidates));
+  for (int k = 0; k < candidates; ++k) {
     const Eigen::Matrix3d S = signs[k].asDiagonal();
     const Eigen::Matrix3d A = fd.R * S * fd.sigma.cwiseQuotient(fs.sigma).asDiagonal() * fs.R.transpose();
     moved[size_t(k)] = ((src.V.rowwise() - fs.c.transpose()) * A.transpose()).rowwise() + fd.c.transpose();
@@ -62,7 +84,7 @@ AlignedMapResult aligned_point_map(const TriangleMesh& src, const LaplaceBasis& 
     angle[size_t(k)] = Eigen::AngleAxisd(Eigen::Matrix3d(fd.R * S * fs.R.transpose())).angle();
   }
   const double best = *std::min_element(r.chamfer_m.begin(), r.chamfer_m.end());
-  for (int k = 0; k < 4; ++k)
+  for (int k = 0; k < candidates; ++k)
     if (r.chamfer_m[size_t(k)] <= best * (1.0 + o.tie_fraction) &&
         (r.chosen < 0 || angle[size_t(k)] < angle[size_t(r.chosen)]))
       r.chosen = k;

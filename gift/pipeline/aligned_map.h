@@ -18,11 +18,20 @@
 //     with the smallest rotation wins (both objects rest upright on a
 //     table, so a near-tie between a shape and its upside-down copy is
 //     decided by keeping up up);
+//     With up_W given (default: +z_W), both frames are upright instead: z =
+//     the principal axis nearest up_W, pointing up, x and y the other two by
+//     variance, and only the sign choices that keep z are candidates (2):
+//     both objects rest on the table, so up maps to up even when a test
+//     block's proportions order its axes differently (a flat block's
+//     smallest axis is vertical, a tall one's is not: the descending-variance
+//     frame then mapped the demo's top onto a side, and the wiping face with it);
 //  4. C0 = the functional map of that point map at k_init, ZoomOut to
 //     k_final; the point map of the final C.
 #pragma once
 
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "gift/fmap/zoomout.h"
 #include "gift/mesh/triangle_mesh.h"
@@ -34,11 +43,12 @@ struct AlignedMapOptions {
   int k_init = 20;            // size of the functional map of the initial point map
   ZoomOutOptions zoomout;     // k_final 200
   double tie_fraction = 0.15; // chamfer within this fraction of the best counts as a tie
+  Eigen::Vector3d up_W{0.0, 0.0, 1.0};  // world up (both meshes in W); zero: plain principal frames, 4 candidates
 };
 
 struct AlignedMapResult {
   std::vector<int> dst_to_src;       // n_dst, matched SRC vertex
-  std::vector<double> chamfer_m;     // per candidate (4)
+  std::vector<double> chamfer_m;     // per candidate (4, or 2 upright)
   int chosen = -1;
   double rotation_rad = 0.0;         // of the chosen candidate
 };

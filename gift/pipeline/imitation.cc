@@ -41,10 +41,35 @@ PoseTrajectory moved(const PoseTrajectory& path, const DualQuaternion& goal, con
 
 // Blended in from the robot's actual pose, within the speed limits, then followed.
 Status follow_from_here(RobotInterface& robot, PoseTrajectory path, const ImitationOptions& o,
-                        double* robot_s) {
+                        double* robot_s, std::vector<std::string>* notes) {
   RobotState st;
   Status s = robot.read_state(st);
   if (!s.ok()) return s;
+  if (o.kinematics && path.size() >= 2 && st.joints.q.size() == o.kinematics->dof() &&
+      (translation_distance(st.X_WG, path.front().X_WG) > o.joint_move_min_m ||
+       rotation_angle_between(st.X_WG, path.front().X_WG) > o.joint_move_min_deg * M_PI / 180.0)) {
+    size_t lowest = 0;
+    for (size_t i = 1; i < path.size(); ++i)
+      if (path[i].X_WG.translation().z() < path[lowest].X_WG.translation().z()) lowest = i;
+    const Eigen::Isometry3d X_BW = o.X_WB.inverse();
+    const IkResult hard = solve_ik(*o.kinematics, X_BW * path[lowest].X_WG.isometry(), st.joints.q, o.ik);
+    const IkResult start = solve_ik(*o.kinematics, X_BW * path.front().X_WG.isometry(),
+                                    hard.success ? hard.q : st.joints.q, o.ik);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "joint move to the part's start: IK at its lowest pose %s (%.1f mm), at the start %s (%.1f mm)",
+                  hard.success ? "solved" : "failed", 1e3 * hard.position_error_m, start.success ? "solved" : "failed",
+                  1e3 * start.position_error_m);
+    notes->push_back(buf);
+    if (start.success) {
+      const double dq = (start.q - st.joints.q).cwiseAbs().maxCoeff();
+      const double T = std::max(1.0, dq / o.joint_speed_rad_s);
+      s = robot.follow_joint_trajectory({{0.0, st.joints.q}, {T, start.q}});
+      *robot_s += T;
+      if (!s.ok()) return s;
+      s = robot.read_state(st);
+      if (!s.ok()) return s;
+    }
+  }
   if (path.size() < 2) {
     const double t0 = path.empty() ? 0.0 : path.front().t_s;
     const DualQuaternion goal = path.empty() ? st.X_WG : path.front().X_WG;
@@ -187,7 +212,7 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     RobotState st;
     Status s = robot.read_state(st);
     if (s.ok() && std::abs(st.gripper_width_m - skill.contact_width_m) > 0.002) s = robot.move_gripper(skill.contact_width_m);
-    if (s.ok()) s = follow_from_here(robot, path, o, &out.execute_robot_s);
+    if (s.ok()) s = follow_from_here(robot, path, o, &out.execute_robot_s, &out.notes);
     out.stage_s.push_back({"execute", since(t0)});
     if (!s.ok()) return fail("execute", s);
     out.status = Status::Ok();
@@ -312,6 +337,8 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   const DualQuaternion x_e = skill.segments[size_t(eif->segment)].poses[size_t(eif->pose_index)].X_WG;
   const DualQuaternion M_e = (x_e * skill.X_WG_contact.conjugate()).normalized();  // demo object: init -> end
   const Eigen::VectorXd& g_eif = transferred_of(eif);
+  out.notes.push_back(region_note("demo EIF region", weighted_region(skill.mesh_W, eif->values, 0.5), skill.X_WO));
+  out.notes.push_back(region_note("transferred EIF region", weighted_region(obj.mesh_W, g_eif, 0.5), obj.X_WO));
   std::vector<int> src_idx;
   std::vector<int> pair_src, pair_dst;
   for (int i = 0; i < obj.mesh_W.num_vertices(); ++i) {
@@ -366,7 +393,7 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   // Open at least to the planned width + margin (never beyond the demo's open width).
   const double open_w = std::min(skill.parameters.open_width_m, out.grasp_width_m + o.open_margin_m);
   if (s.ok() && st.gripper_width_m < open_w - 1e-3) s = robot.move_gripper(open_w);
-  if (s.ok() && !approach.empty()) s = follow_from_here(robot, approach, o, &out.execute_robot_s);
+  if (s.ok() && !approach.empty()) s = follow_from_here(robot, approach, o, &out.execute_robot_s, &out.notes);
   if (!s.ok()) {
     out.stage_s.push_back({"execute", since(t0)});
     return fail("execute", s);
@@ -377,11 +404,11 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     out.stage_s.push_back({"execute", since(t0)});
     return fail("grasp", s);
   }
-  if (!task.empty()) s = follow_from_here(robot, task, o, &out.execute_robot_s);
+  if (!task.empty()) s = follow_from_here(robot, task, o, &out.execute_robot_s, &out.notes);
   if (s.ok() && open_segment < int(skill.segments.size())) {
     s = robot.move_gripper(skill.parameters.open_width_m);
     if (s.ok()) s = robot.wait(o.gripper_settle_s);
-    if (s.ok() && !retreat.empty()) s = follow_from_here(robot, retreat, o, &out.execute_robot_s);
+    if (s.ok() && !retreat.empty()) s = follow_from_here(robot, retreat, o, &out.execute_robot_s, &out.notes);
   }
   out.stage_s.push_back({"execute", since(t0)});
   if (!s.ok()) return fail("execute", s);

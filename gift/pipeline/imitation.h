@@ -19,6 +19,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,8 @@
 #include "gift/pipeline/aligned_map.h"
 #include "gift/pipeline/goal_pose.h"
 #include "gift/pipeline/scene_objects.h"
+#include "gift/grasp/reachability.h"
+#include "gift/robot/urdf_kinematics.h"
 #include "gift/robot/robot_interface.h"
 #include "gift/skill/skill.h"
 
@@ -85,6 +88,19 @@ struct ImitationOptions {
   double symmetry_tolerance_m = 0.0025;  // mean turned-cloud distance under which a turn is a symmetry
   IcpOptions icp;
   GraspProposer grasp_proposer;    // empty: grasp from the two per-finger RIF regions
+  // Arm kinematics (chain base B -> TCP; null: off). When given, a part whose
+  // start is away from the TCP is reached by a joint-space move to an IK
+  // solution instead of the task-space blend: the IK is solved at the part's
+  // lowest pose (the contact of a press, the grasp of an approach: where the
+  // arm is most constrained) from the current joints, then at the start from
+  // that solution, so the whole part runs in the arm branch that reaches its
+  // hardest pose (a task-space blend from home ran the elbow into its limit).
+  std::shared_ptr<const UrdfKinematics> kinematics;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  // the chain's base in W
+  IkOptions ik;
+  double joint_move_min_m = 0.02;        // start closer than this (and joint_move_min_deg): blend instead
+  double joint_move_min_deg = 10.0;
+  double joint_speed_rad_s = 0.6;        // the joint move's largest joint speed (rad/s)
   double gripper_settle_s = 0.2;   // s of hold after each gripper event
 };
 

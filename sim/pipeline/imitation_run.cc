@@ -66,14 +66,17 @@ ImitationResult run_imitation(const ImitationRequest& req) {
     opt.match.init = req.map_init;
     opt.select = req.select;
     res.details["grasp_method"] = req.grasp;
+    // The bench's robot: the URDF beside the scenes (models/, scenes/README.md);
+    // its base is the world origin. Reachability of grasps and the joint-space
+    // moves to each part's start (ImitationOptions::kinematics) use it.
+    const std::string urdf =
+        (std::filesystem::path(req.scenario.demo_scene).parent_path() / ".." / "models" / "iiwa14_pg70.urdf").string();
+    opt.kinematics = std::make_shared<const gift::UrdfKinematics>(
+        gift::UrdfKinematics::from_file(urdf, "iiwa_link0", "pg70_tcp"));
     if (req.grasp == "planner") {
       gift::PlannerProposerOptions po;
       po.table_plane_W = scan.table_plane_W;
-      // The bench's robot: the URDF beside the scenes (models/, scenes/README.md).
-      const std::string urdf =
-          (std::filesystem::path(req.scenario.demo_scene).parent_path() / ".." / "models" / "iiwa14_pg70.urdf").string();
-      po.kinematics = std::make_shared<const gift::UrdfKinematics>(
-          gift::UrdfKinematics::from_file(urdf, "iiwa_link0", "pg70_tcp"));
+      po.kinematics = opt.kinematics;
       gift::RobotState st;
       if (robot.read_state(st).ok()) po.reachability.q_seed = st.joints.q;
       opt.grasp_proposer = gift::planner_grasp_proposer(po);
