@@ -36,20 +36,31 @@ Frame principal_frame(const TriangleMesh& m) {
   return f;
 }
 
-// The principal frame with z = the principal axis nearest `up` (turned to
-// point up), x, y = the other two by descending variance (right-handed).
+// The upright frame: z = up exactly, x, y = the principal axes of the
+// covariance restricted to the plane normal to up (descending variance).
+// Not the 3-D principal axes: a block whose height is near its width has a
+// near-degenerate covariance in that plane, and its 3-D axes came out tilted
+// by ~25 deg (blocks_01: 54 x 45 mm), which carried the demo's bottom (the
+// EIF) onto a side face.
 Frame upright_frame(const TriangleMesh& m, const Eigen::Vector3d& up) {
-  Frame f = principal_frame(m);
-  int kz = 0;
-  for (int k = 1; k < 3; ++k)
-    if (std::abs(f.R.col(k).dot(up)) > std::abs(f.R.col(kz).dot(up))) kz = k;
-  const int kx = kz == 0 ? 1 : 0, ky = kz == 2 ? 1 : 2;
-  Frame g = f;
-  g.R.col(2) = f.R.col(kz) * (f.R.col(kz).dot(up) < 0 ? -1.0 : 1.0);
-  g.R.col(0) = f.R.col(kx);
-  g.R.col(1) = g.R.col(2).cross(g.R.col(0));
-  g.sigma = Eigen::Vector3d(f.sigma[kx], f.sigma[ky], f.sigma[kz]);
-  return g;
+  Frame f = principal_frame(m);  // for the centroid
+  const Eigen::VectorXd a = lumped_vertex_areas(m);
+  const double A = a.sum();
+  const Eigen::MatrixX3d X = m.V.rowwise() - f.c.transpose();
+  const Eigen::Matrix3d C = (X.transpose() * a.asDiagonal() * X) / A;
+  // Any basis (e1, e2) of the plane normal to up; the 2-D covariance in it.
+  const Eigen::Vector3d e1 = (std::abs(up.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(up).normalized();
+  const Eigen::Vector3d e2 = up.cross(e1);
+  Eigen::Matrix<double, 3, 2> E;
+  E << e1, e2;
+  const Eigen::Matrix2d C2 = E.transpose() * C * E;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C2);
+  f.R.col(0) = E * es.eigenvectors().col(1);  // largest horizontal variance
+  f.R.col(2) = up;
+  f.R.col(1) = up.cross(f.R.col(0));
+  f.sigma = Eigen::Vector3d(std::sqrt(std::max(es.eigenvalues()[1], 1e-12)), std::sqrt(std::max(es.eigenvalues()[0], 1e-12)),
+                            std::sqrt(std::max(double(up.transpose() * C * up), 1e-12)));
+  return f;
 }
 
 double mean_nn(const Eigen::MatrixXd& data, const Eigen::MatrixXd& queries) {
@@ -65,8 +76,8 @@ AlignedMapResult aligned_point_map(const TriangleMesh& src, const LaplaceBasis& 
                                    const LaplaceBasis& dst_basis, const AlignedMapOptions& o) {
   check_basis_matches(src_basis, src.num_vertices(), src.name);
   check_basis_matches(dst_basis, dst.num_vertices(), dst.name);
+  if (!o.up_W.allFinite()) throw InputError("aligned map up direction", "must be finite", "zero turns the upright frames off");
   const bool upright = o.up_W.norm() > 0;
-  if (upright && !o.up_W.allFinite()) throw InputError("aligned map up direction", "must be finite");
   const Frame fs = upright ? upright_frame(src, o.up_W.normalized()) : principal_frame(src);
   const Frame fd = upright ? upright_frame(dst, o.up_W.normalized()) : principal_frame(dst);
   const Eigen::MatrixXd dst_V = dst.V;

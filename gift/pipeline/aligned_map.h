@@ -19,12 +19,11 @@
 //     table, so a near-tie between a shape and its upside-down copy is
 //     decided by keeping up up);
 //     With up_W given (default: +z_W), both frames are upright instead: z =
-//     the principal axis nearest up_W, pointing up, x and y the other two by
-//     variance, and only the sign choices that keep z are candidates (2):
-//     both objects rest on the table, so up maps to up even when a test
-//     block's proportions order its axes differently (a flat block's
-//     smallest axis is vertical, a tall one's is not: the descending-variance
-//     frame then mapped the demo's top onto a side, and the wiping face with it);
+//     up_W, x and y the principal axes of the horizontal covariance, and
+//     only the sign choices that keep z are candidates (2): both objects
+//     rest on the table, so up maps to up. (The 3-D principal axes of a block
+//     as high as it is wide are near-degenerate and came out tilted, which
+//     carried the demo's bottom, the wiping EIF, onto a side face.)
 //  4. C0 = the functional map of that point map at k_init, ZoomOut to
 //     k_final; the point map of the final C.
 #pragma once

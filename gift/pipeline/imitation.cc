@@ -40,12 +40,14 @@ PoseTrajectory moved(const PoseTrajectory& path, const DualQuaternion& goal, con
 }
 
 // Blended in from the robot's actual pose, within the speed limits, then followed.
+// joint_move: the part may start with a joint-space move (ImitationOptions::
+// kinematics); never while holding the object (it would be dragged along).
 Status follow_from_here(RobotInterface& robot, PoseTrajectory path, const ImitationOptions& o,
-                        double* robot_s, std::vector<std::string>* notes) {
+                        double* robot_s, std::vector<std::string>* notes, bool joint_move) {
   RobotState st;
   Status s = robot.read_state(st);
   if (!s.ok()) return s;
-  if (o.kinematics && path.size() >= 2 && st.joints.q.size() == o.kinematics->dof() &&
+  if (joint_move && o.kinematics && path.size() >= 2 && st.joints.q.size() == o.kinematics->dof() &&
       (translation_distance(st.X_WG, path.front().X_WG) > o.joint_move_min_m ||
        rotation_angle_between(st.X_WG, path.front().X_WG) > o.joint_move_min_deg * M_PI / 180.0)) {
     size_t lowest = 0;
@@ -212,7 +214,7 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     RobotState st;
     Status s = robot.read_state(st);
     if (s.ok() && std::abs(st.gripper_width_m - skill.contact_width_m) > 0.002) s = robot.move_gripper(skill.contact_width_m);
-    if (s.ok()) s = follow_from_here(robot, path, o, &out.execute_robot_s, &out.notes);
+    if (s.ok()) s = follow_from_here(robot, path, o, &out.execute_robot_s, &out.notes, true);
     out.stage_s.push_back({"execute", since(t0)});
     if (!s.ok()) return fail("execute", s);
     out.status = Status::Ok();
@@ -363,6 +365,24 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   // the point-to-point fit of two differently shaped patches leaves loose.
   DualQuaternion T_fit = icp.T;
   {
+    // The contact face lies flat on the plane: turn the aligned region's mean
+    // normal onto the plane's inward normal, about the region's centroid (ICP
+    // between two differently shaped flat patches tilted a block by ~20 deg,
+    // and the arm's wrist into the table).
+    const WeightedRegion r_new = weighted_region(obj.mesh_W, g_eif, 0.5);
+    const Eigen::Vector3d n_now = T_fit.rotation() * r_new.normal_W;
+    const Eigen::Vector3d c_now = T_fit.transform_point(r_new.centroid_W);
+    const Eigen::Matrix3d R_fix = minimal_rotation(n_now.normalized(), -eif->normal_W.normalized());
+    const DualQuaternion fix = (DualQuaternion::from_translation(c_now) *
+                                DualQuaternion::from_rotation(Eigen::Quaterniond(R_fix)) *
+                                DualQuaternion::from_translation(-c_now)).normalized();
+    T_fit = (fix * T_fit).normalized();
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "EIF face levelled onto the plane: turned %.1f deg",
+                  Eigen::AngleAxisd(R_fix).angle() * 180.0 / M_PI);
+    out.notes.push_back(buf);
+  }
+  {
     const Eigen::Vector3d nrm = eif->normal_W;
     const double d0 = -nrm.dot(eif->point_W);
     const Eigen::Matrix3Xd demo_pts = pts_of(skill.mesh_W, dst_idx, M_e);
@@ -393,7 +413,7 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   // Open at least to the planned width + margin (never beyond the demo's open width).
   const double open_w = std::min(skill.parameters.open_width_m, out.grasp_width_m + o.open_margin_m);
   if (s.ok() && st.gripper_width_m < open_w - 1e-3) s = robot.move_gripper(open_w);
-  if (s.ok() && !approach.empty()) s = follow_from_here(robot, approach, o, &out.execute_robot_s, &out.notes);
+  if (s.ok() && !approach.empty()) s = follow_from_here(robot, approach, o, &out.execute_robot_s, &out.notes, true);
   if (!s.ok()) {
     out.stage_s.push_back({"execute", since(t0)});
     return fail("execute", s);
@@ -404,11 +424,11 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     out.stage_s.push_back({"execute", since(t0)});
     return fail("grasp", s);
   }
-  if (!task.empty()) s = follow_from_here(robot, task, o, &out.execute_robot_s, &out.notes);
+  if (!task.empty()) s = follow_from_here(robot, task, o, &out.execute_robot_s, &out.notes, false);
   if (s.ok() && open_segment < int(skill.segments.size())) {
     s = robot.move_gripper(skill.parameters.open_width_m);
     if (s.ok()) s = robot.wait(o.gripper_settle_s);
-    if (s.ok() && !retreat.empty()) s = follow_from_here(robot, retreat, o, &out.execute_robot_s, &out.notes);
+    if (s.ok() && !retreat.empty()) s = follow_from_here(robot, retreat, o, &out.execute_robot_s, &out.notes, false);
   }
   out.stage_s.push_back({"execute", since(t0)});
   if (!s.ok()) return fail("execute", s);
