@@ -17,6 +17,7 @@ add_library(sim STATIC
   remote/robot_server.cc
   remote/robot_factory.cc
   remote/server_process.cc
+  remote/remote_trial_world.cc
   perception/oracle_scan.cc
   perception/hold_free_bodies.cc
   perception/scene_loader.cc
@@ -29,6 +30,7 @@ add_library(sim STATIC
   scenario/runner.cc
   pipeline/truth_scan.cc
   pipeline/pipeline_scan.cc
+  pipeline/trial_world.cc
   pipeline/demo_record.cc
   pipeline/imitation_run.cc
 )

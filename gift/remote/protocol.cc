@@ -78,6 +78,10 @@ const char* to_string(MessageType type) {
     case MessageType::kMoveGripper: return "move_gripper";
     case MessageType::kGrasp: return "grasp";
     case MessageType::kCaptureDepth: return "capture_depth";
+    case MessageType::kSimTrial: return "sim.trial";
+    case MessageType::kSimHoldObjects: return "sim.hold_objects";
+    case MessageType::kSimVerdict: return "sim.verdict";
+    case MessageType::kSimPlaced: return "sim.placed";
     case MessageType::kError: return "error";
   }
   return "unknown";
@@ -98,8 +102,12 @@ bool is_request_type(uint16_t type) {
     case MessageType::kCaptureDepth:
       return true;
     default:
-      return false;
+      return is_sim_extension_type(type);
   }
+}
+
+bool is_sim_extension_type(uint16_t type) {
+  return type >= uint16_t(MessageType::kSimTrial) && type <= uint16_t(MessageType::kSimPlaced);
 }
 
 const char* to_string(ProtocolErrorCode code) {
@@ -115,6 +123,7 @@ const char* to_string(ProtocolErrorCode code) {
     case ProtocolErrorCode::kStaleSequence: return "stale_sequence";
     case ProtocolErrorCode::kBadField: return "bad_field";
     case ProtocolErrorCode::kBusy: return "busy";
+    case ProtocolErrorCode::kUnsupported: return "unsupported";
   }
   return "unknown";
 }
@@ -256,11 +265,38 @@ TrackingReport tracking_report_from_json(const json& v) {
   return r;
 }
 
+json dq_to_json(const DualQuaternion& X) {
+  const Eigen::Quaterniond& r = X.real();
+  const Eigen::Quaterniond& d = X.dual();
+  return {r.w(), r.x(), r.y(), r.z(), d.w(), d.x(), d.y(), d.z()};
+}
+
+namespace {
+DualQuaternion dq_from_numbers(const double* c, const DualQuaternion& pose, const std::string& what) {
+  const DualQuaternion X(Eigen::Quaterniond(c[0], c[1], c[2], c[3]), Eigen::Quaterniond(c[4], c[5], c[6], c[7]));
+  if (!X.all_finite() || !same_pose(X, pose, 1e-9)) bad_field(what + ": dual quaternion does not match the pose");
+  return X;
+}
+}  // namespace
+
+DualQuaternion exact_pose(const json& header, const std::string& field, const DualQuaternion& pose) {
+  if (!header.contains(field)) return pose;
+  const json& a = header[field];
+  if (!a.is_array() || a.size() != 8) bad_field("'" + field + "' must be 8 numbers");
+  double c[8];
+  for (size_t i = 0; i < 8; ++i) {
+    if (!a[i].is_number()) bad_field("'" + field + "' must be 8 numbers");
+    c[i] = a[i].get<double>();
+  }
+  return dq_from_numbers(c, pose, field);
+}
+
 json robot_state_to_json(const RobotState& s) {
   return {{"t_s", s.t_s},
           {"q", vector_to_json(s.joints.q)},
           {"qd", vector_to_json(s.joints.qd)},
           {"X_WG", pose_to_json(s.X_WG)},
+          {"X_WG_dq", dq_to_json(s.X_WG)},
           {"gripper_width_m", s.gripper_width_m},
           {"object_held", s.object_held}};
 }
@@ -272,31 +308,41 @@ RobotState robot_state_from_json(const json& h) {
   s.joints.q = vector_from_json(h["q"], "q");
   s.joints.qd = vector_from_json(h["qd"], "qd");
   if (s.joints.q.size() != s.joints.qd.size()) bad_field("state: q and qd differ in length");
-  s.X_WG = pose_from_json(h["X_WG"], "X_WG");
+  s.X_WG = exact_pose(h, "X_WG_dq", pose_from_json(h["X_WG"], "X_WG"));
   s.gripper_width_m = number_from_json(h, "gripper_width_m");
   if (!h.contains("object_held") || !h["object_held"].is_boolean()) bad_field("'object_held' must be a boolean");
   s.object_held = h["object_held"].get<bool>();
   return s;
 }
 
-void put_pose_trajectory(Message& m, const PoseTrajectory& trajectory) {
+void put_pose_trajectory(Message& m, const PoseTrajectory& trajectory, bool exact) {
   m.header["poses"] = trajectory.size();
-  m.payload.assign(trajectory.size() * 8 * sizeof(double), '\0');
+  if (exact) m.header["dq"] = true;
+  const size_t cols = exact ? 16 : 8;
+  m.payload.assign(trajectory.size() * cols * sizeof(double), '\0');
   for (size_t i = 0; i < trajectory.size(); ++i) {
-    double row[8];
+    double row[16];
     row[0] = trajectory[i].t_s;
     pose_to_numbers(trajectory[i].X_WG, row + 1);
-    std::memcpy(&m.payload[i * sizeof row], row, sizeof row);
+    if (exact) {
+      const auto c = trajectory[i].X_WG.coeffs();  // rw rx ry rz dw dx dy dz
+      for (int k = 0; k < 8; ++k) row[8 + k] = c[k];
+    }
+    std::memcpy(&m.payload[i * cols * sizeof(double)], row, cols * sizeof(double));
   }
 }
 
 PoseTrajectory get_pose_trajectory(const Message& m) {
   const size_t n = count_field(m.header, "poses", size_t(1) << 26);
-  const std::vector<double> v = doubles_of(m, n, 8, "pose trajectory");
+  const bool exact = m.header.contains("dq") && m.header["dq"] == true;
+  const size_t cols = exact ? 16 : 8;
+  const std::vector<double> v = doubles_of(m, n, cols, "pose trajectory");
   PoseTrajectory t(n);
   for (size_t i = 0; i < n; ++i) {
-    t[i].t_s = v[i * 8];
-    t[i].X_WG = pose_from_numbers(&v[i * 8 + 1], "pose trajectory row " + std::to_string(i));
+    const std::string what = "pose trajectory row " + std::to_string(i);
+    t[i].t_s = v[i * cols];
+    t[i].X_WG = pose_from_numbers(&v[i * cols + 1], what);
+    if (exact) t[i].X_WG = dq_from_numbers(&v[i * cols + 8], t[i].X_WG, what);
   }
   return t;
 }
@@ -336,6 +382,7 @@ void put_depth_image(Message& m, const DepthImage& image) {
   m.header["cx"] = k.cx;
   m.header["cy"] = k.cy;
   m.header["X_WC"] = pose_to_json(image.X_WC);
+  m.header["X_WC_dq"] = dq_to_json(image.X_WC);
   m.header["t_s"] = image.t_s;
   m.header["encoding"] = "float32_le_m";
   m.payload.assign(reinterpret_cast<const char*>(image.depth_m.data()), image.depth_m.size() * sizeof(float));
@@ -357,7 +404,7 @@ DepthImage get_depth_image(const Message& m) {
   k.cy = number_from_json(m.header, "cy");
   if (!(k.fx > 0 && k.fy > 0)) bad_field("depth frame: fx and fy must be > 0");
   if (!m.header.contains("X_WC")) bad_field("depth frame needs X_WC");
-  image.X_WC = pose_from_json(m.header["X_WC"], "X_WC");
+  image.X_WC = exact_pose(m.header, "X_WC_dq", pose_from_json(m.header["X_WC"], "X_WC"));
   image.t_s = number_from_json(m.header, "t_s");
   if (m.payload.size() != w * h * sizeof(float)) {
     bad_field("depth frame: payload has " + std::to_string(m.payload.size()) + " bytes, " + std::to_string(w) +

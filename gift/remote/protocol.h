@@ -32,6 +32,7 @@ constexpr uint16_t kProtocolVersion = 1;
 constexpr size_t kFrameHeaderBytes = 24;
 constexpr uint32_t kMaxJsonBytes = 64 * 1024;
 constexpr uint16_t kReplyBit = 0x8000;
+constexpr int kSimExtensionVersion = 1;  // hello reply field "sim_extension" (absent: none)
 
 enum class MessageType : uint16_t {
   kHello = 1,
@@ -45,6 +46,14 @@ enum class MessageType : uint16_t {
   kMoveGripper = 16,
   kGrasp = 17,
   kCaptureDepth = 18,
+  // The optional sim extension (version kSimExtensionVersion, docs/remote-protocol.md
+  // "Sim extension"): what a scored simulator trial needs beyond the robot
+  // interface. A bridge to a real robot answers them with an "unsupported"
+  // error reply.
+  kSimTrial = 32,        // (re)build the served world for a scenario trial {scenario, object, seed}
+  kSimHoldObjects = 33,  // pin the free bodies (camera scans) {on: bool}
+  kSimVerdict = 34,      // the server-side judge's verdict
+  kSimPlaced = 35,       // true poses of the placed objects
   kError = 0x7FFF,  // server -> client only, as kError | kReplyBit: a refused message
 };
 
@@ -52,6 +61,8 @@ enum class MessageType : uint16_t {
 const char* to_string(MessageType type);
 // True for the request types a client may send (everything but kError).
 bool is_request_type(uint16_t type);
+// True for the sim-extension requests (kSimTrial .. kSimPlaced).
+bool is_sim_extension_type(uint16_t type);
 
 struct Message {
   uint16_t version = kProtocolVersion;
@@ -75,6 +86,7 @@ enum class ProtocolErrorCode {
   kStaleSequence,    // sequence number not above the last one of this connection
   kBadField,         // a header field or the payload does not fit the schema
   kBusy,             // a motion is running; only heartbeat and stop are served
+  kUnsupported,      // a sim-extension request to a server without it (a real robot, a plain scene)
 };
 const char* to_string(ProtocolErrorCode code);
 
@@ -117,13 +129,25 @@ Status get_status(const nlohmann::json& header);
 nlohmann::json tracking_report_to_json(const TrackingReport& r);
 TrackingReport tracking_report_from_json(const nlohmann::json& value);
 
-nlohmann::json robot_state_to_json(const RobotState& s);  // t_s, q, qd, X_WG, gripper_width_m, object_held
+// Exact poses (sim extension): a pose field X may come with "X_dq", the
+// dual quaternion's 8 coefficients [rw rx ry rz dw dx dy dz]. (x, y, z, q)
+// -> dual quaternion does not round-trip to the last bit, and contact
+// physics turns 1e-16 into 1e-5 m; with the coefficients a remote trial
+// reproduces the in-process one bit for bit. A receiver uses X_dq when
+// present and within 1e-9 of X (else bad_field); bridges may ignore it.
+nlohmann::json dq_to_json(const DualQuaternion& X);
+// `pose` unless header[field] exists; then that DQ, checked against pose.
+DualQuaternion exact_pose(const nlohmann::json& header, const std::string& field, const DualQuaternion& pose);
+
+nlohmann::json robot_state_to_json(const RobotState& s);  // t_s, q, qd, X_WG (+ X_WG_dq), gripper_width_m, object_held
 RobotState robot_state_from_json(const nlohmann::json& header);
 
 // ---- Binary payloads ----
 // Pose trajectory: header {"poses": N}; payload N rows of 8 float64
 // (t_s, x, y, z, qw, qx, qy, qz).
-void put_pose_trajectory(Message& m, const PoseTrajectory& trajectory);
+// exact (sim extension servers only): header "dq": true and rows of 16
+// float64, the 8 above then the DQ coefficients rw rx ry rz dw dx dy dz.
+void put_pose_trajectory(Message& m, const PoseTrajectory& trajectory, bool exact = false);
 PoseTrajectory get_pose_trajectory(const Message& m);
 // Joint trajectory: header {"points": N, "joints": n}; payload N rows of
 // 1 + n float64 (t_s, q_1 .. q_n).

@@ -284,7 +284,8 @@ Status RemoteRobot::follow_pose_trajectory(const PoseTrajectory& trajectory, Tra
   }
   Message req, reply;
   req.type = uint16_t(MessageType::kFollowPoseTrajectory);
-  put_pose_trajectory(req, trajectory);
+  // Exact dual quaternions to a sim-extension server (bit-identical physics).
+  put_pose_trajectory(req, trajectory, welcome_.value("sim_extension", 0) >= 1);
   req.header["want_report"] = report != nullptr;
   Status s = call(req, reply, options_.link_timeout_s);
   if (!s.ok()) return s;

@@ -66,6 +66,7 @@ class RemoteRobot : public RobotInterface {
   Status capture_depth(DepthImage& image) override;
 
   const std::string& endpoint() const { return endpoint_; }
+  const ClientOptions& options() const { return options_; }
   // The server's hello reply: "server", "robot", "scene", "num_joints", limits.
   const nlohmann::json& welcome() const { return welcome_; }
   uint64_t late_replies() const { return late_replies_; }

@@ -10,6 +10,9 @@
 #include "gift/pipeline/planner_grasps.h"
 #include "gift/skill/skill_file.h"
 #include "sim/pipeline/pipeline_scan.h"
+#include "sim/pipeline/trial_world.h"
+#include "sim/remote/remote_trial_world.h"
+#include "sim/remote/robot_factory.h"
 #include "sim/scenario/scene_builder.h"
 
 namespace sim {
@@ -24,43 +27,84 @@ nlohmann::json pose_json(const gift::DualQuaternion& X) {
   return {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()};
 }
 
-}  // namespace
-
-ImitationResult run_imitation(const ImitationRequest& req) {
+ImitationResult fresh_result(const ImitationRequest& req) {
   ImitationResult res;
   res.stage_s = nlohmann::json::object();
   res.details = nlohmann::json::object();
   res.details["perception"] = req.perception;
   res.details["seed"] = req.seed;
   res.details["object"] = req.object_name;
-  const auto failed = [&](const std::string& reason) {
-    res.verdict.success = false;
-    res.verdict.failure_reason = reason;
-    return res;
-  };
+  return res;
+}
+
+ImitationResult failed_result(ImitationResult res, const std::string& reason) {
+  res.verdict.success = false;
+  res.verdict.failure_reason = reason;
+  return res;
+}
+
+}  // namespace
+
+ImitationResult run_imitation(const ImitationRequest& req) {
+  ImitationResult res = fresh_result(req);
+  try {
+    const auto t0 = Clock::now();
+    gift::load_skill(req.skill_path);  // a bad skill file fails before any scene is built
+    ImitationResult out;
+    if (req.backend == "sim") {
+      MujocoTrial trial(req.scenario, req.object_name, req.seed, req.objects_dir);
+      nlohmann::json placed = nlohmann::json::array();
+      for (const PlacedObject& p : trial.scene.objects)
+        placed.push_back({{"name", p.name}, {"X_WO", pose_json(p.X_WO)}});
+      const double build_s = since(t0);
+      out = run_imitation_in(trial.world, req, placed);
+      out.stage_s["scene"] = build_s + out.stage_s.value("scene", 0.0);
+    } else if (is_remote_backend(req.backend)) {
+      gift::remote::ClientOptions co;
+      co.keys_dir = req.keys_dir;
+      gift::remote::RemoteRobot robot(req.backend, co);
+      RemoteTrialWorld world(robot, req.scenario, req.object_name, req.seed);
+      const double build_s = since(t0);
+      out = run_imitation_in(world, req, world.resting_poses());
+      out.stage_s["scene"] = build_s + out.stage_s.value("scene", 0.0);
+    } else {
+      throw gift::InputError("--backend '" + req.backend + "'", "is neither sim nor a ZeroMQ endpoint",
+                             "give sim or tcp://HOST:PORT of a `gift sim serve --scenarios DIR --objects DIR`");
+    }
+    out.details["backend"] = req.backend;
+    return out;
+  } catch (const gift::InputError& e) {
+    return failed_result(res, std::string("input: ") + e.what());
+  } catch (const std::exception& e) {
+    return failed_result(res, std::string("error: ") + e.what());
+  }
+}
+
+ImitationResult run_imitation_in(TrialWorld& world, const ImitationRequest& req,
+                                 const nlohmann::json& placed_at_rest) {
+  ImitationResult res = fresh_result(req);
+  const auto failed = [&](const std::string& reason) { return failed_result(res, reason); };
   try {
     auto t0 = Clock::now();
     const gift::Skill skill = gift::load_skill(req.skill_path);
-    const BuiltScene scene = build_test_scene(req.scenario, req.object_name, req.seed, req.objects_dir);
-    MujocoRobot robot(scene.model);
-    std::unique_ptr<SkillJudge> judge = make_judge(req.scenario, scene, req.object_name, req.objects_dir);
-    judge->attach(robot);
+    gift::RobotInterface& robot = world.robot();
     gift::Status s = robot.start();
     res.stage_s["scene"] = since(t0);
     if (!s.ok()) return failed("robot start: " + s.message());
-    nlohmann::json placed = nlohmann::json::array();
-    for (const PlacedObject& p : scene.objects) placed.push_back({{"name", p.name}, {"X_WO", pose_json(p.X_WO)}});
-    res.details["placed"] = placed;
+    res.details["placed"] = placed_at_rest;
 
     t0 = Clock::now();
-    const double t_start = robot.time_s();
-    const gift::SceneObjects scan = scan_for_pipeline(robot, scene, req.perception, req.objects_dir);
+    const double t_start = world.time_s();
+    const gift::SceneObjects scan = scan_for_pipeline(world, req.perception, req.objects_dir);
     res.stage_s["scan"] = since(t0);
     res.details["scan_objects"] = scan.objects.size();
     res.details["scan_warnings"] = scan.warnings;
     // Which placed object each scanned one is, from the poses at the scan (they move later).
     std::vector<std::string> placed_name;
-    for (const gift::SceneObject& o : scan.objects) placed_name.push_back(nearest_placed_object(scene, robot.data(), o));
+    {
+      const std::vector<PlacedPose> at_scan = world.placed();
+      for (const gift::SceneObject& o : scan.objects) placed_name.push_back(nearest_placed_object(at_scan, o));
+    }
 
     gift::ImitationOptions opt;
     opt.match.init = req.map_init;
@@ -84,7 +128,7 @@ ImitationResult run_imitation(const ImitationRequest& req) {
     res.details["map_init"] = req.map_init;
     const gift::ImitationOutcome out = gift::imitate(robot, skill, scan, opt);
     for (const auto& [name, s_wall] : out.stage_s) res.stage_s[name] = s_wall;
-    res.imitation_time_sim_s = robot.time_s() - t_start;
+    res.imitation_time_sim_s = world.time_s() - t_start;
     nlohmann::json matches = nlohmann::json::array();
     for (const gift::ObjectMatch& m : out.matches) {
       nlohmann::json j = {{"label", scan.objects[size_t(m.object)].label},
@@ -111,8 +155,18 @@ ImitationResult run_imitation(const ImitationRequest& req) {
     if (!out.failure_stage.empty()) res.details["failure_stage"] = out.failure_stage;
 
     t0 = Clock::now();
-    res.verdict = judge->verdict(robot);
+    res.verdict = world.verdict();
     res.stage_s["judge"] = since(t0);
+    // After the verdict (read_state runs forward kinematics): the robot where the trial left it (same seed, same numbers in process and remote).
+    {
+      gift::RobotState st;
+      if (robot.read_state(st).ok()) {
+        nlohmann::json q = nlohmann::json::array();
+        for (int i = 0; i < st.joints.q.size(); ++i) q.push_back(st.joints.q[i]);
+        res.details["final_state"] = {{"t_s", st.t_s}, {"q", q}, {"X_WG", pose_json(st.X_WG)},
+                                      {"gripper_width_m", st.gripper_width_m}};
+      }
+    }
     if (!out.status.ok()) {
       // The physics verdict stands in the figures; the trial failed in the pipeline.
       res.verdict.success = false;

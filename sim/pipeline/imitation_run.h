@@ -31,6 +31,8 @@ struct ImitationRequest {
   // RIF >= delta, with the collision, table, cone and reachability filters) or
   // "fingers" (the two transferred per-finger RIF regions, goal_pose.h).
   std::string grasp = "planner";
+  std::string backend = "sim";  // "sim" | tcp://HOST:PORT (sim/remote/robot_factory.h)
+  std::string keys_dir;         // remote only: client.key + server.pub ("": $GIFT_KEYS_DIR, ~/.config/gift/keys)
 };
 
 struct ImitationResult {
@@ -45,5 +47,12 @@ struct ImitationResult {
 // motion, a planning failure): they are verdicts with a reason. Throws only
 // for programming errors.
 ImitationResult run_imitation(const ImitationRequest& request);
+
+class TrialWorld;
+// The pipeline part on a started trial world (in process or remote):
+// scan, maps, selection, transfer, execution, verdict. `placed_at_rest`:
+// [{name, X_WO}] of the built scene (details.placed).
+ImitationResult run_imitation_in(TrialWorld& world, const ImitationRequest& request,
+                                 const nlohmann::json& placed_at_rest);
 
 }  // namespace sim

@@ -5,9 +5,8 @@
 
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_geometry.h"
+#include "gift/objects/object_files.h"
 #include "gift/perception/scene_scan.h"
-#include "sim/perception/hold_free_bodies.h"
-#include "sim/pipeline/truth_scan.h"
 
 namespace sim {
 namespace {
@@ -15,21 +14,26 @@ namespace {
 // The wrist-camera scan (gift/perception/scene_scan.h) in the pipeline's
 // terms. The free bodies are held still while the arm moves the camera
 // around, as `gift perceive` does (hold_free_bodies.h), and let go afterwards.
-gift::SceneObjects camera_scan(MujocoRobot& robot) {
-  hold_free_bodies(robot);
+gift::SceneObjects camera_scan(TrialWorld& world) {
+  if (gift::Status h = world.hold_objects(true); !h.ok()) {
+    gift::SceneObjects failed;
+    failed.warnings.push_back("scan: holding the objects failed: " + h.message());
+    return failed;
+  }
   gift::SceneScan scan;
   try {
-    scan = gift::scan_scene(robot, gift::ScanOptions{});
+    scan = gift::scan_scene(world.robot(), gift::ScanOptions{});
   } catch (...) {
-    robot.set_pre_step(nullptr);
+    world.hold_objects(false);
     throw;
   }
-  robot.set_pre_step(nullptr);
+  const gift::Status released = world.hold_objects(false);
 
   gift::SceneObjects out;
   out.table_plane_W = scan.table_plane_W;
   if (scan.table_plane_W.head<3>().norm() == 0.0) out.table_plane_W = Eigen::Vector4d(0, 0, 1, 0);
   out.warnings = scan.warnings;
+  if (!released.ok()) out.warnings.push_back("scan: releasing the objects failed: " + released.message());
   for (gift::PerceivedObject& p : scan.objects) {
     gift::SceneObject o;
     o.label = p.label;
@@ -45,23 +49,51 @@ gift::SceneObjects camera_scan(MujocoRobot& robot) {
 
 }  // namespace
 
-gift::SceneObjects scan_for_pipeline(MujocoRobot& robot, const BuiltScene& scene,
-                                     const std::string& perception, const std::string& objects_dir) {
-  if (perception == "oracle") return truth_scan(scene, robot.data(), objects_dir);
-  if (perception == "camera") return camera_scan(robot);
+gift::SceneObjects truth_scan_from_poses(const std::vector<PlacedPose>& placed, const std::string& objects_dir) {
+  gift::SceneObjects out;
+  for (const PlacedPose& p : placed) {
+    const gift::GeneratedObject g = gift::read_generated_object(objects_dir, p.category, p.name);
+    const gift::DualQuaternion X_WO = p.X_WO();
+    gift::SceneObject o;
+    o.label = p.name;
+    o.X_WO = X_WO;
+    o.mesh_W = g.mesh;
+    o.mesh_W.name = p.name;
+    const Eigen::Matrix3d R = X_WO.rotation().toRotationMatrix();
+    o.mesh_W.V = (g.mesh.V * R.transpose()).rowwise() + X_WO.translation().transpose();
+    o.points_W = o.mesh_W.V.transpose();
+    o.normals_W = gift::vertex_normals(o.mesh_W).transpose();
+    out.objects.push_back(std::move(o));
+  }
+  return out;
+}
+
+gift::SceneObjects scan_for_pipeline(TrialWorld& world, const std::string& perception,
+                                     const std::string& objects_dir) {
+  if (perception == "oracle") return truth_scan_from_poses(world.placed(), objects_dir);
+  if (perception == "camera") return camera_scan(world);
   throw gift::InputError("perception '" + perception + "'", "is not camera or oracle");
 }
 
-std::string nearest_placed_object(const BuiltScene& scene, const mjData* d, const gift::SceneObject& object) {
+gift::SceneObjects scan_for_pipeline(MujocoRobot& robot, const BuiltScene& scene,
+                                     const std::string& perception, const std::string& objects_dir) {
+  MujocoTrialWorld world(robot, scene);
+  return scan_for_pipeline(world, perception, objects_dir);
+}
+
+std::string nearest_placed_object(const std::vector<PlacedPose>& placed, const gift::SceneObject& object) {
   const Eigen::Vector3d c = object.mesh_W.V.colwise().mean().transpose();
   std::string best;
   double best_d = std::numeric_limits<double>::infinity();
-  for (const PlacedObject& p : scene.objects) {
-    const Eigen::Vector3d x(d->xpos[3 * p.body_id], d->xpos[3 * p.body_id + 1], d->xpos[3 * p.body_id + 2]);
-    const double dist = (Eigen::Vector2d(x.x(), x.y()) - Eigen::Vector2d(c.x(), c.y())).norm();
+  for (const PlacedPose& p : placed) {
+    const double dist = (Eigen::Vector2d(p.p_WO.x(), p.p_WO.y()) - Eigen::Vector2d(c.x(), c.y())).norm();
     if (dist < best_d) best_d = dist, best = p.name;
   }
   return best;
+}
+
+std::string nearest_placed_object(const BuiltScene& scene, const mjData* d, const gift::SceneObject& object) {
+  return nearest_placed_object(placed_poses(scene, d), object);
 }
 
 }  // namespace sim

@@ -6,10 +6,23 @@
 
 #include "gift/pipeline/scene_objects.h"
 #include "sim/backend/mujoco_robot.h"
+#include "sim/pipeline/trial_world.h"
 #include "sim/scenario/scene_builder.h"
 
 namespace sim {
 
+// Through a trial world (in process or remote): "camera" holds the free
+// bodies through world.hold_objects during the scan, "oracle" builds the
+// truth from world.placed() and the generated meshes under objects_dir (the
+// client's copy: the same files the server placed).
+gift::SceneObjects scan_for_pipeline(TrialWorld& world, const std::string& perception,
+                                     const std::string& objects_dir);
+
+// The oracle scan from true poses: every placed object's generated mesh at
+// its pose (truth_scan.h, from PlacedPose instead of mjData).
+gift::SceneObjects truth_scan_from_poses(const std::vector<PlacedPose>& placed, const std::string& objects_dir);
+
+// In process, the same on a MujocoRobot and its scene.
 // perception: "camera" (the robot moves the wrist camera over its views and
 // returns to where it was) or "oracle" (truth_scan, no motion). Throws
 // gift::InputError for an unknown mode; a failed scan comes back with no
@@ -20,5 +33,6 @@ gift::SceneObjects scan_for_pipeline(MujocoRobot& robot, const BuiltScene& scene
 // The placed object nearest (centroid distance) to a scanned one: how the
 // bench names what the pipeline selected ("" when the scene has none).
 std::string nearest_placed_object(const BuiltScene& scene, const mjData* d, const gift::SceneObject& object);
+std::string nearest_placed_object(const std::vector<PlacedPose>& placed, const gift::SceneObject& object);
 
 }  // namespace sim

@@ -13,6 +13,8 @@
 #include "gift/core/error.h"
 #include "gift/remote/curve_keys.h"
 #include "gift/remote/protocol.h"
+#include "sim/remote/remote_trial_world.h"
+#include "sim/scenario/scenario_spec.h"
 
 namespace sim {
 namespace {
@@ -89,7 +91,10 @@ bool is_loopback_endpoint(const std::string& endpoint) {
 }
 
 struct RobotServer::Impl {
-  std::unique_ptr<MujocoRobot> robot;
+  std::unique_ptr<MujocoRobot> owned_robot;  // a plain scene, or
+  std::unique_ptr<MujocoTrial> trial;        // a scenario trial (judge attached)
+  MujocoRobot* robot = nullptr;              // the served one (robot thread after construction)
+  MujocoRobot::StepHook hold;                // sim.hold_objects on: the free-body hold (robot thread)
   RobotServerOptions options;
   std::map<std::string, std::string> authorized;  // public key (Z85) -> name
   void* ctx = nullptr;
@@ -270,10 +275,82 @@ struct RobotServer::Impl {
     }
   }
 
+  // The server's pre-step hook: abort and pacing (no state change), then the
+  // free-body hold when sim.hold_objects is on.
+  void install_hooks(MujocoRobot& R) {
+    R.set_pre_step([this](const mjModel* m, mjData* d) {
+      pre_step(d);
+      if (hold) hold(m, d);
+    });
+  }
+
+  [[noreturn]] void unsupported(const Message& q, const std::string& why) {
+    throw ProtocolError(ProtocolErrorCode::kUnsupported,
+                        std::string(gift::remote::to_string(MessageType(q.type))) + " is not served here: " + why);
+  }
+
+  // sim.trial {scenario, scenario_fnv1a64?, object, seed}: names only.
+  void start_trial(const Message& q, Message& r) {
+    if (options.scenarios_dir.empty())
+      unsupported(q, "the server was started without --scenarios (it serves one scene)");
+    const json& h = q.header;
+    const auto name_field = [&](const char* f) {
+      if (!h.contains(f) || !h[f].is_string() || !is_trial_name(h[f].get<std::string>()))
+        throw ProtocolError(ProtocolErrorCode::kBadField,
+                            std::string("'") + f + "' must be a plain name (1-64 of A-Z a-z 0-9 _ -)");
+      return h[f].get<std::string>();
+    };
+    const std::string scenario = name_field("scenario"), object = name_field("object");
+    if (!h.contains("seed") || !h["seed"].is_number_unsigned() || h["seed"].get<uint64_t>() > 0xffffffffull)
+      throw ProtocolError(ProtocolErrorCode::kBadField, "'seed' must be an unsigned 32-bit integer");
+    const unsigned seed = unsigned(h["seed"].get<uint64_t>());
+    const std::string path = (std::filesystem::path(options.scenarios_dir) / (scenario + ".yaml")).string();
+    if (!std::filesystem::is_regular_file(path))
+      throw ProtocolError(ProtocolErrorCode::kBadField, "no scenario '" + scenario + "' on the server");
+    const std::string digest = file_digest(path);
+    if (h.contains("scenario_fnv1a64") && h["scenario_fnv1a64"] != digest)
+      throw ProtocolError(ProtocolErrorCode::kBadField, "the server's scenario '" + scenario +
+                                                            "' differs from the client's (FNV-1a " + digest + ")");
+    auto next = std::make_unique<MujocoTrial>(load_scenario(path), object, seed, options.objects_dir);
+    hold = nullptr;
+    install_hooks(*next->robot);
+    robot = next->robot.get();
+    trial = std::move(next);  // the previous world goes here
+    owned_robot.reset();
+    json placed = json::array();
+    for (const PlacedObject& p : trial->scene.objects)
+      placed.push_back({{"name", p.name}, {"X_WO", gift::remote::pose_to_json(p.X_WO)}});
+    r.header["placed"] = placed;
+    r.header["scenario_fnv1a64"] = digest;
+    r.header["scene"] = scenario + "/" + object + "/seed " + std::to_string(seed);
+    log("trial " + r.header["scene"].get<std::string>());
+  }
+
   void execute(const Message& q, Message& r) {
     MujocoRobot& R = *robot;
     Status s;
     switch (MessageType(q.type)) {
+      case MessageType::kSimTrial: start_trial(q, r); break;
+      case MessageType::kSimHoldObjects: {
+        if (!q.header.contains("on") || !q.header["on"].is_boolean())
+          throw ProtocolError(ProtocolErrorCode::kBadField, "'on' must be true or false");
+        hold = q.header["on"].get<bool>() ? free_body_hold(R) : MujocoRobot::StepHook();
+        break;
+      }
+      case MessageType::kSimVerdict: {
+        if (!trial) unsupported(q, "no scenario trial is served (sim.trial first)");
+        const Verdict v = trial->world.verdict();
+        r.header["success"] = v.success;
+        r.header["failure_reason"] = v.failure_reason;
+        r.header["figures"] = v.figures;
+        break;
+      }
+      case MessageType::kSimPlaced: {
+        if (!trial) unsupported(q, "no scenario trial is served (sim.trial first)");
+        r.header["objects"] = placed_to_json(trial->world.placed());
+        r.header["t_s"] = R.time_s();
+        break;
+      }
       case MessageType::kStart: s = R.start(); break;
       case MessageType::kStop: s = R.stop(); break;
       case MessageType::kReadState: {
@@ -340,6 +417,9 @@ struct RobotServer::Impl {
                                                          std::string(gift::remote::to_string(MessageType(q.type))) +
                                                              " aborted by " + why + buf));
         log(r.header["reason"].get<std::string>());
+      } catch (const gift::InputError& e) {
+        r.header = json::object();  // a trial the server cannot build (unknown object, missing files)
+        gift::remote::put_status(r.header, Status::Error(StatusCode::kInvalidArgument, std::string("server: ") + e.what()));
       } catch (const std::exception& e) {
         r.header = json::object();
         gift::remote::put_status(r.header, Status::Error(StatusCode::kFailed, std::string("server: ") + e.what()));
@@ -352,9 +432,22 @@ struct RobotServer::Impl {
 
 RobotServer::RobotServer(std::unique_ptr<MujocoRobot> robot, RobotServerOptions options)
     : impl_(std::make_unique<Impl>()) {
+  impl_->owned_robot = std::move(robot);
+  impl_->robot = impl_->owned_robot.get();
+  impl_->options = std::move(options);
+  init();
+}
+
+RobotServer::RobotServer(std::unique_ptr<MujocoTrial> trial, RobotServerOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->trial = std::move(trial);
+  impl_->robot = impl_->trial->robot.get();
+  impl_->options = std::move(options);
+  init();
+}
+
+void RobotServer::init() {
   Impl& I = *impl_;
-  I.robot = std::move(robot);
-  I.options = std::move(options);
   const std::string name = "--bind '" + I.options.bind + "'";
   if (!I.options.allow_non_loopback && !is_loopback_endpoint(I.options.bind)) {
     throw gift::InputError(name, "is not a loopback address",
@@ -419,9 +512,11 @@ RobotServer::RobotServer(std::unique_ptr<MujocoRobot> robot, RobotServerOptions 
                {"upper_limits", gift::remote::vector_to_json(R.upper_limits())},
                {"max_message_bytes", I.options.max_message_bytes},
                {"client_timeout_s", I.options.client_timeout_s},
-               {"real_time_factor", I.options.real_time_factor}};
+               {"real_time_factor", I.options.real_time_factor},
+               {"sim_extension", gift::remote::kSimExtensionVersion},
+               {"trials", !I.options.scenarios_dir.empty()}};
   gift::remote::put_status(I.welcome, Status::Ok());
-  R.set_pre_step([impl = impl_.get()](const mjModel*, mjData* d) { impl->pre_step(d); });
+  I.install_hooks(R);
   I.robot_thread = std::thread([impl = impl_.get()] { impl->robot_loop(); });
 }
 

@@ -19,6 +19,14 @@
 // the motion between two physics steps (a pre-step hook), the robot holds
 // its current pose (MujocoRobot::hold_current) and no further step runs.
 // The aborted command's reply says so (kFailed), if anyone still listens.
+//
+// Sim extension (robot thread): sim.trial replaces the served world by a
+// MujocoTrial built from names (never paths) under the server's
+// directories; sim.hold_objects composes the free-body hold with the
+// server's own pre-step hook (abort, pacing: neither changes the state, so
+// the physics is the in-process physics); sim.verdict / sim.placed answer
+// from the trial's judge and scene. A plain scene (no trial) serves
+// sim.hold_objects only; the others get an "unsupported" error reply.
 #pragma once
 
 #include <atomic>
@@ -29,6 +37,7 @@
 #include <string>
 
 #include "sim/backend/mujoco_robot.h"
+#include "sim/pipeline/trial_world.h"
 
 namespace sim {
 
@@ -43,6 +52,11 @@ struct RobotServerOptions {
   std::string robot_name = "sim::MujocoRobot";  // in the hello reply
   std::string scene;                            // in the hello reply
   std::function<void(const std::string&)> log;  // one line per event; default: stderr
+  // Sim extension (docs/remote-protocol.md "Sim extension"): sim.trial
+  // builds the trial a client names, resolved here only: the scenario
+  // scenarios_dir/<name>.yaml, the objects under objects_dir.
+  std::string scenarios_dir;                    // "": sim.trial is refused as unsupported
+  std::string objects_dir;                      // generated objects (<build>/objects)
 };
 
 struct RobotServerStats {
@@ -59,6 +73,9 @@ class RobotServer {
   // cannot: a non-loopback address without allow_non_loopback, a port in
   // use, missing keys).
   RobotServer(std::unique_ptr<MujocoRobot> robot, RobotServerOptions options);
+  // Serves a scenario trial (judge attached): sim.verdict and sim.placed
+  // answer from it until a sim.trial replaces it.
+  RobotServer(std::unique_ptr<MujocoTrial> trial, RobotServerOptions options);
   ~RobotServer();
   RobotServer(const RobotServer&) = delete;
   RobotServer& operator=(const RobotServer&) = delete;
@@ -72,6 +89,7 @@ class RobotServer {
 
  private:
   struct Impl;
+  void init();
   std::unique_ptr<Impl> impl_;
   std::string endpoint_;
   std::atomic<bool> stop_requested_{false};

@@ -10,6 +10,7 @@
 #include "sim/apps/cli_util.h"
 #include "sim/apps/commands/commands.h"
 #include "sim/pipeline/imitation_run.h"
+#include "sim/remote/backend_cli.h"
 
 namespace gift_cli {
 namespace {
@@ -22,6 +23,7 @@ struct ImitateArgs {
   std::string map_init = "aligned";
   std::string select = "aligned_score";
   std::string grasp = "planner";
+  sim::BackendArgs backend;
 };
 
 void run_imitate(const ImitateArgs& a) {
@@ -36,7 +38,13 @@ void run_imitate(const ImitateArgs& a) {
   req.map_init = a.map_init;
   req.select = a.select;
   req.grasp = a.grasp;
-  note("imitate: " + a.object + " seed " + std::to_string(a.seed) + " (" + a.perception + ")");
+  req.backend = a.backend.backend;
+  req.keys_dir = a.backend.keys_dir;
+  if (req.backend != "sim" && !sim::is_remote_backend(req.backend))
+    throw gift::InputError("--backend '" + req.backend + "'", "is neither sim nor a ZeroMQ endpoint",
+                           "give sim or tcp://HOST:PORT of a `gift sim serve --scenarios DIR --objects DIR`");
+  note("imitate: " + a.object + " seed " + std::to_string(a.seed) + " (" + a.perception + ", backend " +
+       req.backend + ")");
   const sim::ImitationResult r = sim::run_imitation(req);
   nlohmann::json j;
   j["success"] = r.verdict.success;
@@ -73,7 +81,9 @@ void add_imitate_command(CLI::App& root) {
       "imitate",
       "Run one imitation of SKILL on a test scene of SCENARIO (the seed places the object and\n"
       "the distractors): scan, maps, selection, transfer, goal, rebuilt and blended paths,\n"
-      "executed on the simulated robot and judged from the physics. Exit 1 when the trial fails.");
+      "executed on the simulated robot and judged from the physics. Exit 1 when the trial fails.\n"
+      "--backend tcp://HOST:PORT: the same trial on a `gift sim serve --scenarios DIR --objects DIR`\n"
+      "(the server builds the scene from the names and the seed and judges it; same numbers).");
   cmd->add_option("SKILL", a->skill, "skill JSON (gift demo record)")->required();
   cmd->add_option("SCENARIO", a->scenario, "scenario YAML")->required();
   cmd->add_option("--object", a->object, "test object name (e.g. button_boxes_01)")->required();
@@ -90,6 +100,7 @@ void add_imitate_command(CLI::App& root) {
   cmd->add_option("--grasp", a->grasp,
                   "grasp skills: planner (gift/grasp on the transferred RIF, filtered) | fingers (the two per-finger RIF regions)")
       ->capture_default_str();
+  sim::add_backend_options(cmd, a->backend);
   cmd->callback([a] { run_imitate(*a); });
 }
 

@@ -1,7 +1,10 @@
 // gift sim serve SCENE [--bind ENDPOINT] [--keys DIR] ...   (the robot side of docs/remote-protocol.md)
+// gift sim serve --scenario FILE --object NAME [--seed S] [--objects DIR] [--scenarios DIR] ...
+//                                                            (a scored scenario trial; sim.trial rebuilds it)
 // gift sim keys --out DIR [--client NAME] [--force]          (CURVE key pairs for both sides)
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "gift/core/error.h"
@@ -10,6 +13,7 @@
 #include "sim/apps/cli_util.h"
 #include "sim/apps/commands/commands.h"
 #include "sim/remote/robot_server.h"
+#include "sim/scenario/scenario_spec.h"
 #include "sim/world/mjcf_model.h"
 
 namespace gift_cli {
@@ -19,6 +23,8 @@ struct SimServeArgs {
   std::string scene;
   sim::RobotServerOptions options;
   double max_message_mb = 16.0;
+  std::string scenario, object;  // a trial at start-up (sim extension)
+  unsigned seed = 0;
 };
 
 sim::RobotServer* g_server = nullptr;
@@ -36,14 +42,35 @@ void run_sim_serve(const SimServeArgs& args) {
   if (!(options.real_time_factor >= 0.0)) throw gift::InputError("--real-time", "must be >= 0 (0: unpaced)");
   options.max_message_bytes = size_t(args.max_message_mb * (1 << 20));
   options.hard_limit_bytes = 4 * options.max_message_bytes;
-  options.scene = args.scene;
-  auto robot = std::make_unique<sim::MujocoRobot>(sim::load_mjcf_file(args.scene));
-  sim::RobotServer server(std::move(robot), options);
+  if (args.scene.empty() == args.scenario.empty())
+    throw gift::InputError("SCENE / --scenario", "give exactly one", "a scene file, or --scenario FILE --object NAME");
+  if (!args.scenario.empty() && args.object.empty())
+    throw gift::InputError("--object", "is required with --scenario", "e.g. --object button_boxes_01");
+  if (!args.scenario.empty() && options.scenarios_dir.empty())
+    options.scenarios_dir = std::filesystem::path(args.scenario).parent_path().string();
+  if (!options.scenarios_dir.empty() && !std::filesystem::is_directory(options.scenarios_dir))
+    throw gift::InputError("--scenarios '" + options.scenarios_dir + "'", "is not a directory");
+  if (!options.scenarios_dir.empty() && options.objects_dir.empty())
+    throw gift::InputError("--objects", "is required for scenario trials", "the generated objects, <build>/objects");
+  std::unique_ptr<sim::RobotServer> served;
+  if (!args.scenario.empty()) {
+    options.scene = std::filesystem::path(args.scenario).stem().string() + "/" + args.object + "/seed " +
+                    std::to_string(args.seed);
+    auto trial = std::make_unique<sim::MujocoTrial>(sim::load_scenario(args.scenario), args.object, args.seed,
+                                                    options.objects_dir);
+    served = std::make_unique<sim::RobotServer>(std::move(trial), options);
+  } else {
+    options.scene = args.scene;
+    served = std::make_unique<sim::RobotServer>(std::make_unique<sim::MujocoRobot>(sim::load_mjcf_file(args.scene)),
+                                                options);
+  }
+  sim::RobotServer& server = *served;
   g_server = &server;
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
-  std::printf("serving %s on %s (protocol %d)\n", args.scene.c_str(), server.endpoint().c_str(),
-              int(gift::remote::kProtocolVersion));
+  std::printf("serving %s on %s (protocol %d%s)\n", options.scene.c_str(), server.endpoint().c_str(),
+              int(gift::remote::kProtocolVersion),
+              options.scenarios_dir.empty() ? "" : ", sim extension with trials");
   std::fflush(stdout);
   server.run();
   g_server = nullptr;
@@ -79,7 +106,15 @@ void add_sim_serve_command(CLI::App& sim) {
       "Serves the MuJoCo robot of SCENE over the GIFT remote protocol (docs/remote-protocol.md):\n"
       "ZeroMQ ROUTER with CURVE; only keys in KEYS/authorized_clients/ are accepted. Prints\n"
       "\"serving SCENE on ENDPOINT\" and runs until SIGINT/SIGTERM. Clients: --backend ENDPOINT.");
-  cmd->add_option("SCENE", args->scene, "MJCF scene (e.g. scenes/table.xml)")->required();
+  cmd->add_option("SCENE", args->scene, "MJCF scene (e.g. scenes/table.xml); or --scenario");
+  cmd->add_option("--scenario", args->scenario,
+                  "serve a scored trial of this scenario YAML (test scene + judge, as `gift imitate` builds it)");
+  cmd->add_option("--object", args->object, "--scenario: the test object")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "--scenario: placement seed")->capture_default_str();
+  cmd->add_option("--scenarios", args->options.scenarios_dir,
+                  "directory where sim.trial resolves scenario names (NAME.yaml); default: --scenario's directory; "
+                  "unset: no sim.trial");
+  cmd->add_option("--objects", args->options.objects_dir, "generated objects directory for trials (<build>/objects)");
   cmd->add_option("--bind", args->options.bind, "ZeroMQ endpoint; tcp://127.0.0.1:* picks a free port")
       ->capture_default_str();
   cmd->add_option("--keys", args->options.keys_dir,
