@@ -164,7 +164,7 @@ std::vector<TrialPlan> plan_trials(const RunOptions& o) {
 }
 
 json run_trial(const TrialPlan& t, const std::string& skill_path, const std::string& objects_dir,
-               const std::string& perception) {
+               const std::string& perception, const std::string& backend, const std::string& keys_dir) {
   json r = {{"scenario", t.scenario}, {"skill", t.skill}, {"object", t.object}, {"seed", t.seed}};
   const double t0 = now_s();
   try {
@@ -175,6 +175,8 @@ json run_trial(const TrialPlan& t, const std::string& skill_path, const std::str
     req.seed = t.seed;
     req.objects_dir = objects_dir;
     req.perception = perception;
+    req.backend = backend;
+    req.keys_dir = keys_dir;
     const ImitationResult res = run_imitation(req);
     r["success"] = res.verdict.success;
     r["failure_reason"] = res.verdict.success ? json(nullptr) : json(res.verdict.failure_reason);
@@ -285,6 +287,9 @@ json summarise(const std::vector<json>& records) {
 
 json run_sweep(const RunOptions& o) {
   if (o.jobs < 1) throw gift::InputError("--jobs", "must be >= 1");
+  if (o.backend != "sim" && o.jobs > 1)
+    throw gift::InputError("--jobs " + std::to_string(o.jobs), "needs --backend sim",
+                           "one robot server runs one trial at a time: --jobs 1 with --backend ENDPOINT");
   std::vector<TrialPlan> plan = plan_trials(o);
   fs::create_directories(o.out_dir);
   const std::string trials_file = (fs::path(o.out_dir) / "trials.jsonl").string();
@@ -325,7 +330,8 @@ json run_sweep(const RunOptions& o) {
     bar.update(finished, ok);
   };
   if (o.jobs == 1 || o.program.empty()) {
-    for (const TrialPlan& t : todo) finish(run_trial(t, skills[t.scenario_path], o.objects_dir, o.perception));
+    for (const TrialPlan& t : todo)
+      finish(run_trial(t, skills[t.scenario_path], o.objects_dir, o.perception, o.backend, o.keys_dir));
   } else {
     // Parallel processes: `gift run SCENARIO --single OBJECT:SEED --skill S --record FILE` per trial.
     const fs::path tmp = fs::path(o.out_dir) / "running";

@@ -53,6 +53,8 @@ struct RunOptions {
   std::string perception = "camera";
   std::string program;           // the gift binary, for --jobs > 1 (re-invoked per trial)
   bool progress = true;          // a progress bar on stderr when it is a terminal
+  std::string backend = "sim";   // or tcp://HOST:PORT of a `gift sim serve --scenarios DIR --objects DIR` (jobs must be 1)
+  std::string keys_dir;          // remote only ("": $GIFT_KEYS_DIR, ~/.config/gift/keys)
 };
 
 // A suite file (scenarios/ci.yaml, paper.yaml) lists scenarios with
@@ -75,7 +77,8 @@ std::vector<TrialPlan> plan_trials(const RunOptions& options);
 // One trial record from run_imitation (the skill file is recorded on
 // demand by run_sweep). Never throws for trial failures.
 nlohmann::json run_trial(const TrialPlan& trial, const std::string& skill_path,
-                         const std::string& objects_dir, const std::string& perception);
+                         const std::string& objects_dir, const std::string& perception,
+                         const std::string& backend = "sim", const std::string& keys_dir = "");
 
 // The skill of a scenario under OUT/skills/<stem>.skill.json, recorded
 // through the kinesthetic demonstrator if missing.

@@ -12,6 +12,7 @@
 #include "gift/core/error.h"
 #include "sim/apps/cli_util.h"
 #include "sim/apps/commands/commands.h"
+#include "sim/remote/backend_cli.h"
 #include "sim/scenario/runner.h"
 
 namespace gift_cli {
@@ -27,6 +28,7 @@ struct RunArgs {
   bool no_progress = false;
   // One trial in this process (what --jobs > 1 starts): OBJECT:SEED.
   std::string single, skill, record;
+  sim::BackendArgs backend;
 };
 
 std::string self_program() {
@@ -52,6 +54,11 @@ void run_run(const RunArgs& a) {
   o.perception = a.perception;
   if (a.perception != "camera" && a.perception != "oracle")
     throw gift::InputError("--perception '" + a.perception + "'", "must be camera or oracle");
+  o.backend = a.backend.backend;
+  o.keys_dir = a.backend.keys_dir;
+  if (o.backend != "sim" && !sim::is_remote_backend(o.backend))
+    throw gift::InputError("--backend '" + o.backend + "'", "is neither sim nor a ZeroMQ endpoint",
+                           "give sim or tcp://HOST:PORT of a `gift sim serve --scenarios DIR --objects DIR`");
   if (!a.single.empty()) {
     const auto colon = a.single.rfind(':');
     if (colon == std::string::npos || a.skill.empty() || a.record.empty() || a.scenarios.size() != 1)
@@ -62,7 +69,7 @@ void run_run(const RunArgs& a) {
     t.skill = sim::load_scenario(t.scenario_path).skill;
     t.object = a.single.substr(0, colon);
     t.seed = unsigned(std::stoul(a.single.substr(colon + 1)));
-    const nlohmann::json r = sim::run_trial(t, a.skill, o.objects_dir, o.perception);
+    const nlohmann::json r = sim::run_trial(t, a.skill, o.objects_dir, o.perception, o.backend, o.keys_dir);
     std::ofstream out(a.record);
     if (!out) throw gift::InputError("--record '" + a.record + "'", "cannot be written");
     out << r.dump() << '\n';
@@ -100,7 +107,9 @@ void add_run_command(CLI::App& root) {
       "Scenario sweeps: seeded imitation trials over every test object of each scenario\n"
       "(seed = S + 1000 k + object index), one JSON line per trial in DIR/trials.jsonl as it ends,\n"
       "a skill recorded per scenario under DIR/skills (kinesthetic demonstration) if missing.\n"
-      "Prints Table II (Markdown); --json writes the per-skill summary and all trial records.");
+      "Prints Table II (Markdown); --json writes the per-skill summary and all trial records.\n"
+      "--backend tcp://HOST:PORT: every trial on one `gift sim serve --scenarios DIR --objects DIR`\n"
+      "(sim.trial rebuilds its world per trial; --jobs must be 1; skills are still recorded in process).");
   cmd->add_option("scenarios", a->scenarios, "scenario files (scenarios/*.yaml)")->required();
   cmd->add_option("--trials", a->trials, "trials per test object (default: the scenario's `trials`)");
   cmd->add_option("--jobs", a->jobs, "trials in parallel processes")->capture_default_str();
@@ -115,6 +124,7 @@ void add_run_command(CLI::App& root) {
   cmd->add_option("--single", a->single, "internal: run one trial OBJECT:SEED (used by --jobs)")->group("");
   cmd->add_option("--skill", a->skill, "internal: the skill file of --single")->group("");
   cmd->add_option("--record", a->record, "internal: where --single writes its record")->group("");
+  sim::add_backend_options(cmd, a->backend);
   cmd->callback([a] { run_run(*a); });
 }
 
