@@ -68,7 +68,7 @@ std::vector<PlacedPose> placed_from_json(const json& value) {
     PlacedPose p;
     p.name = o["name"].get<std::string>();
     p.category = o["category"].get<std::string>();
-    if (!is_trial_name(p.name) || !is_trial_name(p.category))
+    if (!is_trial_name(p.name) || !(p.category.empty() || is_trial_name(p.category)))
       throw ProtocolError(ProtocolErrorCode::kBadField, "placed object name '" + p.name + "' is not a plain name");
     const json& x = o["p_WO"];
     const json& q = o["q_WO"];

@@ -346,8 +346,34 @@ struct RobotServer::Impl {
         break;
       }
       case MessageType::kSimPlaced: {
-        if (!trial) unsupported(q, "no scenario trial is served (sim.trial first)");
-        r.header["objects"] = placed_to_json(trial->world.placed());
+        // A trial: its placed objects. A plain scene: every free body (name
+        // = body name, category ""). Both with the free joint's raw qpos [7].
+        json objects = json::array();
+        const mjModel* m = R.model();
+        const mjData* d = R.data();
+        const auto qpos_of = [&](int body) {
+          for (int j = 0; j < m->njnt; ++j) {
+            if (m->jnt_type[j] != mjJNT_FREE || m->jnt_bodyid[j] != body) continue;
+            const mjtNum* q = d->qpos + m->jnt_qposadr[j];
+            return json{q[0], q[1], q[2], q[3], q[4], q[5], q[6]};
+          }
+          return json();
+        };
+        if (trial) {
+          objects = placed_to_json(trial->world.placed());
+          for (size_t i = 0; i < objects.size(); ++i) objects[i]["qpos"] = qpos_of(trial->scene.objects[i].body_id);
+        } else {
+          for (int j = 0; j < m->njnt; ++j) {
+            if (m->jnt_type[j] != mjJNT_FREE) continue;
+            const int b = m->jnt_bodyid[j];
+            const char* name = mj_id2name(m, mjOBJ_BODY, b);
+            const mjtNum* x = d->xpos + 3 * b;
+            const mjtNum* xq = d->xquat + 4 * b;
+            objects.push_back({{"name", name ? name : ""}, {"category", ""}, {"p_WO", {x[0], x[1], x[2]}},
+                               {"q_WO", {xq[0], xq[1], xq[2], xq[3]}}, {"qpos", qpos_of(b)}});
+          }
+        }
+        r.header["objects"] = objects;
         r.header["t_s"] = R.time_s();
         break;
       }

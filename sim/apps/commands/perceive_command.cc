@@ -27,6 +27,8 @@
 #include "sim/perception/oracle_scan.h"
 #include "sim/perception/scan_evaluation.h"
 #include "sim/perception/scene_loader.h"
+#include "sim/remote/backend_cli.h"
+#include "sim/remote/remote_scene_truth.h"
 
 namespace gift_cli {
 namespace {
@@ -53,6 +55,7 @@ struct PerceiveArgs {
   double settle_s = 0.0;
   bool hold_objects = true;
   bool views_given = false;
+  sim::BackendArgs backend;
 };
 
 Eigen::Vector3d parse_point(const std::string& text, const std::string& what) {
@@ -119,7 +122,39 @@ void run_perceive(const PerceiveArgs& args) {
   sim::MujocoRobotOptions robot_options;
   robot_options.depth_noise.enabled = args.noise == "on";
   robot_options.depth_noise.seed = args.seed;
-  sim::MujocoRobot robot(model, robot_options);
+  // The robot: MuJoCo here, or a `gift sim serve SCENE --objects DIR` (then
+  // `model` is our copy of the same scene, for the truth geometry only; the
+  // free bodies' state comes from the server, sim.placed).
+  std::unique_ptr<gift::RobotInterface> robot_owner;
+  sim::MujocoRobot* local = nullptr;
+  gift::remote::RemoteRobot* remote = nullptr;
+  std::unique_ptr<mjData, void (*)(mjData*)> truth_data(nullptr, mj_deleteData);
+  if (args.backend.backend == "sim") {
+    auto r = std::make_unique<sim::MujocoRobot>(model, robot_options);
+    local = r.get();
+    robot_owner = std::move(r);
+  } else if (sim::is_remote_backend(args.backend.backend)) {
+    gift::remote::ClientOptions co;
+    co.keys_dir = args.backend.keys_dir;
+    auto r = std::make_unique<gift::remote::RemoteRobot>(args.backend.backend, co);
+    remote = r.get();
+    robot_owner = std::move(r);
+    truth_data.reset(mj_makeData(model.get()));
+    note("perceive: robot " + args.backend.backend + " (depth noise is the server's: gift sim serve --noise/--noise-seed)");
+  } else {
+    throw gift::InputError("--backend '" + args.backend.backend + "'", "is neither sim nor a ZeroMQ endpoint",
+                           "give sim or tcp://HOST:PORT of a `gift sim serve SCENE --objects DIR`");
+  }
+  gift::RobotInterface& robot = *robot_owner;
+  // The true state for the oracle: the robot's own data, or ours synced from the server.
+  const auto truth_state = [&]() -> const mjData* {
+    if (local) {
+      mj_forward(model.get(), local->data());
+      return local->data();
+    }
+    sim::sync_free_bodies(*remote, model.get(), truth_data.get());
+    return truth_data.get();
+  };
   const gift::Status started = robot.start();
   if (!started.ok()) throw std::runtime_error("robot start: " + started.message());
   // Let the objects settle from the keyframe before looking (robot time).
@@ -127,9 +162,13 @@ void run_perceive(const PerceiveArgs& args) {
     const gift::Status settled = robot.wait(args.settle_s);
     if (!settled.ok()) throw std::runtime_error("robot wait: " + settled.message());
   }
-  mj_forward(model.get(), robot.data());
-  if (args.hold_objects) sim::hold_free_bodies(robot);  // a static scene for the scan
-  const gift::SceneScan truth_before = sim::oracle_scan(model.get(), robot.data());
+  const mjData* before_state = truth_state();
+  if (args.hold_objects && local) sim::hold_free_bodies(*local);  // a static scene for the scan
+  if (remote) {
+    const gift::Status held = sim::remote_hold_objects(*remote, args.hold_objects);
+    if (!held.ok()) throw std::runtime_error("sim.hold_objects: " + held.message());
+  }
+  const gift::SceneScan truth_before = sim::oracle_scan(model.get(), before_state);
 
   gift::SceneScan scan;
   if (args.perception == "oracle") {
@@ -159,8 +198,7 @@ void run_perceive(const PerceiveArgs& args) {
        std::to_string(scan.views_used) + " views");
 
   // Truth after the scan (the objects must not have moved).
-  mj_forward(model.get(), robot.data());
-  const gift::SceneScan truth = sim::oracle_scan(model.get(), robot.data());
+  const gift::SceneScan truth = sim::oracle_scan(model.get(), truth_state());
   double moved_m = 0.0;
   for (size_t i = 0; i < truth.objects.size() && i < truth_before.objects.size(); ++i) {
     const double d = (truth.objects[i].X_WO.translation() - truth_before.objects[i].X_WO.translation()).norm();
@@ -227,6 +265,7 @@ void run_perceive(const PerceiveArgs& args) {
     }
     const Eigen::Vector4d& pl = scan.table_plane_W;
     nlohmann::json j = {{"scene", args.scene},
+                        {"backend", args.backend.backend},
                         {"perception", args.perception},
                         {"noise", args.noise == "on"},
                         {"seed", args.seed},
@@ -270,7 +309,9 @@ void add_perceive_command(CLI::App& root) {
       "reached by the simulated robot), fuse, remove the table, cluster, mesh each object\n"
       "(screened Poisson + repair + remeshing) and score the meshes against the true\n"
       "geometry: objects_present/detected, chamfer_mean_mm/p95_mm, render_s/process_s/total_s.\n"
-      "Progress and warnings go to stderr.");
+      "Progress and warnings go to stderr. --backend tcp://HOST:PORT: the robot and camera of a\n"
+      "`gift sim serve SCENE --objects DIR` (same scene; its depth noise); the truth for the figures\n"
+      "from its free bodies' poses (sim extension) on our copy of the scene.");
   cmd->add_option("scene", args->scene, "MJCF scene (e.g. scenes/clutter.xml)")->required();
   cmd->add_option("--views", args->views,
                   "N views spread over the azimuth arc (default: 4 views at azimuths 90,135,225,270)")
@@ -307,6 +348,7 @@ void add_perceive_command(CLI::App& root) {
                   "hold the free objects still during the scan (true|false)")
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "objects meshed in parallel")->capture_default_str();
+  sim::add_backend_options(cmd, args->backend);
   cmd->callback([args, cmd] {
     args->views_given = cmd->count("--views") > 0;
     run_perceive(*args);

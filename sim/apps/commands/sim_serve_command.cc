@@ -3,6 +3,7 @@
 //                                                            (a scored scenario trial; sim.trial rebuilds it)
 // gift sim keys --out DIR [--client NAME] [--force]          (CURVE key pairs for both sides)
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "gift/remote/protocol.h"
 #include "sim/apps/cli_util.h"
 #include "sim/apps/commands/commands.h"
+#include "sim/perception/scene_loader.h"
 #include "sim/remote/robot_server.h"
 #include "sim/scenario/scenario_spec.h"
 #include "sim/world/mjcf_model.h"
@@ -25,6 +27,8 @@ struct SimServeArgs {
   double max_message_mb = 16.0;
   std::string scenario, object;  // a trial at start-up (sim extension)
   unsigned seed = 0;
+  std::string noise = "on";       // plain scene: depth noise, as `gift perceive --noise`
+  std::uint64_t noise_seed = 1;   // plain scene: as `gift perceive --seed`
 };
 
 sim::RobotServer* g_server = nullptr;
@@ -60,9 +64,15 @@ void run_sim_serve(const SimServeArgs& args) {
                                                     options.objects_dir);
     served = std::make_unique<sim::RobotServer>(std::move(trial), options);
   } else {
+    if (args.noise != "on" && args.noise != "off") throw gift::InputError("--noise '" + args.noise + "'", "must be on or off");
     options.scene = args.scene;
-    served = std::make_unique<sim::RobotServer>(std::make_unique<sim::MujocoRobot>(sim::load_mjcf_file(args.scene)),
-                                                options);
+    // With --objects the scene's generated meshes come from there (as `gift perceive --objects`).
+    sim::MujocoRobotOptions ro;
+    ro.depth_noise.enabled = args.noise == "on";
+    ro.depth_noise.seed = args.noise_seed;
+    const sim::ModelPtr model =
+        options.objects_dir.empty() ? sim::load_mjcf_file(args.scene) : sim::load_scene(args.scene, options.objects_dir);
+    served = std::make_unique<sim::RobotServer>(std::make_unique<sim::MujocoRobot>(model, ro), options);
   }
   sim::RobotServer& server = *served;
   g_server = &server;
@@ -114,7 +124,11 @@ void add_sim_serve_command(CLI::App& sim) {
   cmd->add_option("--scenarios", args->options.scenarios_dir,
                   "directory where sim.trial resolves scenario names (NAME.yaml); default: --scenario's directory; "
                   "unset: no sim.trial");
-  cmd->add_option("--objects", args->options.objects_dir, "generated objects directory for trials (<build>/objects)");
+  cmd->add_option("--objects", args->options.objects_dir,
+                  "generated objects directory (<build>/objects): for trials, and the plain SCENE's meshes");
+  cmd->add_option("--noise", args->noise, "plain SCENE: depth noise on|off (as gift perceive)")->capture_default_str();
+  cmd->add_option("--noise-seed", args->noise_seed, "plain SCENE: depth noise seed (as gift perceive --seed)")
+      ->capture_default_str();
   cmd->add_option("--bind", args->options.bind, "ZeroMQ endpoint; tcp://127.0.0.1:* picks a free port")
       ->capture_default_str();
   cmd->add_option("--keys", args->options.keys_dir,

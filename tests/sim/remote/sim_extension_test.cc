@@ -175,10 +175,8 @@ TEST(SimExtension, PlainSceneAnswersUnsupported) {
   ServerThread server(false);
   gift::remote::RemoteRobot robot(server.server->endpoint(), client_options());
   EXPECT_FALSE(robot.welcome().value("trials", true));
-  for (MessageType t : {MessageType::kSimVerdict, MessageType::kSimPlaced}) {
-    const gift::Status s = ask(robot, t, json::object());
-    EXPECT_NE(s.message().find("unsupported"), std::string::npos) << s.message();
-  }
+  const gift::Status verdict = ask(robot, MessageType::kSimVerdict, json::object());
+  EXPECT_NE(verdict.message().find("unsupported"), std::string::npos) << verdict.message();
   const gift::Status trial =
       ask(robot, MessageType::kSimTrial, {{"scenario", "d4_button"}, {"object", "button_boxes_01"}, {"seed", 1}});
   EXPECT_NE(trial.message().find("unsupported"), std::string::npos) << trial.message();
@@ -189,6 +187,14 @@ TEST(SimExtension, PlainSceneAnswersUnsupported) {
   EXPECT_TRUE(robot.start().ok());
   gift::RobotState st;
   EXPECT_TRUE(robot.read_state(st).ok());
+  // sim.placed on a plain scene: every free body with its raw free-joint qpos.
+  json placed;
+  ASSERT_TRUE(ask(robot, MessageType::kSimPlaced, json::object(), &placed).ok());
+  const ModelPtr model = load_mjcf_file(kSource + "/scenes/table.xml");
+  int free_joints = 0;
+  for (int j = 0; j < model->njnt; ++j) free_joints += model->jnt_type[j] == mjJNT_FREE;
+  ASSERT_EQ(int(placed["objects"].size()), free_joints);
+  for (const json& o : placed["objects"]) EXPECT_EQ(o["qpos"].size(), 7u) << o.dump();
 }
 
 TEST(SimExtension, ExactPoseRowsRoundTripBitForBit) {
