@@ -2,18 +2,32 @@
 #include <cstdio>
 #include <memory>
 
+#include "gift/core/error.h"
 #include "sim/apps/cli_util.h"
 #include "sim/apps/commands/commands.h"
 #include "sim/pipeline/demo_record.h"
+#include "sim/remote/backend_cli.h"
 
 namespace gift_cli {
 namespace {
 
 struct DemoRecordArgs {
   sim::DemoRecordRequest request;
+  sim::BackendArgs backend;
 };
 
 void run_demo_record(const DemoRecordArgs& a) {
+  // The kinesthetic teacher is simulator-side: a mocap hand drags the arm in
+  // its compliant mode, inside MuJoCo's step loop. No RobotInterface call (and
+  // no protocol message) does that, so a remote robot cannot be taught here.
+  if (a.backend.backend != "sim") {
+    throw gift::InputError("--backend '" + a.backend.backend + "'",
+                           "gift demo record is sim-only: the kinesthetic teacher drives a simulated hand and the "
+                           "compliant arm inside MuJoCo, which no robot-interface call can do",
+                           "record with --backend sim (the skill file then runs on any backend: gift imitate "
+                           "--backend ENDPOINT); on a real iiwa, hand-guide it and record read_state samples "
+                           "(docs/remote-protocol.md, \"What runs remotely\")");
+  }
   sim::DemoRecordRequest req = a.request;
   req.teach.progress = [](double t, double total) {
     char buf[64];
@@ -57,6 +71,7 @@ void add_demo_command(CLI::App& root) {
       ->capture_default_str();
   rec->add_option("--perception", args->request.perception, "camera | oracle (true geometry: an ablation)")
       ->capture_default_str();
+  sim::add_backend_options(rec, args->backend);
   rec->callback([args] { run_demo_record(*args); });
 }
 

@@ -4,7 +4,8 @@
 // gives the in-process result: the same verdict, figures, selection,
 // goals and final robot state (bit-identical JSON except wall times).
 // Also: a plain `gift sim serve SCENE` refuses scored trials with a reason,
-// and `gift run --jobs 2` with an endpoint is refused. Not `fast`
+// `gift run --jobs 2` with an endpoint and `gift demo record --backend
+// ENDPOINT` (sim-only) are refused. Not `fast`
 // (processes, two imitations of ~10 s each).
 #include <unistd.h>
 
@@ -109,6 +110,11 @@ TEST(BackendTrial, RunRefusesParallelJobsOnOneEndpoint) {
   EXPECT_NE(r.err.find("--jobs"), std::string::npos) << r.err;
   const auto bad = run_gift("imitate " + d4_skill() + " " + kScenario + " --object button_boxes_02 --backend sim2");
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  // Kinesthetic teaching is simulator-side: a clear sim-only error, nothing written.
+  const auto demo = run_gift("demo record " + kScenario + " --out " + tmp("never.json") + " --backend tcp://127.0.0.1:1");
+  EXPECT_EQ(demo.exit_code, 2) << demo.err;
+  EXPECT_NE(demo.err.find("sim-only"), std::string::npos) << demo.err;
+  EXPECT_FALSE(fs::exists(tmp("never.json")));
 }
 
 }  // namespace
