@@ -13,11 +13,12 @@
 //
 // Remote-capable: everything through gift::RobotInterface (start, stop,
 // state, pose and joint trajectories, wait, gripper, grasp, depth frames):
-// replay, imitation, scenario runs, perception. Not remote-capable:
-// anything that needs the MuJoCo model or data in the caller's process
-// (kinesthetic teaching's mocap hand and compliant mode, pre-step/observer
-// hooks, scoring from the physics state, oracle perception); sim_only()
-// below gives those commands a clear error.
+// replay; and with the server's sim extension (scored trials: the scene,
+// the judge, the scan hold and the true poses server-side;
+// remote_trial_world.h) imitation, scenario runs, perception. Not
+// remote-capable: kinesthetic teaching (the mocap hand and compliant mode
+// inside MuJoCo's step loop: `gift demo record`, `gift sim teach`);
+// require_sim_backend() below gives those commands a clear error.
 #pragma once
 
 #include <memory>
