@@ -11,10 +11,13 @@
 //        + w_commutativity/2 Σ_d |C X1_d - X2_d C|²       (d: every `commutativity_step`-th descriptor)
 //        + w_orientation/2 Σ_d |C O1_d - O2_d C|²          (orientation-preserving operators)
 // E is a convex quadratic in C, so its minimiser solves the linear normal
-// equations H(C) = w_descriptor B Aᵀ. We solve them exactly with
-// preconditioned conjugate gradients (Jacobi preconditioner, matrix-free H),
-// warm-started with the closed-form per-row solution of the first two terms
-// (which is the exact answer when the commutativity terms are off).
+// equations H(C) = w_descriptor B Aᵀ. Without operator terms the rows of C
+// decouple and are solved in closed form. Otherwise: preconditioned conjugate
+// gradients (matrix-free H; preconditioner: the Sylvester part C S1 + S2 C +
+// mean Laplacian weight, inverted exactly in the eigenbases of S1, S2) from
+// the closed form of the first two terms scaled by the best factor along it
+// (near 0 when the operator terms dominate), to |residual| <= tolerance |rhs|. The products of one iteration are
+// split in two fixed halves (two threads if allowed; same result on one).
 //
 // Orientation operator (Ren et al. 2018): for a descriptor d,
 //   O_d(g) = Φᵀ M · face-to-vertex average of  n_f · (∇d × ∇g),
@@ -39,6 +42,8 @@ struct FitOptions {
   int commutativity_step = 1;     // operators from descriptors 0, step, 2 step, ...
   int max_iterations = 300;       // conjugate gradient iterations
   double tolerance = 1e-6;        // CG stop: |residual| <= tolerance · |rhs|
+  int threads = 0;                // for the CG products (0 = all cores, 1 or 2 used);
+                                  // the result does not depend on it
 };
 
 struct FitReport {

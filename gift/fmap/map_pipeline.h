@@ -34,6 +34,10 @@ struct MapPipelineOptions {
 
 struct MapTimings {  // wall seconds
   double basis_s = 0, descriptors_s = 0, fit_s = 0, zoomout_s = 0, total_s = 0;
+  // CPU seconds of the process (all threads) in the same stages: on a loaded
+  // machine wall time is inflated, CPU time much less so.
+  double basis_cpu_s = 0, descriptors_cpu_s = 0, fit_cpu_s = 0, zoomout_cpu_s = 0,
+         total_cpu_s = 0;
 };
 
 struct MapPipelineResult {

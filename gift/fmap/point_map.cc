@@ -129,20 +129,38 @@ std::vector<int> nearest_rows_by_descent(const Eigen::MatrixXd& data, const Eige
                                          const VertexGraph& data_graph,
                                          const VertexGraph& query_graph,
                                          const std::vector<int>& seed, int threads) {
+  if (queries.cols() != data.cols())
+    throw InputError("nearest neighbour search", "graphs, seeds and embeddings differ in size");
+  const RowMatrixXd X = data, Q = queries;  // contiguous rows
+  return nearest_rows_by_descent_rowmajor(X, Q, data_graph, query_graph, seed, threads);
+}
+
+std::vector<int> nearest_rows_by_descent_rowmajor(const RowMatrixRef& data, const RowMatrixRef& queries,
+                                                  const VertexGraph& data_graph,
+                                                  const VertexGraph& query_graph,
+                                                  const std::vector<int>& seed, int threads) {
   const int n = int(data.rows()), m = int(queries.rows()), d = int(data.cols());
   if (data_graph.num_vertices() != n || query_graph.num_vertices() != m ||
       int(seed.size()) != m || queries.cols() != d)
     throw InputError("nearest neighbour search", "graphs, seeds and embeddings differ in size");
-  const RowMat X = data, Q = queries;  // contiguous rows
+  const double* X = data.data();
+  const double* Q = queries.data();
+  const Eigen::Index x_stride = data.outerStride(), q_stride = queries.outerStride();
   std::vector<int> out(m);
-  auto dist2 = [&](int i, int j) {
-    return (Eigen::Map<const Eigen::RowVectorXd>(Q.data() + size_t(i) * d, d) -
-            Eigen::Map<const Eigen::RowVectorXd>(X.data() + size_t(j) * d, d))
-        .squaredNorm();
-  };
   auto work = [&](int begin, int end) {
     std::vector<int> seeds;
+    // Distances of the current query to the data rows already visited (the
+    // descents of its seeds share most of their paths): stamp[j] == query.
+    std::vector<int> stamp(n, -1);
+    std::vector<double> known(n);
     for (int i = begin; i < end; ++i) {
+      const Eigen::Map<const Eigen::RowVectorXd> q(Q + size_t(i) * q_stride, d);
+      auto dist2 = [&](int j) {
+        if (stamp[j] == i) return known[j];
+        stamp[j] = i;
+        return known[j] = (q - Eigen::Map<const Eigen::RowVectorXd>(X + size_t(j) * x_stride, d))
+                              .squaredNorm();
+      };
       seeds.clear();
       seeds.push_back(seed[i]);
       for (int e = query_graph.offsets[i]; e < query_graph.offsets[i + 1]; ++e)
@@ -154,14 +172,14 @@ std::vector<int> nearest_rows_by_descent(const Eigen::MatrixXd& data, const Eige
       for (int s : seeds) {
         if (s < 0 || s >= n) continue;
         int j = s;
-        double dj = dist2(i, j);
+        double dj = dist2(j);
         for (bool moved = true; moved;) {
           moved = false;
           int next = j;
           double dn = dj;
           for (int e = data_graph.offsets[j]; e < data_graph.offsets[j + 1]; ++e) {
             const int v = data_graph.neighbours[e];
-            const double dv = dist2(i, v);
+            const double dv = dist2(v);
             if (dv < dn || (dv == dn && v < next)) {
               next = v;
               dn = dv;
@@ -264,13 +282,16 @@ Eigen::MatrixXd functional_map_from_point_map(const std::vector<int>& dst_to_src
   if (k1 < 1 || k1 > src.size() || k2 < 1 || k2 > dst.size())
     throw InputError("functional map size", "exceeds the bases", "compute larger bases");
   const int n2 = dst.num_vertices();
-  Eigen::MatrixXd pulled(n2, k1);  // Π Φ1, weighted by M2
   for (int i = 0; i < n2; ++i) {
     const int j = dst_to_src[i];
     if (j < 0 || j >= src.num_vertices())
       throw InputError("point map", "entry " + std::to_string(i) + " = " + std::to_string(j) +
                                         " is not a vertex of SRC mesh '" + src.name + "'");
-    pulled.row(i) = dst.mass[i] * src.eigenvectors.row(j).head(k1);
+  }
+  Eigen::MatrixXd pulled(n2, k1);  // M2 Π Φ1, gathered column by column
+  for (int c = 0; c < k1; ++c) {
+    const auto phi = src.eigenvectors.col(c);
+    for (int i = 0; i < n2; ++i) pulled(i, c) = dst.mass[i] * phi[dst_to_src[i]];
   }
   return dst.eigenvectors.leftCols(k2).transpose() * pulled;
 }

@@ -47,6 +47,15 @@ std::vector<int> nearest_rows_by_descent(const Eigen::MatrixXd& data, const Eige
                                          const VertexGraph& query_graph,
                                          const std::vector<int>& seed, int threads = 0);
 
+// The same on row-major embeddings (rows contiguous; a leftCols() block of a
+// wider row-major matrix is used in place, without a copy).
+using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using RowMatrixRef = Eigen::Ref<const RowMatrixXd, 0, Eigen::OuterStride<>>;
+std::vector<int> nearest_rows_by_descent_rowmajor(const RowMatrixRef& data, const RowMatrixRef& queries,
+                                                  const VertexGraph& data_graph,
+                                                  const VertexGraph& query_graph,
+                                                  const std::vector<int>& seed, int threads = 0);
+
 // Graph joining every row of `points` (m x 3) to its `neighbours` nearest
 // other rows (Euclidean, kd-tree), symmetrised: the vertex graph of a point
 // sample, for nearest_rows_by_descent on sampled meshes.

@@ -11,7 +11,9 @@
 // is the weighted least-squares map of the sampled point map,
 //   C = (Φ2[S2]ᵀ W Φ2[S2])⁻¹ Φ2[S2]ᵀ W Φ1[p(S2)],   W = DST mass of each sample's
 // Voronoi cell (3D nearest sample), which equals Φ2ᵀ M2 Π Φ1 when S2 is every
-// vertex. Sample graphs for the descent: 8 nearest samples in 3D. Only the
+// vertex. Φ2[S2]ᵀ W Φ2[S2] is formed once at k_final; each iteration solves
+// with its leading k2 x k2 block (LDLᵀ). Sample graphs for the descent: 8
+// nearest samples in 3D. Only the
 // final point map (returned) is computed for every DST vertex, against every
 // SRC vertex, seeded by the match of the vertex's nearest DST sample. Cost per
 // iteration O(s k²) instead of O(n k²). samples = 0 or >= n: every vertex.
@@ -37,7 +39,8 @@ namespace gift {
 struct ZoomOutOptions {
   int k_final = 200;  // final size (paper: 85 -> 200)
   int step = 5;       // eigenpairs added per iteration (both sides)
-  int threads = 0;    // for the nearest-neighbour queries (0 = all cores)
+  int threads = 0;    // nearest-neighbour queries and the iteration's two large products
+                      // (0 = all cores); the result does not depend on it
   bool exact_search = false;  // brute force instead of graph descent
   int coarse_samples = 1000;  // SRC samples seeding the first descent
   // Farthest-point samples per mesh for the iterations (0 = every vertex).

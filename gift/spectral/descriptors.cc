@@ -26,19 +26,22 @@ int usable_count(const LaplaceBasis& basis, int requested, const char* what) {
 }  // namespace
 
 Eigen::MatrixXd wave_kernel_signature(const LaplaceBasis& basis, const WksOptions& o) {
-  if (o.num_energies < 1 || !(o.variance > 0.0))
-    throw InputError("WKS options", "num_energies must be >= 1 and variance > 0");
+  if (o.num_energies < 1 || !(o.variance > 0.0) || o.energy_step < 1)
+    throw InputError("WKS options",
+                     "num_energies and energy_step must be >= 1 and variance > 0");
   const int K = usable_count(basis, o.num_eigenpairs, "WKS");
   const Eigen::ArrayXd log_l = basis.eigenvalues.segment(1, K - 1).array().log();
   const double e_min0 = log_l[0], e_max0 = log_l[K - 2];
   const double sigma = o.variance * (e_max0 - e_min0) / o.num_energies;
   const double e_min = e_min0 + 2 * sigma, e_max = e_max0 - 2 * sigma;
-  Eigen::MatrixXd weights(K - 1, o.num_energies);  // (K-1) x E
-  for (int t = 0; t < o.num_energies; ++t) {
+  const int columns = (o.num_energies + o.energy_step - 1) / o.energy_step;
+  Eigen::MatrixXd weights(K - 1, columns);  // (K-1) x columns
+  for (int c = 0; c < columns; ++c) {
+    const int t = c * o.energy_step;  // energy index
     const double e = o.num_energies == 1 ? 0.5 * (e_min + e_max)
                                          : e_min + (e_max - e_min) * t / (o.num_energies - 1);
-    weights.col(t) = (-(e - log_l).square() / (2 * sigma * sigma)).exp().matrix();
-    if (o.scaled) weights.col(t) /= weights.col(t).sum();
+    weights.col(c) = (-(e - log_l).square() / (2 * sigma * sigma)).exp().matrix();
+    if (o.scaled) weights.col(c) /= weights.col(c).sum();
   }
   const Eigen::MatrixXd phi2 = basis.eigenvectors.middleCols(1, K - 1).array().square();
   return phi2 * weights;

@@ -17,9 +17,13 @@ struct WksOptions {
   double variance = 7.0;   // σ in units of the energy step (pyFM: 7, Aubry et al.: 6)
   int num_eigenpairs = 0;  // K: eigenpairs used (0 = all of the basis)
   bool scaled = true;      // divide by Σ_k of the Gaussian weights
+  // Compute only energies 0, step, 2 step, ... of the num_energies (σ and the
+  // energy range stay those of num_energies): ceil(num_energies / step)
+  // columns, column c = column c * step of the full signature.
+  int energy_step = 1;
 };
 Eigen::MatrixXd wave_kernel_signature(const LaplaceBasis& basis, const WksOptions& options = {});
-// nV x num_energies
+// nV x ceil(num_energies / energy_step)
 
 // Heat Kernel Signature (Sun, Ovsjanikov, Guibas 2009):
 //   HKS(x, t) = Σ_k exp(-λ_k t) φ_k(x)²  [/ Σ_k exp(-λ_k t) if scaled]

@@ -5,7 +5,8 @@
 // turned 90°), both deformed by the same smooth asymmetric radial field (DST
 // gets a small extra bump field, so the pair is near- but not exactly
 // isometric). Ground truth: the SRC vertex nearest in sphere direction.
-// Prints the median wall time of each stage, peak RSS, and the geodesic
+// Prints the median wall time of each stage (and below it the median CPU time
+// of the process, all threads, which a loaded machine inflates less), peak RSS, and the geodesic
 // error of the map. --faust DIR: also the FAUST pair tr_reg_000 -> tr_reg_044
 // (same connectivity, identity ground truth), if the files are there.
 // Geodesic error = edge-graph Dijkstra distance on SRC / sqrt(SRC area).
@@ -100,13 +101,14 @@ GeneratedPair make_pair(int vertices) {
 struct Row {
   std::string label;
   int n_src = 0, n_dst = 0;
-  gift::MapTimings median;
+  gift::MapTimings median;  // wall and CPU seconds, medians over the repeats
   double score = 0, err_mean = 0, err_median = 0, rss_mib = 0;
 };
 
 Row run_case(const std::string& label, const gift::TriangleMesh& src, const gift::TriangleMesh& dst,
              const std::vector<int>& truth, const BenchFmapArgs& a) {
   std::vector<double> basis, desc, fit, zoom, total;
+  std::vector<double> basis_cpu, desc_cpu, fit_cpu, zoom_cpu, total_cpu;
   gift::MapPipelineResult last;
   for (int r = 0; r < a.repeats; ++r) {
     last = gift::estimate_map(src, dst, pipeline_options(a.map));
@@ -115,12 +117,19 @@ Row run_case(const std::string& label, const gift::TriangleMesh& src, const gift
     fit.push_back(last.timings.fit_s);
     zoom.push_back(last.timings.zoomout_s);
     total.push_back(last.timings.total_s);
+    basis_cpu.push_back(last.timings.basis_cpu_s);
+    desc_cpu.push_back(last.timings.descriptors_cpu_s);
+    fit_cpu.push_back(last.timings.fit_cpu_s);
+    zoom_cpu.push_back(last.timings.zoomout_cpu_s);
+    total_cpu.push_back(last.timings.total_cpu_s);
   }
   Row row;
   row.label = label;
   row.n_src = src.num_vertices();
   row.n_dst = dst.num_vertices();
-  row.median = {median(basis), median(desc), median(fit), median(zoom), median(total)};
+  row.median = {median(basis),     median(desc),     median(fit),     median(zoom),
+                median(total),     median(basis_cpu), median(desc_cpu), median(fit_cpu),
+                median(zoom_cpu),  median(total_cpu)};
   row.score = last.score;
   const Eigen::VectorXd err =
       gift::edge_geodesic_errors(src, last.dst_to_src, truth) / std::sqrt(gift::surface_area(src));
@@ -135,6 +144,9 @@ void print_row(const Row& r) {
   std::printf("%-22s %6d %6d %8.3f %8.3f %8.3f %8.3f %8.3f %8.1f %8.4f %8.4f %7.3f\n", r.label.c_str(),
               r.n_src, r.n_dst, r.median.basis_s, r.median.descriptors_s, r.median.fit_s,
               r.median.zoomout_s, r.median.total_s, r.rss_mib, r.err_mean, r.err_median, r.score);
+  std::printf("%-22s %13s %8.3f %8.3f %8.3f %8.3f %8.3f\n", "  (CPU s, all threads)", "",
+              r.median.basis_cpu_s, r.median.descriptors_cpu_s, r.median.fit_cpu_s,
+              r.median.zoomout_cpu_s, r.median.total_cpu_s);
   std::fflush(stdout);
 }
 
@@ -192,6 +204,11 @@ void run_bench_fmap(const BenchFmapArgs& a) {
                    {"fit_s", r.median.fit_s},
                    {"zoomout_s", r.median.zoomout_s},
                    {"total_s", r.median.total_s},
+                   {"basis_cpu_s", r.median.basis_cpu_s},
+                   {"descriptors_cpu_s", r.median.descriptors_cpu_s},
+                   {"fit_cpu_s", r.median.fit_cpu_s},
+                   {"zoomout_cpu_s", r.median.zoomout_cpu_s},
+                   {"total_cpu_s", r.median.total_cpu_s},
                    {"peak_rss_mib", r.rss_mib},
                    {"geodesic_error_mean", r.err_mean},
                    {"geodesic_error_median", r.err_median},

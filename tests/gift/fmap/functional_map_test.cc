@@ -28,6 +28,32 @@ TEST(FitFunctionalMap, IdentityBetweenAMeshAndItself) {
   }
 }
 
+TEST(FitFunctionalMap, SameMapOnOneAndTwoThreadsAndAConvergedMinimiser) {
+  // A near-isometric pair with every term on: the CG products are split in
+  // fixed halves, so one thread gives the bit-identical C; CG converges and
+  // ends below the energy of its start.
+  const TriangleMesh a = testing::deformed(make_icosphere(3), 0.0, "a");
+  const TriangleMesh c = testing::deformed(make_uv_sphere(16, 28), 0.02, "c");
+  const LaplaceBasis ba = compute_laplace_basis(a, 30), bc = compute_laplace_basis(c, 30);
+  WksOptions w{40};
+  w.energy_step = 4;
+  const Eigen::MatrixXd da = wave_kernel_signature(ba, w), dc = wave_kernel_signature(bc, w);
+  FitOptions o{1.0, 1e-2, 1e-1, 1e-1};
+  FitReport one, two;
+  o.threads = 1;
+  const Eigen::MatrixXd C1 = fit_functional_map(ba, bc, da, dc, 25, 25, o, &one, &a, &c);
+  o.threads = 2;
+  const Eigen::MatrixXd C2 = fit_functional_map(ba, bc, da, dc, 25, 25, o, &two, &a, &c);
+  EXPECT_EQ((C1 - C2).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(one.iterations, two.iterations);
+  EXPECT_GT(one.iterations, 0);
+  EXPECT_LT(one.relative_residual, o.tolerance);
+  o.max_iterations = 0;  // E at the start: the scaled closed form
+  FitReport start;
+  fit_functional_map(ba, bc, da, dc, 25, 25, o, &start, &a, &c);
+  EXPECT_GT(start.energy, one.energy);
+}
+
 TEST(OrientationOperator, FlipsSignUnderAReflection) {
   const TriangleMesh mesh = testing::deformed(make_icosphere(3));
   TriangleMesh mirror = mesh;

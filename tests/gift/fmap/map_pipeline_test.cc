@@ -56,6 +56,73 @@ TEST(MapPipeline, SampledZoomOutRecoversThePermutationToo) {
   EXPECT_GT(selection_score(r.C), 0.5);
 }
 
+TEST(MapPipeline, SameMapOnOneAndTwoThreads) {
+  // Fit and sampled ZoomOut split their products in fixed halves, the
+  // searches are per query: the thread count must not change a bit.
+  const TriangleMesh src = testing::deformed(make_icosphere(3), 0.0, "src");
+  const TriangleMesh dst = testing::deformed(make_uv_sphere(18, 30), 0.03, "dst");
+  MapPipelineOptions o = small_options();
+  o.zoomout.samples = 300;
+  o.fit.threads = 1;
+  o.zoomout.threads = 1;
+  const MapPipelineResult one = estimate_map(src, dst, o);
+  o.fit.threads = 2;
+  o.zoomout.threads = 2;
+  const MapPipelineResult two = estimate_map(src, dst, o);
+  EXPECT_EQ((one.C_fit - two.C_fit).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((one.C - two.C).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(one.dst_to_src, two.dst_to_src);
+  EXPECT_GT(one.timings.total_cpu_s, 0.0);
+}
+
+TEST(PointMap, DescentOnRowMajorBlocksMatchesTheCopyAndMostlyTheExactSearch) {
+  // Spectral embeddings of a mesh and a moved, shuffled copy: descent seeded
+  // by the nearest of 60 farthest-point samples, on the row-major leftCols()
+  // views, gives what it gives on copies, and the exact nearest rows for
+  // nearly every query.
+  const TriangleMesh src = testing::deformed(make_icosphere(3));
+  std::vector<int> perm;
+  const TriangleMesh dst = testing::moved_and_shuffled(src, &perm);
+  const LaplaceBasis bs = compute_laplace_basis(src, 20), bd = compute_laplace_basis(dst, 20);
+  const RowMatrixXd data = bs.eigenvectors, queries = bd.eigenvectors;  // n x 20
+  const int d = 12;
+  const std::vector<int> coarse = farthest_point_sample(src, 60);
+  Eigen::MatrixXd sub(coarse.size(), d);
+  for (size_t c = 0; c < coarse.size(); ++c) sub.row(c) = bs.eigenvectors.row(coarse[c]).head(d);
+  std::vector<int> seed = nearest_rows(sub, bd.eigenvectors.leftCols(d));
+  for (int& c : seed) c = coarse[c];
+  const VertexGraph gs = VertexGraph::of(src), gd = VertexGraph::of(dst);
+  const std::vector<int> on_views = nearest_rows_by_descent_rowmajor(
+      data.leftCols(d), queries.leftCols(d), gs, gd, seed, 2);
+  const std::vector<int> on_copies = nearest_rows_by_descent(
+      bs.eigenvectors.leftCols(d), bd.eigenvectors.leftCols(d), gs, gd, seed, 1);
+  EXPECT_EQ(on_views, on_copies);
+  const std::vector<int> exact = nearest_rows(bs.eigenvectors.leftCols(d), bd.eigenvectors.leftCols(d));
+  int same = 0;
+  for (size_t i = 0; i < exact.size(); ++i) same += on_views[i] == exact[i];
+  EXPECT_GT(same, 0.95 * exact.size()) << same;
+  EXPECT_THROW(nearest_rows_by_descent_rowmajor(data.leftCols(d), queries.leftCols(d + 1), gs, gd,
+                                                seed),
+               InputError);
+}
+
+TEST(PointMap, FunctionalMapOfThePermutationIsItsSpectralImage) {
+  // C of the true point map between a mesh and its shuffled copy: Φ2ᵀ M2 Φ1[p]
+  // is diagonal ±1 (same eigenfunctions up to sign; distinct eigenvalues).
+  const TriangleMesh src = testing::deformed(make_icosphere(3));
+  std::vector<int> perm;
+  const TriangleMesh dst = testing::moved_and_shuffled(src, &perm);
+  const LaplaceBasis bs = compute_laplace_basis(src, 12), bd = compute_laplace_basis(dst, 12);
+  const Eigen::MatrixXd C = functional_map_from_point_map(perm, bs, bd, 12, 10);
+  ASSERT_EQ(C.rows(), 10);
+  ASSERT_EQ(C.cols(), 12);
+  EXPECT_LT((C.leftCols(10).cwiseAbs() - Eigen::MatrixXd::Identity(10, 10)).cwiseAbs().maxCoeff(),
+            1e-6);
+  std::vector<int> bad = perm;
+  bad[3] = src.num_vertices();
+  EXPECT_THROW(functional_map_from_point_map(bad, bs, bd, 12, 10), InputError);
+}
+
 TEST(MapPipeline, TransfersFunctionsOntoADifferentlyTriangulatedCopy) {
   const TriangleMesh src = testing::deformed(make_icosphere(3));              // 642 vertices
   const TriangleMesh dst = testing::deformed(make_uv_sphere(22, 36), 0.0, "uv");  // 758 vertices

@@ -46,6 +46,24 @@ TEST(Descriptors, ScaledHksOfASphereIsConstant) {
   }
 }
 
+TEST(Descriptors, WksEnergyStepComputesEveryStepthColumnOfTheFullSignature) {
+  const LaplaceBasis b = compute_laplace_basis(bumpy(), 40);
+  const Eigen::MatrixXd full = wave_kernel_signature(b, {30});
+  for (int step : {1, 4, 7, 30, 31}) {
+    WksOptions o{30};
+    o.energy_step = step;
+    const Eigen::MatrixXd kept = wave_kernel_signature(b, o);
+    ASSERT_EQ(kept.rows(), full.rows());
+    ASSERT_EQ(kept.cols(), (30 + step - 1) / step) << step;
+    for (int c = 0; c < kept.cols(); ++c)
+      EXPECT_LT((kept.col(c) - full.col(c * step)).cwiseAbs().maxCoeff(), 1e-12 * full.maxCoeff())
+          << step << " " << c;
+  }
+  WksOptions bad{30};
+  bad.energy_step = 0;
+  EXPECT_THROW(wave_kernel_signature(b, bad), InputError);
+}
+
 TEST(Descriptors, RejectBadOptionsAndTooSmallBases) {
   const LaplaceBasis b = compute_laplace_basis(bumpy(), 10);
   EXPECT_THROW(wave_kernel_signature(b, {0}), InputError);
