@@ -41,7 +41,10 @@ struct FitOptions {
   double w_orientation = 0.0;     // orientation preservation (0 = off; needs meshes)
   int commutativity_step = 1;     // operators from descriptors 0, step, 2 step, ...
   int max_iterations = 300;       // conjugate gradient iterations
-  double tolerance = 1e-6;        // CG stop: |residual| <= tolerance · |rhs|
+  // CG stop: |residual| <= tolerance · |rhs|. 1e-8 rather than 1e-6: C moves by
+  // ~1e-7 between the two, which ZoomOut's nearest neighbours amplify (Table I
+  // per-object MAE ±0.02, aggregates ±0.002); FAUST 000 -> 024: 54 iterations.
+  double tolerance = 1e-8;
   int threads = 0;                // for the CG products (0 = all cores, 1 or 2 used);
                                   // the result does not depend on it
 };
