@@ -329,8 +329,8 @@ Eigen::MatrixXd fit_functional_map(const LaplaceBasis& src, const LaplaceBasis& 
 
   // Otherwise preconditioned CG on H(C) = rhs, started from β C with the β
   // that minimises E along C (E(β C) <= E(0)): the closed form itself can be a
-  // poor start with the operator terms (FAUST 000 -> 024: residual 5e3 |rhs|,
-  // 61 iterations; β = 2e-5 there, 41 iterations), while on near-isometric
+  // poor start with the operator terms (FAUST 000 -> 024, tolerance 1e-6:
+  // residual 5e3 |rhs|, 61 iterations; β = 2e-5 there, 41), while on near-isometric
   // pairs (β ≈ 1) it keeps the weakly constrained directions where it put them.
   // Preconditioner: the Sylvester part C ↦ C S1 + S2 C + λ̄ C (λ̄: mean of the
   // Laplacian weights), inverted exactly in the eigenbases of S1 and S2:
