@@ -29,7 +29,6 @@ add_library(sim STATIC
   scenario/scene_builder.cc
   scenario/skill_judge.cc
   scenario/runner.cc
-  pipeline/truth_scan.cc
   pipeline/pipeline_scan.cc
   pipeline/trial_world.cc
   pipeline/demo_record.cc

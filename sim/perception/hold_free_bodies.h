@@ -10,9 +10,13 @@
 
 namespace sim {
 
-// Installs a pre-step hook on `robot` that keeps every free joint at its
-// current qpos with zero velocity (replacing any pre-step hook). Release with
-// robot.set_pre_step(nullptr).
+// The hook: every free joint of `robot`'s model kept at its qpos of now,
+// velocity zeroed (for composing with other pre-step hooks, as the robot
+// server does).
+MujocoRobot::StepHook free_body_hold(const MujocoRobot& robot);
+
+// Installs free_body_hold(robot) as the pre-step hook of `robot` (replacing
+// any pre-step hook). Release with robot.set_pre_step(nullptr).
 void hold_free_bodies(MujocoRobot& robot);
 
 }  // namespace sim

@@ -19,12 +19,12 @@ gift::SceneObjects scan_for_pipeline(TrialWorld& world, const std::string& perce
                                      const std::string& objects_dir);
 
 // The oracle scan from true poses: every placed object's generated mesh at
-// its pose (truth_scan.h, from PlacedPose instead of mjData).
+// its pose (PlacedPose: from mjData in process, from sim.placed remotely).
 gift::SceneObjects truth_scan_from_poses(const std::vector<PlacedPose>& placed, const std::string& objects_dir);
 
 // In process, the same on a MujocoRobot and its scene.
 // perception: "camera" (the robot moves the wrist camera over its views and
-// returns to where it was) or "oracle" (truth_scan, no motion). Throws
+// returns to where it was) or "oracle" (truth_scan_from_poses, no motion). Throws
 // gift::InputError for an unknown mode; a failed scan comes back with no
 // objects and the reason in warnings.
 gift::SceneObjects scan_for_pipeline(MujocoRobot& robot, const BuiltScene& scene,

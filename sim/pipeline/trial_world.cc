@@ -1,5 +1,7 @@
 #include "sim/pipeline/trial_world.h"
 
+#include "sim/perception/hold_free_bodies.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <utility>
@@ -7,22 +9,6 @@
 namespace sim {
 
 DualQuaternion PlacedPose::X_WO() const { return DualQuaternion::from_position_quaternion(p_WO, q_WO.normalized()); }
-
-MujocoRobot::StepHook free_body_hold(const MujocoRobot& robot) {
-  const mjModel* m = robot.model();
-  std::vector<std::pair<int, std::vector<double>>> held;  // free joint, its qpos (7)
-  for (int j = 0; j < m->njnt; ++j) {
-    if (m->jnt_type[j] != mjJNT_FREE) continue;
-    const int a = m->jnt_qposadr[j];
-    held.emplace_back(j, std::vector<double>(robot.data()->qpos + a, robot.data()->qpos + a + 7));
-  }
-  return [held](const mjModel* m, mjData* d) {
-    for (const auto& [j, q] : held) {
-      std::copy(q.begin(), q.end(), d->qpos + m->jnt_qposadr[j]);
-      std::fill(d->qvel + m->jnt_dofadr[j], d->qvel + m->jnt_dofadr[j] + 6, 0.0);
-    }
-  };
-}
 
 std::vector<PlacedPose> placed_poses(const BuiltScene& scene, const mjData* d) {
   std::vector<PlacedPose> out;

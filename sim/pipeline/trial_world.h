@@ -53,10 +53,6 @@ class TrialWorld {
   virtual double time_s() = 0;  // reads the clock only (no kinematics: MujocoRobot::read_state has some)
 };
 
-// The hook hold_objects installs (what hold_free_bodies does): every free
-// joint of `robot`'s model kept at its qpos of now, velocity zeroed.
-MujocoRobot::StepHook free_body_hold(const MujocoRobot& robot);
-
 // The placed objects of `scene` at their poses in `d`.
 std::vector<PlacedPose> placed_poses(const BuiltScene& scene, const mjData* d);
 

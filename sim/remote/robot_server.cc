@@ -13,6 +13,7 @@
 #include "gift/core/error.h"
 #include "gift/remote/curve_keys.h"
 #include "gift/remote/protocol.h"
+#include "sim/perception/hold_free_bodies.h"
 #include "sim/remote/remote_trial_world.h"
 #include "sim/scenario/scenario_spec.h"
 
