@@ -11,8 +11,12 @@
 //  - fault detection: the server paced to real time runs a 3 s motion and
 //    is killed (SIGKILL: the connection closes) or frozen (SIGSTOP: silence,
 //    only the heartbeat can tell) after 0.5 s; the time from the signal to
-//    the client's failed Status.
-// (The end-to-end imitation does not exist yet: this is the workload.)
+//    the client's failed Status;
+//  - imitation: one D4 imitation (skill recorded once, oracle perception,
+//    button_boxes_01, seed 1) in process and through `gift sim serve
+//    --scenarios` (the sim extension: the trial built server-side), wall
+//    seconds of each and the overhead; the two verdicts and figures must
+//    agree (exit 1 if not).
 #include <signal.h>
 #include <unistd.h>
 
@@ -34,6 +38,10 @@
 #include "sim/apps/cli_util.h"
 #include "sim/apps/commands/commands.h"
 #include "sim/backend/mujoco_robot.h"
+#include "sim/perception/scene_loader.h"
+#include "sim/pipeline/demo_record.h"
+#include "sim/pipeline/imitation_run.h"
+#include "sim/scenario/scenario_spec.h"
 #include "sim/remote/server_process.h"
 #include "sim/world/mjcf_model.h"
 
@@ -47,6 +55,8 @@ struct BenchBackendArgs {
   int requests = 2000;
   int repeats = 5;
   int faults = 3;
+  int imitations = 2;  // D4 imitations per backend (0: skip), the order alternating
+  std::string objects_dir = sim::default_objects_dir();
   std::string json_path;
 };
 
@@ -104,6 +114,7 @@ void run_bench_backend(const BenchBackendArgs& args) {
   if (args.requests < 10) throw gift::InputError("--requests", "must be >= 10");
   if (args.repeats < 1) throw gift::InputError("--repeats", "must be >= 1");
   if (args.faults < 0) throw gift::InputError("--faults", "must be >= 0");
+  if (args.imitations < 0) throw gift::InputError("--imitations", "must be >= 0");
   char tmpl[] = "/tmp/gift_bench_backend_XXXXXX";
   if (!mkdtemp(tmpl)) throw std::runtime_error("mkdtemp failed");
   const std::string keys = tmpl;
@@ -195,6 +206,56 @@ void run_bench_backend(const BenchBackendArgs& args) {
                                                   {"status", reason}};
     }
   }
+  bool same = true;
+  if (args.imitations > 0) {
+    // One D4 imitation per run, in process and remote (the sim extension).
+    const std::string scenarios = std::string(GIFT_SOURCE_DIR) + "/scenarios";
+    sim::DemoRecordRequest demo;
+    demo.scenario = scenarios + "/d4_button.yaml";
+    demo.objects_dir = args.objects_dir;
+    demo.out = keys + "/d4.skill.json";
+    demo.perception = "oracle";
+    note("bench backend: recording the D4 skill (oracle scan)");
+    (void)sim::record_demo(demo);
+    sim::ImitationRequest req;
+    req.skill_path = demo.out;
+    req.scenario = sim::load_scenario(demo.scenario);
+    req.object_name = "button_boxes_01";
+    req.seed = 1;
+    req.objects_dir = args.objects_dir;
+    req.perception = "oracle";
+    sim::ServerProcess server(program, {std::string(GIFT_SOURCE_DIR) + "/scenes/table.xml", "--scenarios", scenarios,
+                                        "--objects", args.objects_dir, "--bind", "tcp://127.0.0.1:*", "--keys", keys});
+    std::vector<double> t_local, t_remote;
+    const auto timed = [&](const std::string& backend, std::vector<double>& t) {
+      req.backend = backend;
+      req.keys_dir = backend == "sim" ? "" : keys;
+      const Clock::time_point t0 = Clock::now();
+      sim::ImitationResult r = sim::run_imitation(req);
+      t.push_back(seconds_since(t0));
+      return r;
+    };
+    for (int k = 0; k < args.imitations; ++k) {
+      // Alternate which goes first (caches and the first run's warm-up).
+      sim::ImitationResult a, b;
+      if (k % 2 == 0) {
+        a = timed("sim", t_local);
+        b = timed(server.endpoint(), t_remote);
+      } else {
+        b = timed(server.endpoint(), t_remote);
+        a = timed("sim", t_local);
+      }
+      same = same && a.verdict.success == b.verdict.success && a.verdict.figures == b.verdict.figures &&
+             a.imitation_time_sim_s == b.imitation_time_sim_s;
+      if (k == 0) j["imitation_success"] = a.verdict.success;
+    }
+    const double ml = median(t_local), mr = median(t_remote);
+    std::printf("imitation_s           in process %.2f  remote %.2f  overhead %.2f s (%.1f %%), median of %d "
+                "(D4, button_boxes_01, oracle); same verdict and figures: %s\n",
+                ml, mr, mr - ml, 100.0 * (mr - ml) / ml, args.imitations, same ? "yes" : "NO");
+    j["imitation_s"] = {{"in_process", ml}, {"remote", mr}, {"overhead", mr - ml},
+                        {"overhead_percent", 100.0 * (mr - ml) / ml}, {"runs", args.imitations}, {"same_result", same}};
+  }
   std::filesystem::remove_all(keys);
   note("bench backend: wall-clock figures; a loaded machine inflates them");
   if (!args.json_path.empty()) {
@@ -202,6 +263,7 @@ void run_bench_backend(const BenchBackendArgs& args) {
     if (!out) throw gift::InputError("--json '" + args.json_path + "'", "cannot be written");
     out << j.dump(2) << '\n';
   }
+  if (!same) throw std::runtime_error("the remote imitation's verdict or figures differ from the in-process one");
 }
 
 }  // namespace
@@ -211,12 +273,15 @@ void add_bench_backend_command(CLI::App& bench) {
   CLI::App* cmd = bench.add_subcommand(
       "backend",
       "Remote backend vs in process (a `gift sim serve` child on 127.0.0.1): read_state round trip\n"
-      "(median, p99), the overhead of a fixed pose-trajectory workload (2 x 2 s screw motions; the\n"
-      "end-to-end imitation is not the workload yet), and the time to detect a killed or frozen server.");
+      "(median, p99), the overhead of a fixed pose-trajectory workload (2 x 2 s screw motions), the\n"
+      "time to detect a killed or frozen server, and the overhead of a D4 imitation (oracle perception)\n"
+      "through the server against in process (exit 1 if their verdicts or figures differ).");
   cmd->add_option("--scene", args->scene, "MJCF scene")->capture_default_str();
   cmd->add_option("--requests", args->requests, "state round trips to time")->capture_default_str();
   cmd->add_option("--repeats", args->repeats, "trajectory workload runs per backend")->capture_default_str();
   cmd->add_option("--faults", args->faults, "kill and freeze runs each (0: skip)")->capture_default_str();
+  cmd->add_option("--imitations", args->imitations, "D4 imitations per backend (0: skip)")->capture_default_str();
+  cmd->add_option("--objects", args->objects_dir, "generated objects directory (for the imitation)")->capture_default_str();
   cmd->add_option("--json", args->json_path, "also write the figures as JSON here");
   cmd->callback([args] { run_bench_backend(*args); });
 }

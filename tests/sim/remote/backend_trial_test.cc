@@ -6,7 +6,7 @@
 // Also: a plain `gift sim serve SCENE` refuses scored trials with a reason,
 // `gift run --jobs 2` with an endpoint and `gift demo record --backend
 // ENDPOINT` (sim-only) are refused. Not `fast`
-// (processes, two imitations of ~10 s each).
+// (processes, two imitations of ~10 s each). And `gift bench backend`, small.
 #include <unistd.h>
 
 #include <filesystem>
@@ -116,6 +116,22 @@ TEST(BackendTrial, RunRefusesParallelJobsOnOneEndpoint) {
   EXPECT_NE(demo.err.find("sim-only"), std::string::npos) << demo.err;
   EXPECT_FALSE(fs::exists(tmp("never.json")));
 }
+
+// `gift bench backend` end to end, small: it prints the imitation overhead
+// and its JSON says the remote imitation gave the in-process verdict.
+TEST(BenchBackendCli, ImitationOverheadWithTheSameResult) {
+  const std::string out = tmp("bench.json");
+  const auto r = run_gift("bench backend --requests 20 --repeats 1 --faults 0 --imitations 1 --objects " +
+                          objects_dir() + " --json " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("imitation_s"), std::string::npos) << r.out;
+  const json j = json::parse(read_file(out));
+  EXPECT_GT(j["state_rtt_ms"]["median"].get<double>(), 0.0);
+  EXPECT_TRUE(j["imitation_s"]["same_result"].get<bool>());
+  EXPECT_GT(j["imitation_s"]["remote"].get<double>(), 0.0);
+  EXPECT_EQ(j["imitation_s"]["runs"], 1);
+}
+
 
 }  // namespace
 }  // namespace sim
