@@ -10,6 +10,7 @@
 #include "gift/fmap/point_map.h"
 #include "gift/fmap/selection_score.h"
 #include "gift/fmap/transfer.h"
+#include "gift/mesh/mesh_geometry.h"
 #include "gift/motion/blend.h"
 #include "gift/motion/path_rebuild.h"
 #include "gift/pipeline/axial_symmetry.h"
@@ -369,8 +370,19 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     // normal onto the plane's inward normal, about the region's centroid (ICP
     // between two differently shaped flat patches tilted a block by ~20 deg,
     // and the arm's wrist into the table).
+    // The face's normal: the region's mean normal, then the mean of the
+    // normals within 30 deg of it (twice), so that the rim of a side face the
+    // region spills onto does not tilt it (blocks_04: 18 deg otherwise).
     const WeightedRegion r_new = weighted_region(obj.mesh_W, g_eif, 0.5);
-    const Eigen::Vector3d n_now = T_fit.rotation() * r_new.normal_W;
+    const Eigen::MatrixX3d N = vertex_normals(obj.mesh_W);
+    Eigen::Vector3d n_face = r_new.normal_W;
+    for (int it = 0; it < 2; ++it) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int i = 0; i < obj.mesh_W.num_vertices(); ++i)
+        if (g_eif[i] >= 0.5 && N.row(i).dot(n_face) > std::cos(30.0 * M_PI / 180.0)) sum += g_eif[i] * N.row(i).transpose();
+      if (sum.norm() > 0) n_face = sum.normalized();
+    }
+    const Eigen::Vector3d n_now = T_fit.rotation() * n_face;
     const Eigen::Vector3d c_now = T_fit.transform_point(r_new.centroid_W);
     const Eigen::Matrix3d R_fix = minimal_rotation(n_now.normalized(), -eif->normal_W.normalized());
     const DualQuaternion fix = (DualQuaternion::from_translation(c_now) *
