@@ -20,14 +20,26 @@ struct Frame {
   Eigen::Vector3d sigma;  // standard deviation along each axis (m)
 };
 
-Frame principal_frame(const TriangleMesh& m) {
+// Area-weighted centroid and vertex covariance of a mesh.
+struct Moments {
+  Eigen::Vector3d c;
+  Eigen::Matrix3d C;
+};
+
+Moments moments_of(const TriangleMesh& m) {
   const Eigen::VectorXd a = lumped_vertex_areas(m);
   const double A = a.sum();
+  Moments mo;
+  mo.c = (m.V.transpose() * a) / A;
+  const Eigen::MatrixX3d X = m.V.rowwise() - mo.c.transpose();
+  mo.C = (X.transpose() * a.asDiagonal() * X) / A;
+  return mo;
+}
+
+Frame principal_frame(const Moments& mo) {
   Frame f;
-  f.c = (m.V.transpose() * a) / A;
-  const Eigen::MatrixX3d X = m.V.rowwise() - f.c.transpose();
-  const Eigen::Matrix3d C = (X.transpose() * a.asDiagonal() * X) / A;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  f.c = mo.c;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(mo.C);
   for (int k = 0; k < 3; ++k) {  // descending
     f.R.col(k) = es.eigenvectors().col(2 - k);
     f.sigma[k] = std::sqrt(std::max(es.eigenvalues()[2 - k], 1e-12));
@@ -42,24 +54,21 @@ Frame principal_frame(const TriangleMesh& m) {
 // near-degenerate covariance in that plane, and its 3-D axes came out tilted
 // by ~25 deg (blocks_01: 54 x 45 mm), which carried the demo's bottom (the
 // EIF) onto a side face.
-Frame upright_frame(const TriangleMesh& m, const Eigen::Vector3d& up) {
-  Frame f = principal_frame(m);  // for the centroid
-  const Eigen::VectorXd a = lumped_vertex_areas(m);
-  const double A = a.sum();
-  const Eigen::MatrixX3d X = m.V.rowwise() - f.c.transpose();
-  const Eigen::Matrix3d C = (X.transpose() * a.asDiagonal() * X) / A;
+Frame upright_frame(const Moments& mo, const Eigen::Vector3d& up) {
   // Any basis (e1, e2) of the plane normal to up; the 2-D covariance in it.
   const Eigen::Vector3d e1 = (std::abs(up.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(up).normalized();
   const Eigen::Vector3d e2 = up.cross(e1);
   Eigen::Matrix<double, 3, 2> E;
   E << e1, e2;
-  const Eigen::Matrix2d C2 = E.transpose() * C * E;
+  const Eigen::Matrix2d C2 = E.transpose() * mo.C * E;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C2);
+  Frame f;
+  f.c = mo.c;
   f.R.col(0) = E * es.eigenvectors().col(1);  // largest horizontal variance
   f.R.col(2) = up;
   f.R.col(1) = up.cross(f.R.col(0));
   f.sigma = Eigen::Vector3d(std::sqrt(std::max(es.eigenvalues()[1], 1e-12)), std::sqrt(std::max(es.eigenvalues()[0], 1e-12)),
-                            std::sqrt(std::max(double(up.transpose() * C * up), 1e-12)));
+                            std::sqrt(std::max(double(up.transpose() * mo.C * up), 1e-12)));
   return f;
 }
 
@@ -78,8 +87,9 @@ AlignedMapResult aligned_point_map(const TriangleMesh& src, const LaplaceBasis& 
   check_basis_matches(dst_basis, dst.num_vertices(), dst.name);
   if (!o.up_W.allFinite()) throw InputError("aligned map up direction", "must be finite", "zero turns the upright frames off");
   const bool upright = o.up_W.norm() > 0;
-  const Frame fs = upright ? upright_frame(src, o.up_W.normalized()) : principal_frame(src);
-  const Frame fd = upright ? upright_frame(dst, o.up_W.normalized()) : principal_frame(dst);
+  const Moments ms = moments_of(src), md = moments_of(dst);
+  const Frame fs = upright ? upright_frame(ms, o.up_W.normalized()) : principal_frame(ms);
+  const Frame fd = upright ? upright_frame(md, o.up_W.normalized()) : principal_frame(md);
   const Eigen::MatrixXd dst_V = dst.V;
   // Upright: z stays up, so only the half turn about it is a candidate.
   const Eigen::Vector3d signs[4] = {{1, 1, 1}, {-1, -1, 1}, {-1, 1, -1}, {1, -1, -1}};

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/remote/server_process.h"
+#include "tests/sim/scenario/scenario_test_support.h"
 #include "tests/support/run_command.h"
 
 namespace sim {
@@ -23,7 +24,7 @@ using nlohmann::json;
 
 const std::string kSource = GIFT_SOURCE_DIR;
 
-std::string objects_dir() { return (fs::path(GIFT_BIN).parent_path().parent_path() / "objects").string(); }
+using testing::objects_dir;  // tests/sim/scenario/scenario_test_support.h
 std::string tmp(const std::string& name) {
   return ::testing::TempDir() + "/gift_backend_perceive_" + std::to_string(::getpid()) + "_" + name;
 }

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/remote/server_process.h"
+#include "tests/sim/scenario/scenario_test_support.h"
 #include "tests/support/run_command.h"
 
 namespace sim {
@@ -27,9 +28,9 @@ using gift::testing::run_gift;
 using nlohmann::json;
 
 const std::string kSource = GIFT_SOURCE_DIR;
-const std::string kScenario = kSource + "/scenarios/d4_button.yaml";
+const std::string kScenario = testing::scenario_path("d4_button.yaml");
 
-std::string objects_dir() { return (fs::path(GIFT_BIN).parent_path().parent_path() / "objects").string(); }
+using testing::objects_dir;  // tests/sim/scenario/scenario_test_support.h
 
 std::string tmp(const std::string& name) {
   return ::testing::TempDir() + "/gift_backend_trial_" + std::to_string(::getpid()) + "_" + name;

@@ -21,6 +21,7 @@
 #include "sim/remote/robot_server.h"
 #include "sim/scenario/scenario_spec.h"
 #include "sim/world/mjcf_model.h"
+#include "tests/sim/scenario/scenario_test_support.h"
 
 namespace sim {
 namespace {
@@ -31,9 +32,9 @@ using gift::remote::MessageType;
 using nlohmann::json;
 
 const std::string kSource = GIFT_SOURCE_DIR;
-const std::string kScenario = kSource + "/scenarios/d4_button.yaml";
+const std::string kScenario = testing::scenario_path("d4_button.yaml");
 
-std::string objects_dir() { return (fs::path(GIFT_BIN).parent_path().parent_path() / "objects").string(); }
+using testing::objects_dir;  // tests/sim/scenario/scenario_test_support.h
 
 std::string keys_dir() {
   static const std::string dir = [] {
