@@ -341,7 +341,8 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   const DualQuaternion M_e = (x_e * skill.X_WG_contact.conjugate()).normalized();  // demo object: init -> end
   const Eigen::VectorXd& g_eif = transferred_of(eif);
   out.notes.push_back(region_note("demo EIF region", weighted_region(skill.mesh_W, eif->values, 0.5), skill.X_WO));
-  out.notes.push_back(region_note("transferred EIF region", weighted_region(obj.mesh_W, g_eif, 0.5), obj.X_WO));
+  const WeightedRegion eif_region = weighted_region(obj.mesh_W, g_eif, 0.5);  // on the object, at its scan pose
+  out.notes.push_back(region_note("transferred EIF region", eif_region, obj.X_WO));
   std::vector<int> src_idx;
   std::vector<int> pair_src, pair_dst;
   for (int i = 0; i < obj.mesh_W.num_vertices(); ++i) {
@@ -373,9 +374,8 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     // The face's normal: the region's mean normal, then the mean of the
     // normals within 30 deg of it (twice), so that the rim of a side face the
     // region spills onto does not tilt it (blocks_04: 18 deg otherwise).
-    const WeightedRegion r_new = weighted_region(obj.mesh_W, g_eif, 0.5);
     const Eigen::MatrixX3d N = vertex_normals(obj.mesh_W);
-    Eigen::Vector3d n_face = r_new.normal_W;
+    Eigen::Vector3d n_face = eif_region.normal_W;
     for (int it = 0; it < 2; ++it) {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       for (int i = 0; i < obj.mesh_W.num_vertices(); ++i)
@@ -383,7 +383,7 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
       if (sum.norm() > 0) n_face = sum.normalized();
     }
     const Eigen::Vector3d n_now = T_fit.rotation() * n_face;
-    const Eigen::Vector3d c_now = T_fit.transform_point(r_new.centroid_W);
+    const Eigen::Vector3d c_now = T_fit.transform_point(eif_region.centroid_W);
     const Eigen::Matrix3d R_fix = minimal_rotation(n_now.normalized(), -eif->normal_W.normalized());
     const DualQuaternion fix = (DualQuaternion::from_translation(c_now) *
                                 DualQuaternion::from_rotation(Eigen::Quaterniond(R_fix)) *
