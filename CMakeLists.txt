@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.18)  # CheckLinkerFlag
 project(gift_bench VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -21,6 +21,30 @@ if(GIFT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# The linker. Links dominate a 2-core build of the ~130 test programs: GNU ld
+# takes 8.9 s for sim_scenario_runner_test, gold 1.7 s, lld 1.0 s (measured
+# 2026-12-14). auto = lld (scripts/packages.txt installs it), else gold, else
+# the compiler's default.
+set(GIFT_LINKER "auto" CACHE STRING "Linker: auto, lld, gold or default")
+set_property(CACHE GIFT_LINKER PROPERTY STRINGS auto lld gold default)
+include(CheckLinkerFlag)
+set(gift_linker_candidates)
+if(GIFT_LINKER STREQUAL "auto")
+  set(gift_linker_candidates lld gold)
+elseif(NOT GIFT_LINKER STREQUAL "default")
+  set(gift_linker_candidates ${GIFT_LINKER})
+endif()
+foreach(linker IN LISTS gift_linker_candidates)
+  check_linker_flag(CXX "-fuse-ld=${linker}" GIFT_HAS_LD_${linker})
+  if(GIFT_HAS_LD_${linker})
+    add_link_options("-fuse-ld=${linker}")
+    message(STATUS "Linker: ${linker}")
+    break()
+  elseif(NOT GIFT_LINKER STREQUAL "auto")
+    message(FATAL_ERROR "GIFT_LINKER=${GIFT_LINKER}: the compiler cannot link with -fuse-ld=${linker}")
+  endif()
+endforeach()
 
 # Project-wide paths the programs may need at run time (models, scenes).
 set(GIFT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})

@@ -76,6 +76,11 @@ add_executable(gift_cli
   apps/commands/perceive_command.cc
 )
 set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)
+# Every command file includes CLI11 2.1 (header-only), whose inline code costs
+# 13 s of -O3 compile per file, most of a command file's 17 s (measured
+# 2026-12-14): compiled in batches of 6 files, CLI11 is compiled 5 times, not 26.
+option(GIFT_UNITY_CLI "Compile the command files of `gift` in batches (unity build)" ON)
+set_target_properties(gift_cli PROPERTIES UNITY_BUILD ${GIFT_UNITY_CLI} UNITY_BUILD_BATCH_SIZE 6)
 target_link_libraries(gift_cli PRIVATE sim gift CLI11::CLI11 nlohmann_json::nlohmann_json)
 # `gift sim bench` finds its default scene in the source tree.
 target_compile_definitions(gift_cli PRIVATE GIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,7 +4,9 @@
 // line); 1 any other failure. Errors go to stderr as "error: ...".
 #pragma once
 
+#include <chrono>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -24,5 +26,16 @@ void set_exit_code(int code);
 
 // Progress and notes for people go to stderr, so stdout stays parseable.
 void note(const std::string& message);
+
+// The median of v (mean of the two middle values for an even count); NaN
+// when v is empty. Benchmarks quote medians.
+double median(std::vector<double> v);
+
+// Wall-clock seconds since t0.
+double seconds_since(std::chrono::steady_clock::time_point t0);
+
+// This program's path (/proc/self/exe), for commands that start copies of
+// themselves; "" when it cannot be read.
+std::string self_program();
 
 }  // namespace gift_cli

@@ -67,15 +67,6 @@ double quantile(std::vector<double> v, double q) {
   return v[std::max<size_t>(k, 0)];
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
 // Out from home and back: two screw motions of `seconds` each.
 std::vector<gift::PoseTrajectory> workload(const gift::DualQuaternion& X_home, double seconds) {
   const gift::DualQuaternion X_far =
@@ -103,13 +94,6 @@ gift::Status run_workload(gift::RobotInterface& robot, double seconds, double& w
   return s;
 }
 
-std::string self_program() {
-  std::error_code ec;
-  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("cannot find this program (/proc/self/exe)");
-  return p.string();
-}
-
 void run_bench_backend(const BenchBackendArgs& args) {
   if (args.requests < 10) throw gift::InputError("--requests", "must be >= 10");
   if (args.repeats < 1) throw gift::InputError("--repeats", "must be >= 1");
@@ -120,6 +104,7 @@ void run_bench_backend(const BenchBackendArgs& args) {
   const std::string keys = tmpl;
   gift::remote::make_key_directory(keys);
   const std::string program = self_program();
+  if (program.empty()) throw std::runtime_error("cannot find this program (/proc/self/exe)");
   gift::remote::ClientOptions copt;
   copt.keys_dir = keys;
   nlohmann::json j = {{"scene", args.scene}, {"workload", "2 x 2 s screw motions (home -> offset -> home), 100 Hz"}};

@@ -26,12 +26,6 @@ struct BenchMotionArgs {
   std::string json_path;
 };
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 gift::DualQuaternion random_pose(std::mt19937_64& rng) {
   std::normal_distribution<double> normal;
   Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));

@@ -17,6 +17,7 @@
 #include "gift/grasp/oriented_cloud.h"
 #include "gift/objects/object_catalog.h"
 #include "gift/objects/object_category.h"
+#include "sim/apps/cli_util.h"
 #include "sim/apps/commands/commands.h"
 
 namespace gift_cli {
@@ -28,12 +29,6 @@ struct BenchGraspArgs {
   int repeats = 9;
   std::string json_path;
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 double cpu_s() {
   timespec t{};

@@ -158,12 +158,6 @@ struct BenchMeshArgs {
   std::string json;
 };
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 // A UV sphere as naive exporters write it: (s+1)^2 vertices with the seam
 // column and the pole rows duplicated, so it has duplicate vertices, a
 // boundary along the seam and 2s zero-area pole triangles to repair.

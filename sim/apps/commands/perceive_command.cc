@@ -86,10 +86,6 @@ double load_average() {
   return getloadavg(l, 1) == 1 ? l[0] : -1.0;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 void run_perceive(const PerceiveArgs& args) {
   if (args.noise != "on" && args.noise != "off")
     throw gift::InputError("--noise '" + args.noise + "'", "must be on or off");

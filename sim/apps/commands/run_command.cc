@@ -31,12 +31,6 @@ struct RunArgs {
   sim::BackendArgs backend;
 };
 
-std::string self_program() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string() : p.string();
-}
-
 // <build>/objects beside <build>/bin/gift, else ./objects.
 std::string default_objects() {
   const std::string self = self_program();

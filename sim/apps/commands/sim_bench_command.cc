@@ -27,12 +27,6 @@ struct SimBenchArgs {
   std::string json_path;
 };
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 void require_ok(const gift::Status& s, const char* workload) {
   if (!s.ok()) throw std::runtime_error(std::string("workload '") + workload + "' failed: " + s.message());
 }
