@@ -18,6 +18,7 @@ add_library(sim STATIC
   remote/robot_factory.cc
   remote/server_process.cc
   remote/remote_trial_world.cc
+  remote/remote_demo.cc
   remote/remote_scene_truth.cc
   perception/oracle_scan.cc
   perception/hold_free_bodies.cc

@@ -111,7 +111,11 @@ gift_test(sim/remote/serve_cli_test.cc LIBS sim nlohmann_json::nlohmann_json)
 gift_test(sim/remote/sim_extension_test.cc LABELS fast LIBS sim)
 gift_test(sim/remote/backend_trial_test.cc LIBS sim nlohmann_json::nlohmann_json)
 gift_test(sim/remote/backend_perceive_test.cc LIBS sim nlohmann_json::nlohmann_json)
-foreach(t sim_remote_sim_extension_test sim_remote_backend_trial_test sim_remote_backend_perceive_test)
+# Teach mode (teach, teach_samples, sim.teach): `gift demo record --backend`.
+gift_test(sim/remote/teach_protocol_test.cc LABELS fast)
+gift_test(sim/remote/backend_demo_test.cc LIBS sim nlohmann_json::nlohmann_json)
+foreach(t sim_remote_sim_extension_test sim_remote_backend_trial_test sim_remote_backend_perceive_test
+          sim_remote_backend_demo_test)
   if(TARGET ${t})
     add_dependencies(${t} gift_objects)
   endif()

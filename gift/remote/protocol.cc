@@ -78,10 +78,14 @@ const char* to_string(MessageType type) {
     case MessageType::kMoveGripper: return "move_gripper";
     case MessageType::kGrasp: return "grasp";
     case MessageType::kCaptureDepth: return "capture_depth";
+    case MessageType::kTeach: return "teach";
+    case MessageType::kTeachSamples: return "teach_samples";
     case MessageType::kSimTrial: return "sim.trial";
     case MessageType::kSimHoldObjects: return "sim.hold_objects";
     case MessageType::kSimVerdict: return "sim.verdict";
     case MessageType::kSimPlaced: return "sim.placed";
+    case MessageType::kSimTeach: return "sim.teach";
+    case MessageType::kSimDepthNoise: return "sim.depth_noise";
     case MessageType::kError: return "error";
   }
   return "unknown";
@@ -100,6 +104,8 @@ bool is_request_type(uint16_t type) {
     case MessageType::kMoveGripper:
     case MessageType::kGrasp:
     case MessageType::kCaptureDepth:
+    case MessageType::kTeach:
+    case MessageType::kTeachSamples:
       return true;
     default:
       return is_sim_extension_type(type);
@@ -107,7 +113,7 @@ bool is_request_type(uint16_t type) {
 }
 
 bool is_sim_extension_type(uint16_t type) {
-  return type >= uint16_t(MessageType::kSimTrial) && type <= uint16_t(MessageType::kSimPlaced);
+  return type >= uint16_t(MessageType::kSimTrial) && type <= uint16_t(MessageType::kSimDepthNoise);
 }
 
 const char* to_string(ProtocolErrorCode code) {
@@ -413,6 +419,63 @@ DepthImage get_depth_image(const Message& m) {
   image.depth_m.resize(w * h);
   if (!image.depth_m.empty()) std::memcpy(image.depth_m.data(), m.payload.data(), m.payload.size());
   return image;
+}
+
+void put_teach_samples(Message& m, size_t from, const std::vector<TeachSample>& samples) {
+  m.header["from"] = from;
+  m.header["count"] = samples.size();
+  m.header["columns"] = kTeachSampleColumns;
+  m.payload.assign(samples.size() * kTeachSampleColumns * sizeof(double), '\0');
+  for (size_t i = 0; i < samples.size(); ++i) {
+    double row[kTeachSampleColumns];
+    row[0] = samples[i].t_s;
+    pose_to_numbers(samples[i].X_WG, row + 1);
+    const auto c = samples[i].X_WG.coeffs();  // rw rx ry rz dw dx dy dz
+    for (int k = 0; k < 8; ++k) row[8 + k] = c[k];
+    row[16] = samples[i].gripper_width_m;
+    row[17] = samples[i].object_held ? 1.0 : 0.0;
+    std::memcpy(&m.payload[i * kTeachSampleColumns * sizeof(double)], row, sizeof row);
+  }
+}
+
+std::vector<TeachSample> get_teach_samples(const Message& m, size_t& from) {
+  from = count_field(m.header, "from", size_t(1) << 30);
+  const size_t n = count_field(m.header, "count", size_t(1) << 24);
+  if (count_field(m.header, "columns", 64) != kTeachSampleColumns)
+    bad_field("teach samples: 'columns' must be " + std::to_string(kTeachSampleColumns));
+  const std::vector<double> v = doubles_of(m, n, kTeachSampleColumns, "teach samples");
+  std::vector<TeachSample> out(n);
+  for (size_t i = 0; i < n; ++i) {
+    const double* row = &v[i * kTeachSampleColumns];
+    const std::string what = "teach sample " + std::to_string(from + i);
+    out[i].t_s = row[0];
+    out[i].X_WG = dq_from_numbers(row + 8, pose_from_numbers(row + 1, what), what);
+    out[i].gripper_width_m = row[16];
+    if (row[17] != 0.0 && row[17] != 1.0) bad_field(what + ": object_held must be 0 or 1");
+    out[i].object_held = row[17] == 1.0;
+    if (i > 0 && !(out[i].t_s > out[i - 1].t_s)) bad_field(what + ": times must increase");
+  }
+  return out;
+}
+
+json teach_events_to_json(const std::vector<TeachEvent>& events) {
+  json a = json::array();
+  for (const TeachEvent& e : events) a.push_back({{"t_s", e.t_s}, {"action", e.close ? "close" : "open"}});
+  return a;
+}
+
+std::vector<TeachEvent> teach_events_from_json(const json& value) {
+  if (!value.is_array()) bad_field("'events' must be an array");
+  std::vector<TeachEvent> out;
+  for (const json& e : value) {
+    if (!e.is_object() || !e.contains("action") || !(e["action"] == "open" || e["action"] == "close"))
+      bad_field("a teach event is {\"t_s\": s, \"action\": \"open\" | \"close\"}");
+    TeachEvent t;
+    t.t_s = number_from_json(e, "t_s");
+    t.close = e["action"] == "close";
+    out.push_back(t);
+  }
+  return out;
 }
 
 }  // namespace gift::remote

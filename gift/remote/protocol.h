@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -33,6 +34,7 @@ constexpr size_t kFrameHeaderBytes = 24;
 constexpr uint32_t kMaxJsonBytes = 64 * 1024;
 constexpr uint16_t kReplyBit = 0x8000;
 constexpr int kSimExtensionVersion = 1;  // hello reply field "sim_extension" (absent: none)
+constexpr int kTeachVersion = 1;         // hello reply field "teach" (absent: no teach mode)
 
 enum class MessageType : uint16_t {
   kHello = 1,
@@ -46,6 +48,9 @@ enum class MessageType : uint16_t {
   kMoveGripper = 16,
   kGrasp = 17,
   kCaptureDepth = 18,
+  // Teach mode (optional; hello field "teach": 1): hand-guided recording.
+  kTeach = 19,           // hand-guiding mode; the robot samples its state at rate_hz on its clock (blocks)
+  kTeachSamples = 20,    // the samples recorded so far from index "from" (served at once, also during kTeach)
   // The optional sim extension (version kSimExtensionVersion, docs/remote-protocol.md
   // "Sim extension"): what a scored simulator trial needs beyond the robot
   // interface. A bridge to a real robot answers them with an "unsupported"
@@ -54,6 +59,8 @@ enum class MessageType : uint16_t {
   kSimHoldObjects = 33,  // pin the free bodies (camera scans) {on: bool}
   kSimVerdict = 34,      // the server-side judge's verdict
   kSimPlaced = 35,       // true poses of the placed objects
+  kSimTeach = 36,        // serve a scenario's demo scene with its simulated person for kTeach {scenario}
+  kSimDepthNoise = 37,   // the served camera's depth noise model {enabled, seed} (plain scenes)
   kError = 0x7FFF,  // server -> client only, as kError | kReplyBit: a refused message
 };
 
@@ -61,7 +68,7 @@ enum class MessageType : uint16_t {
 const char* to_string(MessageType type);
 // True for the request types a client may send (everything but kError).
 bool is_request_type(uint16_t type);
-// True for the sim-extension requests (kSimTrial .. kSimPlaced).
+// True for the sim-extension requests (kSimTrial .. kSimDepthNoise).
 bool is_sim_extension_type(uint16_t type);
 
 struct Message {
@@ -158,5 +165,29 @@ JointTrajectory get_joint_trajectory(const Message& m);
 // (m, row-major, row 0 at the top, 0 = invalid).
 void put_depth_image(Message& m, const DepthImage& image);
 DepthImage get_depth_image(const Message& m);
+
+// Teach samples (kTeachSamples reply): header {"from": i, "count": N,
+// "columns": 18}; payload N rows of 18 float64:
+//   t_s  x y z qw qx qy qz  rw rx ry rz dw dx dy dz  gripper_width_m  object_held (0 | 1)
+// t_s: robot clock since the first sample (s); the pose is X_WG with its
+// exact dual quaternion (as in "dq" trajectories; a bridge may repeat the
+// pose's own coefficients); width: pad distance (m).
+struct TeachSample {
+  double t_s = 0.0;
+  DualQuaternion X_WG;
+  double gripper_width_m = 0.0;
+  bool object_held = false;
+};
+constexpr size_t kTeachSampleColumns = 18;
+void put_teach_samples(Message& m, size_t from, const std::vector<TeachSample>& samples);
+// Throws ProtocolError(kBadField) for a shape or value outside the schema.
+std::vector<TeachSample> get_teach_samples(const Message& m, size_t& from);
+// A gripper event during teaching: {"t_s": s (robot clock), "action": "open" | "close"}.
+struct TeachEvent {
+  double t_s = 0.0;
+  bool close = false;  // true: close (grasp), false: open
+};
+nlohmann::json teach_events_to_json(const std::vector<TeachEvent>& events);
+std::vector<TeachEvent> teach_events_from_json(const nlohmann::json& value);
 
 }  // namespace gift::remote

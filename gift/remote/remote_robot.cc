@@ -133,6 +133,10 @@ Status RemoteRobot::lost(const std::string& why) {
 }
 
 Status RemoteRobot::call(Message& request, Message& reply, double silence_timeout_s) {
+  return call(request, reply, silence_timeout_s, nullptr);
+}
+
+Status RemoteRobot::call(Message& request, Message& reply, double silence_timeout_s, SideRequest* side) {
   if (!socket_) open_socket();
   const char* what = to_string(MessageType(request.type));
   request.seq = ++seq_;
@@ -142,6 +146,8 @@ Status RemoteRobot::call(Message& request, Message& reply, double silence_timeou
   Clock::time_point next_heartbeat = t0 + std::chrono::duration_cast<Clock::duration>(
                                                std::chrono::duration<double>(options_.heartbeat_interval_s));
   bool sent = false, handshaken = false;
+  uint64_t side_seq = 0;  // the outstanding side request (0: none)
+  Clock::time_point next_side = t0;
   std::string frame;
   for (;;) {
     if (!sent) {
@@ -193,6 +199,13 @@ Status RemoteRobot::call(Message& request, Message& reply, double silence_timeou
       }
       // Heartbeat replies are signs of life; one is the reply only to a heartbeat request.
       if (m.type == (uint16_t(MessageType::kHeartbeat) | kReplyBit) && m.seq != request.seq) continue;
+      if (side && side_seq != 0 && m.seq == side_seq) {
+        side_seq = 0;
+        next_side = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(side->interval_s));
+        if (m.type != (uint16_t(MessageType::kError) | kReplyBit)) side->on_reply(m);
+        continue;
+      }
       if (m.seq != request.seq) {
         ++late_replies_;  // a reply to an earlier, abandoned request
         continue;
@@ -220,6 +233,12 @@ Status RemoteRobot::call(Message& request, Message& reply, double silence_timeou
       if (zmq_send(socket_, hbytes.data(), hbytes.size(), ZMQ_DONTWAIT) >= 0) ++heartbeats_sent_;
       next_heartbeat = now + std::chrono::duration_cast<Clock::duration>(
                                  std::chrono::duration<double>(options_.heartbeat_interval_s));
+    }
+    if (side && sent && side_seq == 0 && now >= next_side) {
+      Message sm = side->make();
+      sm.seq = ++seq_;
+      const std::string sbytes = encode(sm);
+      if (zmq_send(socket_, sbytes.data(), sbytes.size(), ZMQ_DONTWAIT) >= 0) side_seq = sm.seq;
     }
     const double silent = std::chrono::duration<double>(now - last_heard).count();
     if (silent > silence_timeout_s) {
@@ -330,6 +349,78 @@ Status RemoteRobot::grasp(double force_n) {
   if (Status a = motion_allowed(); !a.ok()) return a;
   if (!std::isfinite(force_n)) return Status::Error(StatusCode::kInvalidArgument, "grasp force is not finite");
   return simple(MessageType::kGrasp, {{"force_n", force_n}});
+}
+
+Status RemoteRobot::teach(const TeachRequest& request, TeachRecording& out,
+                          const std::function<void(const TeachRecording&)>& progress) {
+  out = TeachRecording();
+  if (Status a = motion_allowed(); !a.ok()) return a;
+  if (welcome_.value("teach", 0) < kTeachVersion) {
+    return Status::Error(StatusCode::kInvalidArgument,
+                         "the robot at " + endpoint_ + " has no teach mode (its hello has no \"teach\")");
+  }
+  if (!(request.rate_hz > 0.0 && std::isfinite(request.rate_hz)) ||
+      !(request.max_duration_s >= 0.0 && std::isfinite(request.max_duration_s)) ||
+      !(request.stream_interval_s > 0.0)) {
+    return Status::Error(StatusCode::kInvalidArgument, "teach: rate_hz > 0, max_duration_s >= 0, stream interval > 0");
+  }
+  // Appends a teach_samples reply that continues where we are; a batch out
+  // of order (it cannot be, replies are matched) or malformed is dropped.
+  std::string stream_error;
+  const auto append = [&](const Message& m) {
+    try {
+      size_t from = 0;
+      std::vector<TeachSample> batch = get_teach_samples(m, from);
+      if (from != out.samples.size()) return;
+      if (!batch.empty() && !out.samples.empty() && !(batch.front().t_s > out.samples.back().t_s))
+        throw ProtocolError(ProtocolErrorCode::kBadField, "teach samples: times must increase");
+      out.samples.insert(out.samples.end(), batch.begin(), batch.end());
+      if (m.header.contains("events")) out.events = teach_events_from_json(m.header["events"]);
+      if (!batch.empty() && progress) progress(out);
+    } catch (const ProtocolError& e) {
+      stream_error = e.what();
+    }
+  };
+  SideRequest side;
+  side.interval_s = request.stream_interval_s;
+  side.make = [&] {
+    Message q;
+    q.type = uint16_t(MessageType::kTeachSamples);
+    q.header = {{"from", out.samples.size()}};
+    return q;
+  };
+  side.on_reply = [&](const Message& m) {
+    ++out.stream_fetches;
+    append(m);
+  };
+  Message req, reply;
+  req.type = uint16_t(MessageType::kTeach);
+  req.header = {{"rate_hz", request.rate_hz}, {"max_duration_s", request.max_duration_s}};
+  Status s = call(req, reply, options_.link_timeout_s, &side);
+  if (!s.ok()) return s;
+  out.reply = reply.header;
+  s = get_status(reply.header);
+  // The rest of the samples (also after a failed teach: what was recorded).
+  const size_t total = reply.header.value("samples", size_t(0));
+  while (out.samples.size() < total && stream_error.empty()) {
+    Message q, r;
+    q.type = uint16_t(MessageType::kTeachSamples);
+    q.header = {{"from", out.samples.size()}};
+    const size_t before = out.samples.size();
+    const Status f = call(q, r, options_.link_timeout_s);
+    if (!f.ok()) return f;
+    append(r);
+    if (out.samples.size() == before) {
+      stream_error = "teach_samples from " + std::to_string(before) + " returned nothing of " + std::to_string(total);
+    }
+  }
+  try {
+    if (reply.header.contains("events")) out.events = teach_events_from_json(reply.header["events"]);
+  } catch (const ProtocolError& e) {
+    stream_error = e.what();
+  }
+  if (!stream_error.empty() && s.ok()) return Status::Error(StatusCode::kFailed, "teach samples: " + stream_error);
+  return s;
 }
 
 Status RemoteRobot::capture_depth(DepthImage& image) {

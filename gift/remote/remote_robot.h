@@ -22,7 +22,9 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -38,6 +40,21 @@ struct ClientOptions {
   double link_timeout_s = 0.08;              // server silence that counts as a lost link (s)
   double connect_timeout_s = 3.0;            // first answer (TCP + CURVE handshake + hello) (s)
   size_t max_message_bytes = size_t(64) << 20;  // larger replies drop the connection (ZMQ_MAXMSGSIZE)
+};
+
+// Teach mode (docs/remote-protocol.md "Teach mode"): the robot is hand
+// guided and samples its own state at rate_hz on its clock.
+struct TeachRequest {
+  double rate_hz = 100.0;           // sampling rate on the robot's clock (Hz)
+  double max_duration_s = 0.0;      // > 0: the robot ends teaching after this long (s); 0: when the guide ends
+  double stream_interval_s = 0.05;  // how often the client fetches new samples while teaching (s)
+};
+
+struct TeachRecording {
+  std::vector<TeachSample> samples;  // in time order, t_s from 0
+  std::vector<TeachEvent> events;    // gripper events (t_s on the robot clock)
+  nlohmann::json reply;              // the teach reply header: "end", "duration_s", "source", ...
+  int stream_fetches = 0;            // teach_samples replies received while the robot was teaching
 };
 
 class RemoteRobot : public RobotInterface {
@@ -65,6 +82,15 @@ class RemoteRobot : public RobotInterface {
   Status grasp(double force_n) override;
   Status capture_depth(DepthImage& image) override;
 
+  // Teach mode: sends `teach`, fetches the samples as they are recorded
+  // (teach_samples every stream_interval_s while it runs, the rest after
+  // its reply) and calls progress(recording so far) on each new batch. On a
+  // failure (the link lost, the robot aborted) `out` keeps every sample
+  // received so far. Needs a server whose hello says "teach" >= 1; a sim
+  // server also needs sim.teach first (its simulated person).
+  Status teach(const TeachRequest& request, TeachRecording& out,
+               const std::function<void(const TeachRecording&)>& progress = {});
+
   const std::string& endpoint() const { return endpoint_; }
   const ClientOptions& options() const { return options_; }
   // The server's hello reply: "server", "robot", "scene", "num_joints", limits.
@@ -80,6 +106,14 @@ class RemoteRobot : public RobotInterface {
   Status call(Message& request, Message& reply, double silence_timeout_s);
 
  private:
+  // A second request sent every interval_s while call() waits (at most one
+  // outstanding); its replies go to on_reply instead of ending the call.
+  struct SideRequest {
+    double interval_s = 0.05;
+    std::function<Message()> make;
+    std::function<void(const Message&)> on_reply;
+  };
+  Status call(Message& request, Message& reply, double silence_timeout_s, SideRequest* side);
   void open_socket();
   void close_socket();
   Status lost(const std::string& why);  // marks the link lost, drops the socket

@@ -1,11 +1,13 @@
 #include "sim/demo/kinesthetic_teacher.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "gift/core/error.h"
 #include "gift/core/screw.h"
 #include "sim/world/mjcf_compose.h"
+#include "sim/world/mjcf_model.h"
 
 namespace sim {
 namespace {
@@ -35,17 +37,15 @@ gift::DualQuaternion mocap_pose_at(const std::vector<double>& t, const std::vect
   return gift::sclerp(X[i], X[i + 1], s).normalized();
 }
 
-}  // namespace
-
-ModelPtr load_teaching_model(const std::string& scene_path, const TeachOptions& options) {
-  const ModelPtr plain = load_mjcf_file(scene_path);
-  const int site = mj_name2id(plain.get(), mjOBJ_SITE, options.robot.tcp_site.c_str());
+// The hand and its weld for a plain model `plain` (site lookup by name).
+std::string teaching_elements(const mjModel* plain, const std::string& scene_name, const TeachOptions& options) {
+  const int site = mj_name2id(plain, mjOBJ_SITE, options.robot.tcp_site.c_str());
   if (site < 0) {
-    throw gift::InputError("scene '" + scene_path + "'", "has no TCP site '" + options.robot.tcp_site + "'");
+    throw gift::InputError("scene '" + scene_name + "'", "has no TCP site '" + options.robot.tcp_site + "'");
   }
   const int body = plain->site_bodyid[site];
-  const char* body_name = mj_id2name(plain.get(), mjOBJ_BODY, body);
-  if (!body_name) throw gift::InputError("scene '" + scene_path + "'", "the TCP site's body has no name");
+  const char* body_name = mj_id2name(plain, mjOBJ_BODY, body);
+  if (!body_name) throw gift::InputError("scene '" + scene_name + "'", "the TCP site's body has no name");
   // relpose = pose of the TCP body in the hand frame = (site pose in its body)^-1.
   const mjtNum* p = plain->site_pos + 3 * site;
   const mjtNum* q = plain->site_quat + 4 * site;
@@ -55,21 +55,38 @@ ModelPtr load_teaching_model(const std::string& scene_path, const TeachOptions& 
   const gift::DualQuaternion X_SB = X_BS.conjugate();
   const Eigen::Vector3d t = X_SB.translation();
   const Eigen::Quaterniond r = X_SB.rotation();
-  const std::string extra =
-      std::string("<worldbody><body name=\"") + kHandBody +
-      "\" mocap=\"true\"><geom type=\"sphere\" size=\"0.015\" contype=\"0\" conaffinity=\"0\" "
-      "group=\"2\" rgba=\"1 0.8 0.6 0.4\"/></body></worldbody>\n"
-      "<equality><weld name=\"gift_teach_weld\" body1=\"" + kHandBody + "\" body2=\"" + body_name +
-      "\" relpose=\"" + numbers({t.x(), t.y(), t.z(), r.w(), r.x(), r.y(), r.z()}) + "\" solref=\"" +
-      numbers({options.weld_timeconst_s, options.weld_dampratio}) + "\"/></equality>";
-  return load_mjcf_file_with(scene_path, extra);
+  return std::string("<worldbody><body name=\"") + kHandBody +
+         "\" mocap=\"true\"><geom type=\"sphere\" size=\"0.015\" contype=\"0\" conaffinity=\"0\" "
+         "group=\"2\" rgba=\"1 0.8 0.6 0.4\"/></body></worldbody>\n"
+         "<equality><weld name=\"gift_teach_weld\" body1=\"" + kHandBody + "\" body2=\"" + body_name +
+         "\" relpose=\"" + numbers({t.x(), t.y(), t.z(), r.w(), r.x(), r.y(), r.z()}) + "\" solref=\"" +
+         numbers({options.weld_timeconst_s, options.weld_dampratio}) + "\"/></equality>";
+}
+
+}  // namespace
+
+ModelPtr load_teaching_model(const std::string& scene_path, const TeachOptions& options) {
+  const ModelPtr plain = load_mjcf_file(scene_path);
+  return load_mjcf_file_with(scene_path, teaching_elements(plain.get(), scene_path, options));
+}
+
+ModelPtr load_teaching_model_xml(const std::string& xml, const std::string& name, const TeachOptions& options) {
+  const ModelPtr plain = load_mjcf_string(xml, name);
+  return load_mjcf_string(insert_into_mjcf(xml, teaching_elements(plain.get(), name, options), name), name);
 }
 
 TeachResult teach(const std::string& scene_path, const std::vector<Waypoint>& waypoints,
                   const TeachOptions& options) {
   if (waypoints.empty()) throw gift::InputError("waypoints", "are empty");
   if (!(options.rate_hz > 0.0)) throw gift::InputError("teach rate_hz", "must be > 0");
-  const ModelPtr model = load_teaching_model(scene_path, options);
+  return teach(load_teaching_model(scene_path, options), scene_path, waypoints, options);
+}
+
+TeachResult teach(const ModelPtr& model, const std::string& scene_path, const std::vector<Waypoint>& waypoints,
+                  const TeachOptions& options) {
+  if (waypoints.empty()) throw gift::InputError("waypoints", "are empty");
+  if (!(options.rate_hz > 0.0)) throw gift::InputError("teach rate_hz", "must be > 0");
+  if (!(options.max_duration_s >= 0.0)) throw gift::InputError("teach max_duration_s", "must be >= 0");
   const mjModel* m = model.get();
   const double dt = m->opt.timestep;
   const int stride = int(std::lround(1.0 / (options.rate_hz * dt)));
@@ -89,7 +106,8 @@ TeachResult teach(const std::string& scene_path, const std::vector<Waypoint>& wa
     times.push_back(w.t_s);
     poses.push_back(w.X_WG);
   }
-  const double total_s = times.back() + options.tail_s;
+  const double path_s = times.back() + options.tail_s;
+  const double total_s = options.max_duration_s > 0.0 ? std::min(path_s, options.max_duration_s) : path_s;
   size_t next_event = 0;
   auto set_hand = [&](mjData* d, const gift::DualQuaternion& X) {
     const Eigen::Vector3d p = X.translation();
@@ -106,7 +124,8 @@ TeachResult teach(const std::string& scene_path, const std::vector<Waypoint>& wa
   demo.rate_hz = options.rate_hz;
   demo.source = "forward kinematics of site '" + options.robot.tcp_site + "'";
   double next_progress = 1.0;
-  robot.set_pre_step([&](const mjModel*, mjData* d) {
+  robot.set_pre_step([&](const mjModel* pm, mjData* d) {
+    if (options.before_step) options.before_step(pm, d);
     // Gripper events at their waypoint's time (the step that reaches it).
     while (next_event < waypoints.size() && waypoints[next_event].t_s <= d->time + 0.5 * dt) {
       const Waypoint& w = waypoints[next_event++];
@@ -138,6 +157,7 @@ TeachResult teach(const std::string& scene_path, const std::vector<Waypoint>& wa
     demo.poses.push_back(tp);
     demo.gripper_width_m.push_back(robot.gripper_width_m());
     demo.object_held.push_back(char(robot.object_held()));
+    if (options.on_sample) options.on_sample(demo);
   });
   result.status = robot.step_for(total_s);
   robot.set_pre_step({});

@@ -36,6 +36,13 @@ struct TeachOptions {
   std::function<void(double, double)> progress;
   // Called after the recorder on every step (after mj_step1), e.g. a skill judge scoring the demo.
   MujocoRobot::StepHook observer;
+  // Called first before every physics step, before the hand moves (a robot
+  // server's abort check and pacing; it may throw to end the recording).
+  MujocoRobot::StepHook before_step;
+  // Called after every recorded sample (demo.poses.back() is the new one,
+  // demo.events the gripper events so far): a server streams them.
+  std::function<void(const Demonstration&)> on_sample;
+  double max_duration_s = 0.0;        // > 0: stop recording after this long (s); 0: the path + tail_s
 };
 
 struct TeachResult {
@@ -48,11 +55,19 @@ struct TeachResult {
 // ("gift_teach_weld"). Throws gift::InputError for a bad scene (MuJoCo's
 // text and the file name) or a missing TCP site.
 ModelPtr load_teaching_model(const std::string& scene_path, const TeachOptions& options = {});
+// The same from MJCF text (e.g. BuiltScene::xml: absolute asset paths),
+// loaded under `name`; the model equals load_teaching_model of a file with
+// that text.
+ModelPtr load_teaching_model_xml(const std::string& xml, const std::string& name, const TeachOptions& options = {});
 
 // Records a demonstration along `waypoints` in the scene at scene_path.
 // Throws gift::InputError for bad input (scene, empty waypoints, rate);
 // simulation failures come back in TeachResult::status.
 TeachResult teach(const std::string& scene_path, const std::vector<Waypoint>& waypoints,
                   const TeachOptions& options = {});
+// The same in a model from load_teaching_model[_xml]; scene_label goes into
+// Demonstration::scene.
+TeachResult teach(const ModelPtr& teaching_model, const std::string& scene_label,
+                  const std::vector<Waypoint>& waypoints, const TeachOptions& options = {});
 
 }  // namespace sim

@@ -108,6 +108,14 @@ RemoteTrialWorld::RemoteTrialWorld(gift::remote::RemoteRobot& robot, const Scena
   resting_ = reply.header.value("placed", json::array());
 }
 
+RemoteTrialWorld::RemoteTrialWorld(gift::remote::RemoteRobot& robot) : robot_(robot) {
+  if (robot.welcome().value("sim_extension", 0) < 1) {
+    throw gift::InputError("--backend '" + robot.endpoint() + "'",
+                           "has no sim extension (a real robot bridge, or an older server)",
+                           "this needs `gift sim serve --scenarios DIR --objects DIR`; or use --backend sim");
+  }
+}
+
 json RemoteTrialWorld::ask(MessageType type, json header) {
   Message req, reply;
   req.type = uint16_t(type);

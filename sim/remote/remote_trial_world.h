@@ -48,6 +48,10 @@ class RemoteTrialWorld : public TrialWorld {
   // `gift sim serve SCENE` without --scenarios) or refuses the trial.
   RemoteTrialWorld(gift::remote::RemoteRobot& robot, const ScenarioSpec& spec, const std::string& object_name,
                    unsigned seed);
+  // The world the server serves now (a demo scene after sim.teach, a trial
+  // it was started with): no sim.trial. Throws gift::InputError naming
+  // --backend when the server has no sim extension.
+  explicit RemoteTrialWorld(gift::remote::RemoteRobot& robot);
 
   gift::RobotInterface& robot() override { return robot_; }
   gift::Status hold_objects(bool on) override;

@@ -15,10 +15,10 @@
 // state, pose and joint trajectories, wait, gripper, grasp, depth frames):
 // replay; and with the server's sim extension (scored trials: the scene,
 // the judge, the scan hold and the true poses server-side;
-// remote_trial_world.h) imitation, scenario runs, perception. Not
-// remote-capable: kinesthetic teaching (the mocap hand and compliant mode
-// inside MuJoCo's step loop: `gift demo record`, `gift sim teach`);
-// require_sim_backend() below gives those commands a clear error.
+// remote_trial_world.h) imitation, scenario runs, perception; with teach
+// mode and sim.teach (remote_demo.h) scenario demonstrations (`gift demo
+// record`). Not remote-capable: `gift sim teach` (a waypoint file in a
+// scene file); require_sim_backend() below gives such commands a clear error.
 #pragma once
 
 #include <memory>

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "gift/remote/curve_keys.h"
 #include "gift/remote/protocol.h"
 #include "sim/perception/hold_free_bodies.h"
+#include "sim/pipeline/demo_record.h"
 #include "sim/remote/remote_trial_world.h"
 #include "sim/scenario/scenario_spec.h"
 
@@ -93,7 +96,9 @@ bool is_loopback_endpoint(const std::string& endpoint) {
 
 struct RobotServer::Impl {
   std::unique_ptr<MujocoRobot> owned_robot;  // a plain scene, or
-  std::unique_ptr<MujocoTrial> trial;        // a scenario trial (judge attached)
+  std::unique_ptr<MujocoTrial> trial;        // a scenario trial (judge attached), or
+  std::unique_ptr<MujocoDemo> demo;          // a scenario's demo scene with its simulated person (sim.teach)
+  TeachOptions person;                       // sim.teach: the simulated person's hand and gripper use
   MujocoRobot* robot = nullptr;              // the served one (robot thread after construction)
   MujocoRobot::StepHook hold;                // sim.hold_objects on: the free-body hold (robot thread)
   RobotServerOptions options;
@@ -105,6 +110,13 @@ struct RobotServer::Impl {
   void* pair_robot = nullptr;
   std::thread robot_thread;
   json welcome;
+
+  // The teach stream: written by the robot thread while `teach` runs, read
+  // by the network thread (teach_samples).
+  std::mutex teach_mutex;
+  std::vector<gift::remote::TeachSample> teach_samples;
+  std::vector<gift::remote::TeachEvent> teach_events;
+  bool teach_running = false;
 
   std::atomic<int> abort_kind{kNoAbort};
   std::atomic<uint64_t> n_commands{0}, n_heartbeats{0}, n_refused{0}, n_auth_refused{0}, n_aborted{0};
@@ -235,6 +247,11 @@ struct RobotServer::Impl {
       reply(identity, r);
       return;
     }
+    if (type == MessageType::kTeachSamples) {
+      answer_teach_samples(m, r);
+      reply(identity, r);
+      return;
+    }
     if (type == MessageType::kHello) {
       r.header = welcome;
       r.header["user"] = c.user;
@@ -263,6 +280,24 @@ struct RobotServer::Impl {
     busy_type = m.type;
     busy_since = now;
     send_multipart(pair_io, {identity, bytes});
+  }
+
+  // teach_samples {from}: the recorded samples [from, from + 20000) and all
+  // events so far; "total" and "running" say what is still to come.
+  void answer_teach_samples(const Message& m, Message& r) {
+    size_t from = 0;
+    if (m.header.contains("from") && m.header["from"].is_number_unsigned())
+      from = size_t(std::min<uint64_t>(m.header["from"].get<uint64_t>(), uint64_t(1) << 40));
+    std::vector<gift::remote::TeachSample> batch;
+    std::lock_guard<std::mutex> lock(teach_mutex);
+    const size_t total = teach_samples.size();
+    const size_t begin = std::min(from, total), end = std::min(total, begin + 20000);
+    batch.assign(teach_samples.begin() + long(begin), teach_samples.begin() + long(end));
+    gift::remote::put_teach_samples(r, begin, batch);
+    r.header["total"] = total;
+    r.header["running"] = teach_running;
+    r.header["events"] = gift::remote::teach_events_to_json(teach_events);
+    gift::remote::put_status(r.header, Status::Ok());
   }
 
   // ---- Robot thread ----
@@ -318,6 +353,7 @@ struct RobotServer::Impl {
     robot = next->robot.get();
     trial = std::move(next);  // the previous world goes here
     owned_robot.reset();
+    demo.reset();
     json placed = json::array();
     for (const PlacedObject& p : trial->scene.objects)
       placed.push_back({{"name", p.name}, {"X_WO", gift::remote::pose_to_json(p.X_WO)}});
@@ -327,11 +363,155 @@ struct RobotServer::Impl {
     log("trial " + r.header["scene"].get<std::string>());
   }
 
+  // An optional number field within [lo, hi].
+  static double number_in(const json& h, const char* f, double fallback, double lo, double hi) {
+    if (!h.contains(f)) return fallback;
+    if (!h[f].is_number() || !std::isfinite(h[f].get<double>()) || h[f].get<double>() < lo || h[f].get<double>() > hi)
+      throw ProtocolError(ProtocolErrorCode::kBadField, std::string("'") + f + "' must be a number in [" +
+                                                            std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return h[f].get<double>();
+  }
+
+  // sim.teach {scenario, scenario_fnv1a64?, grasp_force_n?, open_width_m?,
+  // tail_s?, weld_timeconst_s?, weld_dampratio?}: the scenario's demo scene
+  // (build_demo_scene) served for the scan, its hand path the person of the
+  // next `teach`. Names only, resolved under --scenarios.
+  void start_demo(const Message& q, Message& r) {
+    if (options.scenarios_dir.empty())
+      unsupported(q, "the server was started without --scenarios (it serves one scene)");
+    const json& h = q.header;
+    if (!h.contains("scenario") || !h["scenario"].is_string() || !is_trial_name(h["scenario"].get<std::string>()))
+      throw ProtocolError(ProtocolErrorCode::kBadField, "'scenario' must be a plain name (1-64 of A-Z a-z 0-9 _ -)");
+    const std::string scenario = h["scenario"].get<std::string>();
+    const std::string path = (std::filesystem::path(options.scenarios_dir) / (scenario + ".yaml")).string();
+    if (!std::filesystem::is_regular_file(path))
+      throw ProtocolError(ProtocolErrorCode::kBadField, "no scenario '" + scenario + "' on the server");
+    const std::string digest = file_digest(path);
+    if (h.contains("scenario_fnv1a64") && h["scenario_fnv1a64"] != digest)
+      throw ProtocolError(ProtocolErrorCode::kBadField, "the server's scenario '" + scenario +
+                                                            "' differs from the client's (FNV-1a " + digest + ")");
+    TeachOptions p;
+    p.grasp_force_n = number_in(h, "grasp_force_n", p.grasp_force_n, 0.0, 200.0);
+    p.open_width_m = number_in(h, "open_width_m", p.open_width_m, 0.0, 0.2);
+    p.tail_s = number_in(h, "tail_s", p.tail_s, 0.0, 60.0);
+    p.weld_timeconst_s = number_in(h, "weld_timeconst_s", p.weld_timeconst_s, 0.002, 1.0);
+    p.weld_dampratio = number_in(h, "weld_dampratio", p.weld_dampratio, 0.1, 10.0);
+    auto next = std::make_unique<MujocoDemo>(load_scenario(path), options.objects_dir);
+    if (next->spec.hand_path.empty()) throw ProtocolError(ProtocolErrorCode::kBadField, "scenario '" + scenario + "' has no hand path");
+    hold = nullptr;
+    install_hooks(*next->robot);
+    robot = next->robot.get();
+    demo = std::move(next);
+    trial.reset();
+    owned_robot.reset();
+    person = p;
+    {
+      std::lock_guard<std::mutex> lock(teach_mutex);
+      teach_samples.clear();
+      teach_events.clear();
+    }
+    json placed = json::array();
+    for (const PlacedObject& o : demo->scene.objects)
+      placed.push_back({{"name", o.name}, {"X_WO", gift::remote::pose_to_json(o.X_WO)}});
+    r.header["placed"] = placed;
+    r.header["scenario_fnv1a64"] = digest;
+    r.header["scene"] = scenario + "/demo";
+    r.header["guide_s"] = demo->spec.hand_path.back().t_s + person.tail_s;
+    log("demo scene " + scenario + " (sim.teach): the simulated hand is the person of the next teach");
+  }
+
+  // teach {rate_hz, max_duration_s?}: the kinesthetic teacher of the served
+  // demo (its hand drags the compliant arm), samples at rate_hz in simulated
+  // time streamed into teach_samples; abort and pacing as for any motion.
+  void run_teach(const Message& q, Message& r) {
+    if (!demo)
+      unsupported(q, "no person to guide the arm in simulation: send sim.teach {scenario} first");
+    const double rate_hz = number_in(q.header, "rate_hz", -1.0, 1.0, 1000.0);
+    if (rate_hz < 0.0) throw ProtocolError(ProtocolErrorCode::kBadField, "'rate_hz' is required");
+    const double max_s = number_in(q.header, "max_duration_s", 0.0, 0.0, 3600.0);
+    TeachOptions o = person;
+    o.rate_hz = rate_hz;
+    o.max_duration_s = max_s;
+    // The teaching model's clock starts at 0: pace from there.
+    job_wall0 = Clock::now();
+    job_sim0 = 0.0;
+    o.before_step = [this](const mjModel*, mjData* d) { pre_step(d); };
+    o.on_sample = [this](const Demonstration& dm) {
+      gift::remote::TeachSample x;
+      x.t_s = dm.poses.back().t_s;
+      x.X_WG = dm.poses.back().X_WG;
+      x.gripper_width_m = dm.gripper_width_m.back();
+      x.object_held = dm.object_held.back() != 0;
+      std::lock_guard<std::mutex> lock(teach_mutex);
+      teach_samples.push_back(x);
+      while (teach_events.size() < dm.events.size()) {
+        const GripperEvent& e = dm.events[teach_events.size()];
+        teach_events.push_back({e.t_s, e.action == GripperAction::kClose});
+      }
+    };
+    {
+      std::lock_guard<std::mutex> lock(teach_mutex);
+      teach_samples.clear();
+      teach_events.clear();
+      teach_running = true;
+    }
+    struct Done {  // the stream says "not running" however the teach ends
+      Impl* I;
+      ~Done() {
+        std::lock_guard<std::mutex> lock(I->teach_mutex);
+        I->teach_running = false;
+      }
+    } done{this};
+    const TeachResult t = demo->teach(o, "gift_teach_" + std::filesystem::path(demo->spec.file).stem().string() + ".xml");
+    const double guide_s = demo->spec.hand_path.back().t_s + person.tail_s;
+    {
+      std::lock_guard<std::mutex> lock(teach_mutex);
+      // Events after the last sample (none in practice) still count.
+      for (size_t k = teach_events.size(); k < t.demo.events.size(); ++k)
+        teach_events.push_back({t.demo.events[k].t_s, t.demo.events[k].action == GripperAction::kClose});
+      r.header["samples"] = teach_samples.size();
+      r.header["events"] = gift::remote::teach_events_to_json(teach_events);
+      r.header["duration_s"] = teach_samples.empty() ? 0.0 : teach_samples.back().t_s;
+    }
+    r.header["rate_hz"] = rate_hz;
+    r.header["end"] = max_s > 0.0 && max_s < guide_s ? "max_duration" : "guide finished";
+    r.header["source"] = t.demo.source;
+    r.header["max_guide_offset_m"] = t.max_hand_offset_m;
+    gift::remote::put_status(r.header, t.status);
+  }
+
+  // sim.depth_noise {enabled, seed}: a plain scene's robot rebuilt with that
+  // noise model (not started: send start next), as `gift perceive --noise
+  // --seed` builds it in process.
+  void set_depth_noise(const Message& q) {
+    if (!owned_robot || !options.remake_robot)
+      unsupported(q, trial || demo ? "a scenario trial or demo scene keeps the default noise model"
+                                   : "this server cannot rebuild its robot");
+    const json& h = q.header;
+    if (!h.contains("enabled") || !h["enabled"].is_boolean())
+      throw ProtocolError(ProtocolErrorCode::kBadField, "'enabled' must be true or false");
+    if (!h.contains("seed") || !h["seed"].is_number_unsigned())
+      throw ProtocolError(ProtocolErrorCode::kBadField, "'seed' must be an unsigned 64-bit integer");
+    DepthNoiseOptions n;
+    n.enabled = h["enabled"].get<bool>();
+    n.seed = h["seed"].get<uint64_t>();
+    std::unique_ptr<MujocoRobot> next = options.remake_robot(n);
+    hold = nullptr;
+    install_hooks(*next);
+    robot = next.get();
+    owned_robot = std::move(next);
+    log(std::string("depth noise ") + (n.enabled ? "on" : "off") + ", seed " + std::to_string(n.seed) +
+        " (sim.depth_noise): robot rebuilt, not started");
+  }
+
   void execute(const Message& q, Message& r) {
     MujocoRobot& R = *robot;
     Status s;
     switch (MessageType(q.type)) {
       case MessageType::kSimTrial: start_trial(q, r); break;
+      case MessageType::kSimTeach: start_demo(q, r); break;
+      case MessageType::kSimDepthNoise: set_depth_noise(q); break;
+      case MessageType::kTeach: run_teach(q, r); return;  // its own status
       case MessageType::kSimHoldObjects: {
         if (!q.header.contains("on") || !q.header["on"].is_boolean())
           throw ProtocolError(ProtocolErrorCode::kBadField, "'on' must be true or false");
@@ -339,8 +519,8 @@ struct RobotServer::Impl {
         break;
       }
       case MessageType::kSimVerdict: {
-        if (!trial) unsupported(q, "no scenario trial is served (sim.trial first)");
-        const Verdict v = trial->world.verdict();
+        if (!trial && !demo) unsupported(q, "no scenario trial is served (sim.trial or sim.teach first)");
+        const Verdict v = trial ? trial->world.verdict() : demo->world->verdict();
         r.header["success"] = v.success;
         r.header["failure_reason"] = v.failure_reason;
         r.header["figures"] = v.figures;
@@ -360,9 +540,11 @@ struct RobotServer::Impl {
           }
           return json();
         };
-        if (trial) {
-          objects = placed_to_json(trial->world.placed());
-          for (size_t i = 0; i < objects.size(); ++i) objects[i]["qpos"] = qpos_of(trial->scene.objects[i].body_id);
+        if (trial || demo) {
+          TrialWorld& w = trial ? static_cast<TrialWorld&>(trial->world) : *demo->world;
+          const BuiltScene& sc = trial ? trial->scene : demo->scene;
+          objects = placed_to_json(w.placed());
+          for (size_t i = 0; i < objects.size(); ++i) objects[i]["qpos"] = qpos_of(sc.objects[i].body_id);
         } else {
           for (int j = 0; j < m->njnt; ++j) {
             if (m->jnt_type[j] != mjJNT_FREE) continue;
@@ -541,6 +723,7 @@ void RobotServer::init() {
                {"client_timeout_s", I.options.client_timeout_s},
                {"real_time_factor", I.options.real_time_factor},
                {"sim_extension", gift::remote::kSimExtensionVersion},
+               {"teach", gift::remote::kTeachVersion},
                {"trials", !I.options.scenarios_dir.empty()}};
   gift::remote::put_status(I.welcome, Status::Ok());
   I.install_hooks(R);

@@ -27,6 +27,12 @@
 // the physics is the in-process physics); sim.verdict / sim.placed answer
 // from the trial's judge and scene. A plain scene (no trial) serves
 // sim.hold_objects only; the others get an "unsupported" error reply.
+// sim.teach serves a scenario's demo scene (sim/pipeline/demo_record.h,
+// MujocoDemo) whose simulated hand is the person of the teach mode: `teach`
+// runs the kinesthetic teacher on the robot thread and streams its samples
+// (recorded at rate_hz in simulated time) to teach_samples requests, which
+// the network thread answers at once, also while the teach runs.
+// sim.depth_noise rebuilds a plain scene's robot with another noise model.
 #pragma once
 
 #include <atomic>
@@ -57,6 +63,9 @@ struct RobotServerOptions {
   // scenarios_dir/<name>.yaml, the objects under objects_dir.
   std::string scenarios_dir;                    // "": sim.trial is refused as unsupported
   std::string objects_dir;                      // generated objects (<build>/objects)
+  // Plain scene: the served robot again with another depth noise model
+  // (sim.depth_noise); unset: sim.depth_noise is refused as unsupported.
+  std::function<std::unique_ptr<MujocoRobot>(const DepthNoiseOptions&)> remake_robot;
 };
 
 struct RobotServerStats {

@@ -1,4 +1,4 @@
-// gift demo record SCENARIO --out SKILL [--objects DIR] [--perception camera|oracle]
+// gift demo record SCENARIO --out SKILL [--objects DIR] [--perception camera|oracle] [--backend sim|ENDPOINT]
 #include <cstdio>
 #include <memory>
 
@@ -17,18 +17,14 @@ struct DemoRecordArgs {
 };
 
 void run_demo_record(const DemoRecordArgs& a) {
-  // The kinesthetic teacher is simulator-side: a mocap hand drags the arm in
-  // its compliant mode, inside MuJoCo's step loop. No RobotInterface call (and
-  // no protocol message) does that, so a remote robot cannot be taught here.
-  if (a.backend.backend != "sim") {
-    throw gift::InputError("--backend '" + a.backend.backend + "'",
-                           "gift demo record is sim-only: the kinesthetic teacher drives a simulated hand and the "
-                           "compliant arm inside MuJoCo, which no robot-interface call can do",
-                           "record with --backend sim (the skill file then runs on any backend: gift imitate "
-                           "--backend ENDPOINT); on a real iiwa, hand-guide it and record read_state samples "
-                           "(docs/remote-protocol.md, \"What runs remotely\")");
-  }
   sim::DemoRecordRequest req = a.request;
+  // --backend ENDPOINT: the robot's teach mode (hand guiding; on `gift sim
+  // serve` the scenario's simulated hand guides), samples streamed to us.
+  req.backend = a.backend.backend;
+  req.remote.keys_dir = a.backend.keys_dir;
+  if (req.backend != "sim" && !sim::is_remote_backend(req.backend))
+    throw gift::InputError("--backend '" + req.backend + "'", "is neither sim nor a ZeroMQ endpoint",
+                           "give sim or tcp://HOST:PORT of a `gift sim serve --scenarios DIR --objects DIR`");
   req.teach.progress = [](double t, double total) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "demo record: teaching %.0f / %.1f s", t, total);
@@ -37,6 +33,7 @@ void run_demo_record(const DemoRecordArgs& a) {
   const sim::DemoRecordResult r = sim::record_demo(req);
   const gift::Skill& s = r.skill;
   std::printf("skill: %s (%s, %s)\n", req.out.c_str(), s.name.c_str(), gift::to_string(s.shape));
+  std::printf("  backend         %s\n", r.backend.c_str());
   std::printf("  demonstration   %s: %d poses, %.2f s, max hand offset %.1f mm\n", r.demo_file.c_str(), r.poses,
               r.demo_duration_s, 1e3 * r.max_hand_offset_m);
   std::printf("  scene           %s\n", r.scene_file.c_str());
@@ -64,7 +61,9 @@ void add_demo_command(CLI::App& root) {
       "record",
       "Record the scenario's demonstration (the kinesthetic teacher drags the arm along the\n"
       "scenario's hand path), scan the demo scene and build the skill file SKILL (+ mesh, basis,\n"
-      "the recording and the scene beside it).");
+      "the recording and the scene beside it). --backend tcp://HOST:PORT: the robot of a\n"
+      "`gift sim serve --scenarios DIR --objects DIR` records in its teach mode (the scenario's\n"
+      "simulated hand guides it; samples in robot time, streamed here); same skill as in process.");
   rec->add_option("SCENARIO", args->request.scenario, "scenario YAML (scenarios/*.yaml)")->required();
   rec->add_option("--out", args->request.out, "skill JSON to write")->required();
   rec->add_option("--objects", args->request.objects_dir, "generated objects directory (<build>/objects)")

@@ -55,6 +55,7 @@ struct PerceiveArgs {
   double settle_s = 0.0;
   bool hold_objects = true;
   bool views_given = false;
+  bool noise_given = false, seed_given = false;
   sim::BackendArgs backend;
 };
 
@@ -140,7 +141,29 @@ void run_perceive(const PerceiveArgs& args) {
     remote = r.get();
     robot_owner = std::move(r);
     truth_data.reset(mj_makeData(model.get()));
-    note("perceive: robot " + args.backend.backend + " (depth noise is the server's: gift sim serve --noise/--noise-seed)");
+    // Our --noise/--seed go to the server's camera (sim.depth_noise: its
+    // robot is rebuilt with them, as ours would be here), so the frames are
+    // the in-process ones. A real camera has its own noise: there they are refused.
+    if (remote->welcome().value("sim_extension", 0) >= 1) {
+      gift::remote::Message req, reply;
+      req.type = uint16_t(gift::remote::MessageType::kSimDepthNoise);
+      req.header = {{"enabled", args.noise == "on"}, {"seed", args.seed}};
+      gift::Status s = remote->call(req, reply, remote->options().link_timeout_s);
+      if (s.ok()) s = gift::remote::get_status(reply.header);
+      if (!s.ok())
+        throw gift::InputError("--backend '" + args.backend.backend + "'",
+                               "cannot take our depth noise (--noise " + args.noise + " --seed " +
+                                   std::to_string(args.seed) + "): " + s.message(),
+                               "serve a plain scene: gift sim serve SCENE --objects DIR");
+      note("perceive: robot " + args.backend.backend + ", its depth noise set to ours (--noise " + args.noise +
+           " --seed " + std::to_string(args.seed) + ")");
+    } else if (args.noise_given || args.seed_given) {
+      throw gift::InputError("--noise / --seed", "apply to the simulated camera only; " + args.backend.backend +
+                                                     " is not a simulator (no sim extension)",
+                             "leave them out with a real camera");
+    } else {
+      note("perceive: robot " + args.backend.backend + " (its camera's own noise)");
+    }
   } else {
     throw gift::InputError("--backend '" + args.backend.backend + "'", "is neither sim nor a ZeroMQ endpoint",
                            "give sim or tcp://HOST:PORT of a `gift sim serve SCENE --objects DIR`");
@@ -310,7 +333,7 @@ void add_perceive_command(CLI::App& root) {
       "(screened Poisson + repair + remeshing) and score the meshes against the true\n"
       "geometry: objects_present/detected, chamfer_mean_mm/p95_mm, render_s/process_s/total_s.\n"
       "Progress and warnings go to stderr. --backend tcp://HOST:PORT: the robot and camera of a\n"
-      "`gift sim serve SCENE --objects DIR` (same scene; its depth noise); the truth for the figures\n"
+      "`gift sim serve SCENE --objects DIR` (same scene; our --noise/--seed set its camera's noise); the truth for the figures\n"
       "from its free bodies' poses (sim extension) on our copy of the scene.");
   cmd->add_option("scene", args->scene, "MJCF scene (e.g. scenes/clutter.xml)")->required();
   cmd->add_option("--views", args->views,
@@ -351,6 +374,8 @@ void add_perceive_command(CLI::App& root) {
   sim::add_backend_options(cmd, args->backend);
   cmd->callback([args, cmd] {
     args->views_given = cmd->count("--views") > 0;
+    args->noise_given = cmd->count("--noise") > 0;
+    args->seed_given = cmd->count("--seed") > 0;
     run_perceive(*args);
   });
 }

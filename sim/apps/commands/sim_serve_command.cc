@@ -72,6 +72,13 @@ void run_sim_serve(const SimServeArgs& args) {
     ro.depth_noise.seed = args.noise_seed;
     const sim::ModelPtr model =
         options.objects_dir.empty() ? sim::load_mjcf_file(args.scene) : sim::load_scene(args.scene, options.objects_dir);
+    // sim.depth_noise (a client's `gift perceive --noise --seed`): the same robot with that noise.
+    options.remake_robot = [model, ro](const sim::DepthNoiseOptions& noise) {
+      sim::MujocoRobotOptions o = ro;
+      o.depth_noise.enabled = noise.enabled;
+      o.depth_noise.seed = noise.seed;
+      return std::make_unique<sim::MujocoRobot>(model, o);
+    };
     served = std::make_unique<sim::RobotServer>(std::make_unique<sim::MujocoRobot>(model, ro), options);
   }
   sim::RobotServer& server = *served;
@@ -126,7 +133,7 @@ void add_sim_serve_command(CLI::App& sim) {
                   "unset: no sim.trial");
   cmd->add_option("--objects", args->options.objects_dir,
                   "generated objects directory (<build>/objects): for trials, and the plain SCENE's meshes");
-  cmd->add_option("--noise", args->noise, "plain SCENE: depth noise on|off (as gift perceive)")->capture_default_str();
+  cmd->add_option("--noise", args->noise, "plain SCENE: depth noise on|off (as gift perceive) until a client sets its own")->capture_default_str();
   cmd->add_option("--noise-seed", args->noise_seed, "plain SCENE: depth noise seed (as gift perceive --seed)")
       ->capture_default_str();
   cmd->add_option("--bind", args->options.bind, "ZeroMQ endpoint; tcp://127.0.0.1:* picks a free port")

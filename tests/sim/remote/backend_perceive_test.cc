@@ -2,7 +2,9 @@
 // scenes/clutter.xml --objects DIR`: the wrist-camera scan through depth
 // frames over the wire, the truth from the served free bodies (sim.placed)
 // on the client's copy of the scene; the figures JSON equals the in-process
-// one except wall times. Renders with OSMesa (not `fast`), ~20 s.
+// one except wall times, also with another noise seed on the server (the
+// client's --noise/--seed are forwarded, sim.depth_noise). Renders with
+// OSMesa (not `fast`), ~20 s.
 #include <unistd.h>
 
 #include <filesystem>
@@ -43,7 +45,9 @@ TEST(BackendPerceive, CameraScanThroughTheServerMatchesInProcess) {
   const std::string args = "perceive " + scene + " --objects " + objects_dir() + " --json ";
   const auto local = run_gift(args + tmp("local.json"));
   ASSERT_EQ(local.exit_code, 0) << local.err;
-  ServerProcess server(GIFT_BIN, {scene, "--objects", objects_dir(), "--bind", "tcp://127.0.0.1:*", "--keys", keys});
+  // Another noise seed on the server: the client's --seed (default 1) must reach its camera (sim.depth_noise).
+  ServerProcess server(GIFT_BIN, {scene, "--objects", objects_dir(), "--noise-seed", "7", "--bind", "tcp://127.0.0.1:*",
+                                  "--keys", keys});
   const auto remote = run_gift(args + tmp("remote.json") + " --backend " + server.endpoint() + " --keys " + keys);
   ASSERT_EQ(remote.exit_code, 0) << remote.err;
   const json a = json::parse(read_file(tmp("local.json")));

@@ -4,8 +4,8 @@
 // gives the in-process result: the same verdict, figures, selection,
 // goals and final robot state (bit-identical JSON except wall times).
 // Also: a plain `gift sim serve SCENE` refuses scored trials with a reason,
-// `gift run --jobs 2` with an endpoint and `gift demo record --backend
-// ENDPOINT` (sim-only) are refused. Not `fast`
+// `gift run --jobs 2` with an endpoint and `gift demo record --backend`
+// to nobody are refused. Not `fast`
 // (processes, two imitations of ~10 s each). And `gift bench backend`, small.
 #include <unistd.h>
 
@@ -111,11 +111,14 @@ TEST(BackendTrial, RunRefusesParallelJobsOnOneEndpoint) {
   EXPECT_NE(r.err.find("--jobs"), std::string::npos) << r.err;
   const auto bad = run_gift("imitate " + d4_skill() + " " + kScenario + " --object button_boxes_02 --backend sim2");
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
-  // Kinesthetic teaching is simulator-side: a clear sim-only error, nothing written.
-  const auto demo = run_gift("demo record " + kScenario + " --out " + tmp("never.json") + " --backend tcp://127.0.0.1:1");
+  // A demonstration through an endpoint nobody serves: a clear error naming it, nothing written.
+  const auto demo = run_gift("demo record " + kScenario + " --out " + tmp("never/d4.json") + " --backend tcp://127.0.0.1:1");
   EXPECT_EQ(demo.exit_code, 2) << demo.err;
-  EXPECT_NE(demo.err.find("sim-only"), std::string::npos) << demo.err;
-  EXPECT_FALSE(fs::exists(tmp("never.json")));
+  EXPECT_NE(demo.err.find("tcp://127.0.0.1:1"), std::string::npos) << demo.err;
+  EXPECT_FALSE(fs::exists(tmp("never")));
+  const auto bogus = run_gift("demo record " + kScenario + " --out " + tmp("never/d4.json") + " --backend sim2");
+  EXPECT_EQ(bogus.exit_code, 2) << bogus.err;
+  EXPECT_NE(bogus.err.find("neither sim nor"), std::string::npos) << bogus.err;
 }
 
 // `gift bench backend` end to end, small: it prints the imitation overhead
