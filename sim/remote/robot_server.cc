@@ -432,10 +432,12 @@ struct RobotServer::Impl {
     TeachOptions o = person;
     o.rate_hz = rate_hz;
     o.max_duration_s = max_s;
-    // The teaching model's clock starts at 0: pace from there.
-    job_wall0 = Clock::now();
-    job_sim0 = 0.0;
-    o.before_step = [this](const mjModel*, mjData* d) { pre_step(d); };
+    // Pace from the teaching model's first step (loading it takes a while).
+    bool anchored = false;
+    o.before_step = [this, &anchored](const mjModel*, mjData* d) {
+      if (!anchored) job_wall0 = Clock::now(), job_sim0 = d->time, anchored = true;
+      pre_step(d);
+    };
     o.on_sample = [this](const Demonstration& dm) {
       gift::remote::TeachSample x;
       x.t_s = dm.poses.back().t_s;
@@ -495,7 +497,15 @@ struct RobotServer::Impl {
     DepthNoiseOptions n;
     n.enabled = h["enabled"].get<bool>();
     n.seed = h["seed"].get<uint64_t>();
+    // The same model: keep the robot (start() restarts its noise stream from the seed).
+    if (n.enabled == options.plain_noise.enabled && n.seed == options.plain_noise.seed) {
+      hold = nullptr;
+      robot->stop();
+      return;
+    }
     std::unique_ptr<MujocoRobot> next = options.remake_robot(n);
+    options.plain_noise.enabled = n.enabled;
+    options.plain_noise.seed = n.seed;
     hold = nullptr;
     install_hooks(*next);
     robot = next.get();

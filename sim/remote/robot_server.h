@@ -66,6 +66,10 @@ struct RobotServerOptions {
   // Plain scene: the served robot again with another depth noise model
   // (sim.depth_noise); unset: sim.depth_noise is refused as unsupported.
   std::function<std::unique_ptr<MujocoRobot>(const DepthNoiseOptions&)> remake_robot;
+  // The served plain robot's noise (enabled, seed): a sim.depth_noise asking
+  // for these keeps the robot (and its warm camera: the first capture of a
+  // new one sets up its GL context).
+  DepthNoiseOptions plain_noise;
 };
 
 struct RobotServerStats {

@@ -79,6 +79,7 @@ void run_sim_serve(const SimServeArgs& args) {
       o.depth_noise.seed = noise.seed;
       return std::make_unique<sim::MujocoRobot>(model, o);
     };
+    options.plain_noise = ro.depth_noise;
     served = std::make_unique<sim::RobotServer>(std::make_unique<sim::MujocoRobot>(model, ro), options);
   }
   sim::RobotServer& server = *served;

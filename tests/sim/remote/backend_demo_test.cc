@@ -144,15 +144,15 @@ TEST(BackendDemo, SamplesStreamWhileTheRobotTeachesInRobotTime) {
   std::unique_ptr<DemoSession> session = make_remote_demo_session(server.endpoint(), co, spec, person);
   ASSERT_TRUE(session->world().robot().start().ok());
   TeachOptions o;
-  o.max_duration_s = 0.8;  // a part of the path: 81 samples at 100 Hz
+  o.max_duration_s = 0.8;  // a part of the path: 80 samples at 100 Hz (t = 0 .. 0.79 s)
   int progress_calls = 0;
   o.progress = [&](double, double) { ++progress_calls; };
   // The session's teach is what `demo record` uses; the raw stream below.
   const TeachResult t = session->teach(o, "label");
   ASSERT_TRUE(t.status.ok()) << t.status.message();
-  ASSERT_EQ(t.demo.poses.size(), 81u);
+  ASSERT_EQ(t.demo.poses.size(), 80u);
   for (size_t i = 0; i < t.demo.poses.size(); ++i) EXPECT_EQ(t.demo.poses[i].t_s, double(i) / 100.0) << i;
-  EXPECT_EQ(t.demo.gripper_width_m.size(), 81u);
+  EXPECT_EQ(t.demo.gripper_width_m.size(), 80u);
   EXPECT_EQ(t.demo.events.size(), 1u);  // "gripper close" at 0.5 s
   EXPECT_EQ(t.demo.source, "forward kinematics of site 'tcp'");
 
@@ -164,7 +164,7 @@ TEST(BackendDemo, SamplesStreamWhileTheRobotTeachesInRobotTime) {
   EXPECT_GE(rec.stream_fetches, 3) << "0.8 s at real time, a fetch every 50 ms";
   EXPECT_GE(batch_ends.size(), 2u);
   EXPECT_EQ(rec.reply.value("end", std::string()), "max_duration");
-  ASSERT_EQ(rec.samples.size(), 81u);
+  ASSERT_EQ(rec.samples.size(), 80u);
   // The same physics again (each teach starts the person from the demo scene's initial state).
   for (size_t i = 0; i < rec.samples.size(); ++i) {
     EXPECT_EQ(rec.samples[i].X_WG.coeffs(), t.demo.poses[i].X_WG.coeffs()) << i;

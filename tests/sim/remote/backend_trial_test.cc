@@ -112,7 +112,8 @@ TEST(BackendTrial, RunRefusesParallelJobsOnOneEndpoint) {
   const auto bad = run_gift("imitate " + d4_skill() + " " + kScenario + " --object button_boxes_02 --backend sim2");
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
   // A demonstration through an endpoint nobody serves: a clear error naming it, nothing written.
-  const auto demo = run_gift("demo record " + kScenario + " --out " + tmp("never/d4.json") + " --backend tcp://127.0.0.1:1");
+  const auto demo = run_gift("demo record " + kScenario + " --out " + tmp("never/d4.json") +
+                             " --backend tcp://127.0.0.1:1 --keys " + keys_dir());
   EXPECT_EQ(demo.exit_code, 2) << demo.err;
   EXPECT_NE(demo.err.find("tcp://127.0.0.1:1"), std::string::npos) << demo.err;
   EXPECT_FALSE(fs::exists(tmp("never")));
