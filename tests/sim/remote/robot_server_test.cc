@@ -560,5 +560,95 @@ TEST(RemoteRobot, BadEndpointAndMissingKeysAreInputErrors) {
   EXPECT_THROW(gift::remote::RemoteRobot("tcp://127.0.0.1:1", c), gift::InputError) << "nobody listens";
 }
 
+// sim.depth_noise (what `gift perceive --backend` sends first): the served
+// plain robot is rebuilt with the client's noise model and served, unless it
+// already has it; bad fields and servers that cannot rebuild refuse. The
+// rebuilt robot's renderer here writes its seed into the pixels.
+TEST(RobotServer, DepthNoiseRequestRebuildsTheServedRobotOnlyWhenItChanges) {
+  const ModelPtr model = load_mjcf_file(kScene);
+  int rebuilt = 0;
+  RobotServerOptions o;
+  o.plain_noise.enabled = true;
+  o.plain_noise.seed = 1;
+  o.remake_robot = [&](const DepthNoiseOptions& noise) {
+    ++rebuilt;
+    MujocoRobotOptions ro;
+    ro.depth_noise = noise;
+    auto r = std::make_unique<MujocoRobot>(model, ro);
+    const float mark = noise.enabled ? float(noise.seed) : -1.0f;
+    r->set_depth_renderer([mark](const mjModel*, mjData*, gift::DepthImage& image) {
+      image.intrinsics.width = 2, image.intrinsics.height = 2;
+      image.intrinsics.fx = image.intrinsics.fy = 100.0, image.intrinsics.cx = image.intrinsics.cy = 1.0;
+      image.depth_m.assign(4, mark);
+      return Status::Ok();
+    });
+    return r;
+  };
+  ServerThread server(o);
+  gift::remote::RemoteRobot robot(server.endpoint(), client_options());
+  const auto noise = [&](nlohmann::json header) {
+    Message q, r;
+    q.type = uint16_t(MessageType::kSimDepthNoise);
+    q.header = std::move(header);
+    const Status s = robot.call(q, r, 5.0);
+    return s.ok() ? gift::remote::get_status(r.header) : s;
+  };
+  ASSERT_TRUE(noise({{"enabled", true}, {"seed", 1}}).ok());
+  EXPECT_EQ(rebuilt, 0);  // the noise it has: kept
+  ASSERT_TRUE(noise({{"enabled", true}, {"seed", 42}}).ok());
+  EXPECT_EQ(rebuilt, 1);
+  gift::DepthImage image;
+  EXPECT_FALSE(robot.capture_depth(image).ok()) << "rebuilt robots are not started";
+  ASSERT_TRUE(robot.start().ok());
+  ASSERT_TRUE(robot.capture_depth(image).ok());
+  EXPECT_EQ(image.depth_m, std::vector<float>(4, 42.0f));  // the new robot serves
+  ASSERT_TRUE(noise({{"enabled", false}, {"seed", 42}}).ok());
+  EXPECT_EQ(rebuilt, 2);
+  ASSERT_TRUE(noise({{"enabled", false}, {"seed", 42}}).ok());
+  EXPECT_EQ(rebuilt, 2);
+  for (const nlohmann::json& bad : {nlohmann::json{{"seed", 3}}, nlohmann::json{{"enabled", 1}, {"seed", 3}},
+                                    nlohmann::json{{"enabled", true}, {"seed", -3}},
+                                    nlohmann::json{{"enabled", true}, {"seed", "3"}}}) {
+    const Status s = noise(bad);
+    EXPECT_NE(s.message().find("bad_field"), std::string::npos) << bad.dump() << ": " << s.message();
+  }
+  EXPECT_EQ(rebuilt, 2);
+  // A server that cannot rebuild its robot says so.
+  ServerThread plain;
+  gift::remote::RemoteRobot other(plain.endpoint(), client_options());
+  Message q, r;
+  q.type = uint16_t(MessageType::kSimDepthNoise);
+  q.header = {{"enabled", true}, {"seed", 5}};
+  const Status s = other.call(q, r, 5.0);
+  EXPECT_NE(s.message().find("unsupported"), std::string::npos) << s.message();
+}
+
+// teach_samples is served at once also with no recording, and `teach`
+// without a simulated person (no sim.teach) is refused with the reason.
+TEST(RobotServer, TeachNeedsAPersonAndSamplesAnswerAtOnce) {
+  ServerThread server;
+  gift::remote::RemoteRobot robot(server.endpoint(), client_options());
+  EXPECT_EQ(robot.welcome().value("teach", 0), gift::remote::kTeachVersion);
+  ASSERT_TRUE(robot.start().ok());
+  gift::remote::TeachRecording rec;
+  const Status s = robot.teach({}, rec);
+  EXPECT_NE(s.message().find("unsupported"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("sim.teach"), std::string::npos) << s.message();
+  EXPECT_TRUE(rec.samples.empty());
+  gift::remote::TeachRequest bad;
+  bad.rate_hz = -1.0;
+  EXPECT_EQ(robot.teach(bad, rec).code, StatusCode::kInvalidArgument);
+  Message q, r;
+  q.type = uint16_t(MessageType::kTeachSamples);
+  q.header = {{"from", 0}};
+  ASSERT_TRUE(robot.call(q, r, 5.0).ok());
+  size_t from = 99;
+  EXPECT_TRUE(gift::remote::get_teach_samples(r, from).empty());
+  EXPECT_EQ(from, 0u);
+  EXPECT_EQ(r.header["running"], false);
+  gift::RobotState state;
+  EXPECT_TRUE(robot.read_state(state).ok());  // still serving
+}
+
 }  // namespace
 }  // namespace sim
