@@ -147,7 +147,9 @@ Status RemoteRobot::call(Message& request, Message& reply, double silence_timeou
                                                std::chrono::duration<double>(options_.heartbeat_interval_s));
   bool sent = false, handshaken = false;
   uint64_t side_seq = 0;  // the outstanding side request (0: none)
-  Clock::time_point next_side = t0;
+  Clock::time_point next_side =  // the first fetch one interval after the request
+      t0 + (side ? std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(side->interval_s))
+                 : Clock::duration::zero());
   std::string frame;
   for (;;) {
     if (!sent) {
@@ -400,9 +402,9 @@ Status RemoteRobot::teach(const TeachRequest& request, TeachRecording& out,
   if (!s.ok()) return s;
   out.reply = reply.header;
   s = get_status(reply.header);
-  // The rest of the samples (also after a failed teach: what was recorded).
-  const size_t total = reply.header.value("samples", size_t(0));
-  while (out.samples.size() < total && stream_error.empty()) {
+  // The rest of the samples (also after a teach the robot aborted: what it
+  // recorded), until a batch comes back empty with the teach over.
+  for (;;) {
     Message q, r;
     q.type = uint16_t(MessageType::kTeachSamples);
     q.header = {{"from", out.samples.size()}};
@@ -410,10 +412,12 @@ Status RemoteRobot::teach(const TeachRequest& request, TeachRecording& out,
     const Status f = call(q, r, options_.link_timeout_s);
     if (!f.ok()) return f;
     append(r);
-    if (out.samples.size() == before) {
-      stream_error = "teach_samples from " + std::to_string(before) + " returned nothing of " + std::to_string(total);
-    }
+    if (!stream_error.empty()) break;
+    if (out.samples.size() == before && !(r.header.contains("running") && r.header["running"] == true)) break;
   }
+  const json& n = reply.header.contains("samples") ? reply.header["samples"] : json();
+  if (s.ok() && (!n.is_number_unsigned() || n.get<uint64_t>() != out.samples.size()))
+    stream_error = "the teach reply says " + n.dump() + " samples, we received " + std::to_string(out.samples.size());
   try {
     if (reply.header.contains("events")) out.events = teach_events_from_json(reply.header["events"]);
   } catch (const ProtocolError& e) {

@@ -130,8 +130,8 @@ void add_sim_serve_command(CLI::App& sim) {
   cmd->add_option("--object", args->object, "--scenario: the test object")->capture_default_str();
   cmd->add_option("--seed", args->seed, "--scenario: placement seed")->capture_default_str();
   cmd->add_option("--scenarios", args->options.scenarios_dir,
-                  "directory where sim.trial resolves scenario names (NAME.yaml); default: --scenario's directory; "
-                  "unset: no sim.trial");
+                  "directory where sim.trial and sim.teach (gift imitate / demo record --backend) resolve scenario "
+                  "names (NAME.yaml); default: --scenario's directory; unset: neither");
   cmd->add_option("--objects", args->options.objects_dir,
                   "generated objects directory (<build>/objects): for trials, and the plain SCENE's meshes");
   cmd->add_option("--noise", args->noise, "plain SCENE: depth noise on|off (as gift perceive) until a client sets its own")->capture_default_str();

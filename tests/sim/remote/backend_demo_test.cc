@@ -235,5 +235,34 @@ TEST(BackendDemo, BadTeachRequestsAreRefusedAndTheServerServes) {
   EXPECT_TRUE(robot.read_state(state).ok());
 }
 
+// The server's side of a lost client: a client that neither heartbeats nor
+// fetches is silent; the server ends the teach within its client timeout
+// (0.2 s), the arm holds, and what was recorded is still served afterwards.
+TEST(BackendDemo, SilentClientEndsTheTeachAndTheRecordingIsKept) {
+  ServerProcess server(GIFT_BIN, server_args({"--real-time", "1"}));
+  gift::remote::ClientOptions co;
+  co.keys_dir = keys_dir();
+  co.heartbeat_interval_s = 20.0;  // silent while it waits...
+  co.link_timeout_s = 30.0;        // ...and patient
+  const ScenarioSpec spec = load_scenario(kScenario);
+  {
+    std::unique_ptr<DemoSession> session = make_remote_demo_session(server.endpoint(), co, spec, TeachOptions{});
+  }
+  gift::remote::RemoteRobot robot(server.endpoint(), co);
+  gift::remote::TeachRecording rec;
+  gift::remote::TeachRequest request;
+  request.stream_interval_s = 20.0;  // no teach_samples while teaching either
+  const auto t0 = std::chrono::steady_clock::now();
+  const gift::Status s = robot.teach(request, rec);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("went silent"), std::string::npos) << s.message();
+  EXPECT_LT(wall_s, 6.0);  // not the 9 s path at real time
+  EXPECT_GT(rec.samples.size(), 5u);    // fetched after the abort: nothing recorded is lost
+  EXPECT_LT(rec.samples.size(), 600u);
+  EXPECT_EQ(rec.stream_fetches, 0);
+  EXPECT_TRUE(server.running());
+}
+
 }  // namespace
 }  // namespace sim
