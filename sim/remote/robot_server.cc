@@ -270,7 +270,7 @@ struct RobotServer::Impl {
       }
       refuse(identity, m.seq, ProtocolErrorCode::kBusy,
              std::string("robot busy with ") + gift::remote::to_string(MessageType(busy_type)) +
-                 "; only heartbeat, hello and stop are served meanwhile",
+                 "; only heartbeat, hello, stop and teach_samples are served meanwhile",
              StatusCode::kNotReady);
       return;
     }

@@ -11,7 +11,7 @@
 //    error reply, and hands the schema's commands to
 //  - the robot thread, which runs them on the MujocoRobot one at a time.
 // So heartbeats are answered while a long motion or a depth render runs.
-// While a command runs, only heartbeat, hello and stop are served; others
+// While a command runs, only heartbeat, hello, stop and teach_samples are served; others
 // get a "busy" error. A stop aborts the running motion.
 //
 // Holding still: during a command the network thread watches the client
