@@ -11,7 +11,7 @@
 //    error reply, and hands the schema's commands to
 //  - the robot thread, which runs them on the MujocoRobot one at a time.
 // So heartbeats are answered while a long motion or a depth render runs.
-// While a command runs, only heartbeat, hello and stop are served; others
+// While a command runs, only heartbeat, hello, stop and teach_samples are served; others
 // get a "busy" error. A stop aborts the running motion.
 //
 // Holding still: during a command the network thread watches the client
@@ -27,6 +27,12 @@
 // the physics is the in-process physics); sim.verdict / sim.placed answer
 // from the trial's judge and scene. A plain scene (no trial) serves
 // sim.hold_objects only; the others get an "unsupported" error reply.
+// sim.teach serves a scenario's demo scene (sim/pipeline/demo_record.h,
+// MujocoDemo) whose simulated hand is the person of the teach mode: `teach`
+// runs the kinesthetic teacher on the robot thread and streams its samples
+// (recorded at rate_hz in simulated time) to teach_samples requests, which
+// the network thread answers at once, also while the teach runs.
+// sim.depth_noise rebuilds a plain scene's robot with another noise model.
 #pragma once
 
 #include <atomic>
@@ -57,6 +63,13 @@ struct RobotServerOptions {
   // scenarios_dir/<name>.yaml, the objects under objects_dir.
   std::string scenarios_dir;                    // "": sim.trial is refused as unsupported
   std::string objects_dir;                      // generated objects (<build>/objects)
+  // Plain scene: the served robot again with another depth noise model
+  // (sim.depth_noise); unset: sim.depth_noise is refused as unsupported.
+  std::function<std::unique_ptr<MujocoRobot>(const DepthNoiseOptions&)> remake_robot;
+  // The served plain robot's noise (enabled, seed): a sim.depth_noise asking
+  // for these keeps the robot (and its warm camera: the first capture of a
+  // new one sets up its GL context).
+  DepthNoiseOptions plain_noise;
 };
 
 struct RobotServerStats {
