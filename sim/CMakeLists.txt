@@ -14,6 +14,9 @@ add_library(sim STATIC
   camera/depth_noise.cc
   camera/point_cloud.cc
   scenario/table1.cc
+  viz/image.cc
+  viz/mesh_raster.cc
+  viz/function_figure.cc
   remote/robot_server.cc
   remote/robot_factory.cc
   remote/server_process.cc
@@ -46,6 +49,9 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 target_link_libraries(sim PRIVATE PkgConfig::OSMESA ${OpenCV_LIBS})
 target_include_directories(sim PRIVATE ${OpenCV_INCLUDE_DIRS})
+# sim/viz (table1 --images): captions and the colour bar are drawn with imgproc.
+find_package(OpenCV REQUIRED COMPONENTS imgproc)
+target_link_libraries(sim PRIVATE ${OpenCV_LIBS})
 
 add_executable(gift_cli
   apps/main.cc
