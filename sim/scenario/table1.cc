@@ -4,16 +4,22 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "gift/core/error.h"
+#include "gift/fmap/point_map.h"
 #include "gift/fmap/transfer.h"
+#include "gift/mesh/mesh_geometry.h"
 #include "gift/objects/ground_truth.h"
 #include "gift/objects/object_catalog.h"
 #include "gift/objects/object_category.h"
 #include "gift/objects/object_files.h"
 #include "gift/spectral/eigenbasis.h"
+#include "sim/viz/function_figure.h"
 
 namespace sim {
 namespace {
@@ -23,6 +29,7 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
+double process_cpu_s() { return double(std::clock()) / CLOCKS_PER_SEC; }  // all threads
 
 int basis_size(const gift::MapPipelineOptions& map) { return std::max(map.k0, map.k_final); }
 
@@ -45,11 +52,70 @@ const gift::DemoFunction* find_primary(const std::vector<gift::DemoFunction>& fu
   return nullptr;
 }
 
+// A demo -> target map as Table I uses it (see table1.h, Map and Selection).
+struct TargetMap {
+  std::vector<int> dst_to_src;  // target vertex -> demo vertex
+  Eigen::MatrixXd C;            // k_final x k_final (functional-map transfer)
+  double score = 0, score_spectral = 0, selection = 0;
+  gift::MapTimings timings;
+  gift::LaplaceBasis src_basis, dst_basis;
+};
+
+// full = false: only what the selection score needs (descriptors: no ZoomOut).
+TargetMap map_to_target(const gift::GeneratedObject& demo, const gift::LaplaceBasis& demo_basis,
+                        const gift::GeneratedObject& target, gift::LaplaceBasis target_basis,
+                        const Table1Options& options, bool full) {
+  TargetMap m;
+  if (options.init == MapInit::kDescriptors) {
+    gift::MapPipelineOptions o = options.map;
+    if (!full) o.k_final = o.k0;  // R(C) is read at k0: no ZoomOut needed
+    gift::MapPipelineResult r = gift::estimate_map_from_bases(
+        demo_basis.truncated(std::max(o.k0, o.k_final)), std::move(target_basis), o, &demo.mesh, &target.mesh);
+    m.dst_to_src = std::move(r.dst_to_src);
+    m.C = std::move(r.C);
+    m.score = r.score;
+    m.score_spectral = r.score_spectral;
+    m.selection = r.score_spectral;
+    m.timings = r.timings;
+    m.src_basis = std::move(r.src_basis);
+    m.dst_basis = std::move(r.dst_basis);
+    return m;
+  }
+  const int k = basis_size(options.map);
+  gift::check_basis_matches(demo_basis, demo.mesh.num_vertices(), demo.mesh.name);
+  gift::check_basis_matches(target_basis, target.mesh.num_vertices(), target.mesh.name);
+  if (demo_basis.size() < k || target_basis.size() < k)
+    throw gift::InputError("bases of '" + demo.name + "' -> '" + target.name + "'",
+                           "have fewer than the " + std::to_string(k) + " eigenpairs the map needs");
+  const auto t0 = Clock::now();
+  m.src_basis = demo_basis.truncated(k);
+  m.dst_basis = std::move(target_basis);
+  gift::AlignedMapOptions ao = options.aligned;
+  ao.zoomout.k_final = options.map.k_final;
+  ao.k_init = std::min(ao.k_init, options.map.k_final);
+  m.dst_to_src = gift::aligned_point_map(demo.mesh, m.src_basis, target.mesh, m.dst_basis, ao).dst_to_src;
+  m.timings.zoomout_s = seconds_since(t0);
+  const int k0 = options.map.k0;
+  const Eigen::MatrixXd C0 = gift::functional_map_from_point_map(m.dst_to_src, m.src_basis, m.dst_basis, k0, k0);
+  m.score = gift::selection_score(C0, options.map.score);
+  m.score_spectral =
+      gift::selection_score_spectral(C0, m.src_basis.eigenvalues, m.dst_basis.eigenvalues, options.map.score);
+  m.selection = m.score;  // the imitation's "aligned_score"
+  if (full && options.transfer == TransferMethod::kFunctionalMap) {
+    const int kf = options.map.k_final;
+    m.C = gift::functional_map_from_point_map(m.dst_to_src, m.src_basis, m.dst_basis, kf, kf);
+  }
+  m.timings.total_s = seconds_since(t0);
+  return m;
+}
+
 FunctionScore score_function(const gift::GeneratedObject& demo, const gift::GeneratedObject& test,
                              const Eigen::VectorXd& f_demo, const Eigen::VectorXd& g_test) {
   FunctionScore s;
   const Eigen::VectorXd gt = gift::carry_function(demo, test, f_demo);
   s.abs_error = (g_test - gt).cwiseAbs();
+  s.transferred = g_test;
+  s.truth = gt;
   s.mae = gift::mean_absolute_error(g_test, gt);
   int best = 0;
   s.mae_symmetric = gift::symmetric_mean_absolute_error(demo, test, f_demo, g_test, &best);
@@ -77,7 +143,84 @@ Stat pooled(const std::vector<const FunctionScore*>& scores, bool symmetric) {
   return st;
 }
 
+// Creates the directory and checks that a file can be written in it, so a
+// bad --images fails before minutes of maps.
+void check_images_dir(const std::string& dir) {
+  const std::string input = "--images '" + dir + "'";
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw gift::InputError(input, "cannot be created as a directory", "give a writable directory");
+  const std::filesystem::path probe = std::filesystem::path(dir) / ".table1_write_probe";
+  {
+    std::ofstream out(probe);
+    out << "probe\n";
+    if (!out) throw gift::InputError(input, "is not writable", "give a writable directory");
+  }
+  std::filesystem::remove(probe, ec);
+}
+
+// +1 (view from above) or -1 (from below): the side from which more of f is
+// seen, by sum_i a_i f_i max(0, n_i . e) over the two view directions.
+double view_side(const gift::TriangleMesh& mesh, const Eigen::VectorXd& f, const ViewOptions& view) {
+  const Eigen::MatrixX3d n = gift::vertex_normals(mesh);
+  const Eigen::VectorXd a = gift::lumped_vertex_areas(mesh);
+  const double az = view.azimuth_deg * M_PI / 180.0, el = std::abs(view.elevation_deg) * M_PI / 180.0;
+  double seen[2] = {0.0, 0.0};
+  for (int side = 0; side < 2; ++side) {
+    const Eigen::Vector3d e(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                            (side ? -1.0 : 1.0) * std::sin(el));
+    for (int i = 0; i < mesh.num_vertices(); ++i) seen[side] += a[i] * f[i] * std::max(0.0, n.row(i).dot(e));
+  }
+  return seen[1] > seen[0] ? -1.0 : 1.0;
+}
+
 }  // namespace
+
+void write_transfer_figure(const std::string& path, const std::string& skill,
+                           const gift::GeneratedObject& demo, const gift::GeneratedObject& test,
+                           const gift::DemoFunction& rif, const gift::DemoFunction* eif,
+                           const TransferRecord& record, const Table1Options& options) {
+  ViewOptions view;
+  view.width_px = view.height_px = options.image_panel_px;
+  std::vector<std::pair<const gift::DemoFunction*, const FunctionScore*>> rows = {{&rif, &record.rif}};
+  if (eif && record.has_eif) rows.push_back({eif, &record.eif});
+  // One figure per view side so that every row is seen from its side; rows
+  // are rendered separately and stacked.
+  std::vector<Image> parts;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const gift::DemoFunction& f = *rows[k].first;
+    const FunctionScore& score = *rows[k].second;
+    FigureOptions fo;
+    fo.view = view;
+    const double side = view_side(demo.mesh, f.values, view);
+    fo.view.elevation_deg = side * std::abs(view.elevation_deg);
+    if (k == 0) {
+      fo.title = skill + " " + gift::category_info(demo.category).name + ": " + demo.name + " -> " + test.name + " (" +
+                 test.shape + "); map " + (options.init == MapInit::kAligned ? "aligned" : "descriptors") + ", " +
+                 (options.transfer == TransferMethod::kPointMap ? "point-map" : "functional-map") + " transfer";
+    }
+    char caption[200];
+    std::snprintf(caption, sizeof caption, "%s: MAE %.3f (symmetry-aware %.3f), seen from %s", f.name.c_str(),
+                  score.mae, score.mae_symmetric, side > 0 ? "above" : "below");
+    FigureRow row;
+    row.caption = caption;
+    row.panels = {{&demo.mesh, f.values, "demo " + demo.name},
+                  {&test.mesh, score.transferred, "transferred to " + test.name},
+                  {&test.mesh, score.truth, "ground truth"}};
+    parts.push_back(function_figure({row}, fo));
+  }
+  int height = 0;
+  for (const Image& p : parts) height += p.height;
+  Image out(parts.front().width, height, view.background);
+  int y0 = 0;
+  for (const Image& p : parts) {
+    for (int y = 0; y < p.height; ++y)
+      for (int x = 0; x < p.width && x < out.width; ++x) out.set(x, y0 + y, p.pixel(x, y));
+    y0 += p.height;
+  }
+  write_png(out, path);
+}
 
 const std::vector<PaperRow>& paper_table1() {
   static const std::vector<PaperRow> rows = {
@@ -100,11 +243,11 @@ TransferRecord evaluate_transfer(const gift::GeneratedObject& demo,
   r.has_eif = eif != nullptr;
 
   const auto t0 = Clock::now();
+  const double cpu0 = process_cpu_s();
   gift::LaplaceBasis test_basis =
       gift::compute_laplace_basis(test.mesh, basis_size(options.map), options.map.eigen);
   const double basis_s = seconds_since(t0);
-  const gift::MapPipelineResult map = gift::estimate_map_from_bases(
-      demo_basis, std::move(test_basis), options.map, &demo.mesh, &test.mesh);
+  const TargetMap map = map_to_target(demo, demo_basis, test, std::move(test_basis), options, true);
 
   Eigen::MatrixXd f(demo.mesh.num_vertices(), r.has_eif ? 2 : 1);
   f.col(0) = rif.values;
@@ -119,10 +262,12 @@ TransferRecord evaluate_transfer(const gift::GeneratedObject& demo,
             .cwiseMin(1.0);
   }
   r.time_s = seconds_since(t0);
+  r.time_cpu_s = process_cpu_s() - cpu0;
   r.timings = map.timings;
   r.timings.basis_s = basis_s;
   r.score = map.score;
   r.score_spectral = map.score_spectral;
+  r.selection = map.selection;
 
   r.rif = score_function(demo, test, rif.values, g.col(0));
   if (r.has_eif) r.eif = score_function(demo, test, eif->values, g.col(1));
@@ -131,7 +276,7 @@ TransferRecord evaluate_transfer(const gift::GeneratedObject& demo,
 
 void aggregate(SkillResult& skill) {
   std::vector<const FunctionScore*> rif, eif, both;
-  double time = 0.0;
+  double time = 0.0, cpu = 0.0;
   for (const TransferRecord& r : skill.objects) {
     rif.push_back(&r.rif);
     both.push_back(&r.rif);
@@ -140,8 +285,10 @@ void aggregate(SkillResult& skill) {
       both.push_back(&r.eif);
     }
     time += r.time_s;
+    cpu += r.time_cpu_s;
   }
   skill.time_s_mean = skill.objects.empty() ? 0.0 : time / skill.objects.size();
+  skill.time_cpu_s_mean = skill.objects.empty() ? 0.0 : cpu / skill.objects.size();
   for (bool symmetric : {false, true}) {
     Stat& s_rif = symmetric ? skill.rif_symmetric : skill.rif;
     Stat& s_eif = symmetric ? skill.eif_symmetric : skill.eif;
@@ -164,6 +311,11 @@ Table1Result run_table1(const Table1Options& options, const Progress& progress) 
       options.transfer == TransferMethod::kPointMap ? "point map" : "functional map";
   result.k0 = options.map.k0;
   result.k_final = options.map.k_final;
+  result.init = options.init == MapInit::kAligned ? "aligned" : "descriptors";
+  result.selection_score = options.init == MapInit::kAligned
+                               ? "R(C) at k0 (index band) of the final point map's functional map"
+                               : "spectral-band R(C) of the fitted map at k0";
+  if (!options.images_dir.empty()) check_images_dir(options.images_dir);
 
   // Distractor bases at k0, shared by all skills (selection only).
   std::vector<gift::GeneratedObject> distractors;
@@ -179,8 +331,9 @@ Table1Result run_table1(const Table1Options& options, const Progress& progress) 
     for (size_t i = 0; i < distractors.size(); ++i) {
       say("basis of distractor " + distractors[i].name + " (" + std::to_string(i + 1) + "/" +
           std::to_string(distractors.size()) + ")");
-      distractor_bases.push_back(
-          gift::compute_laplace_basis(distractors[i].mesh, options.map.k0, options.map.eigen));
+      // Descriptors: R(C) at k0 needs k0 eigenpairs; aligned: the ZoomOut's k_final.
+      const int k = options.init == MapInit::kDescriptors ? options.map.k0 : basis_size(options.map);
+      distractor_bases.push_back(gift::compute_laplace_basis(distractors[i].mesh, k, options.map.eigen));
     }
     result.selection_run = true;
   }
@@ -217,29 +370,29 @@ Table1Result run_table1(const Table1Options& options, const Progress& progress) 
       say(skill_name + ": " + demo.name + " -> " + objects[i].name + " (" + std::to_string(i) +
           "/" + std::to_string(n_test) + ")");
       skill.objects.push_back(evaluate_transfer(demo, demo_basis, *rif, eif, objects[i], options));
+      if (!options.images_dir.empty()) {
+        TransferRecord& r = skill.objects.back();
+        r.image = (std::filesystem::path(options.images_dir) / (skill_name + "_" + r.object + ".png")).string();
+        write_transfer_figure(r.image, skill_name, demo, objects[i], *rif, eif, r, options);
+      }
     }
     aggregate(skill);
 
     if (options.selection) {
-      gift::MapPipelineOptions score_only = options.map;
-      score_only.k_final = score_only.k0;  // R(C) is read at k0: no ZoomOut needed
       for (size_t d = 0; d < distractors.size(); ++d) {
-        // Ranked by the spectral-band R(C) (selection_score.h); the index-band
-        // R is kept in the per-object table.
+        say(skill_name + ": selection, " + demo.name + " -> distractor " + distractors[d].name);
         const double distractor_score =
-            gift::estimate_map_from_bases(demo_basis, distractor_bases[d], score_only, &demo.mesh,
-                                          &distractors[d].mesh)
-                .score_spectral;
+            map_to_target(demo, demo_basis, distractors[d], distractor_bases[d], options, false).selection;
         for (const TransferRecord& r : skill.objects) {
           ++result.selection.triples;
           ++skill.selection_triples;
-          if (r.score_spectral > distractor_score) {
+          if (r.selection > distractor_score) {
             ++result.selection.correct;
             ++skill.selection_correct;
           } else {
             char line[256];
             std::snprintf(line, sizeof line, "%s: R(%s) = %.4f <= R(%s) = %.4f", skill_name.c_str(),
-                          r.object.c_str(), r.score_spectral, distractors[d].name.c_str(), distractor_score);
+                          r.object.c_str(), r.selection, distractors[d].name.c_str(), distractor_score);
             result.selection.failures.push_back(line);
           }
         }
@@ -288,7 +441,7 @@ std::string table1_markdown(const Table1Result& result) {
     }
   }
   out << "\n### Per object\n\n| Skill | Object | Shape | Vertices | RIF MAE | EIF MAE | "
-         "Total MAE (sym.) | R(C) index / spectral | Time (s) |\n|---|---|---|---|---|---|---|---|---|\n";
+         "Total MAE (sym.) | R(C) index / spectral | Time (s) | CPU (s) |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const SkillResult& s : result.skills) {
     for (const TransferRecord& r : s.objects) {
       const double total = r.has_eif ? 0.5 * (r.rif.mae + r.eif.mae) : r.rif.mae;
@@ -298,28 +451,42 @@ std::string table1_markdown(const Table1Result& result) {
           << " | " << num(r.rif.mae) << " | " << (r.has_eif ? num(r.eif.mae) : "-") << " | "
           << num(total) << " (" << num(total_sym) << ") | " << num(r.score) << " / "
           << num(r.score_spectral) << " | "
-          << num(r.time_s) << " |\n";
+          << num(r.time_s) << " | " << num(r.time_cpu_s) << " |\n";
     }
   }
   out << "\n";
   if (result.selection_run) {
-    char b[240];
+    char b[400];
     std::snprintf(b, sizeof b,
                   "Selection: %d of %d (demo, test object, distractor) triples rank the test "
-                  "object above the distractor by the spectral-band R(C) (%.1f %%; target >= 95 %%).\n",
-                  result.selection.correct, result.selection.triples,
+                  "object above the distractor by %s (%.1f %%; target >= 95 %%).\n",
+                  result.selection.correct, result.selection.triples, result.selection_score.c_str(),
                   100.0 * result.selection.fraction());
     out << b;
+    for (const SkillResult& s : result.skills) {
+      std::snprintf(b, sizeof b, "- %s: %d of %d\n", s.skill.c_str(), s.selection_correct, s.selection_triples);
+      out << b;
+    }
+    if (!result.selection.failures.empty()) {
+      out << "\nSelection failures (test object at or below a distractor):\n\n";
+      for (const std::string& f : result.selection.failures) out << "- " << f << "\n";
+      out << "\n";
+    }
   }
-  out << "Settings: transfer by " << result.transfer_method << ", k0 = " << result.k0
+  out << "Settings: map " << result.init
+      << (result.init == "aligned" ? " (upright principal axes + ZoomOut, as the imitation)"
+                                   : " (WKS descriptor fit at k0 + ZoomOut, the paper)")
+      << ", transfer by " << result.transfer_method << ", k0 = " << result.k0
       << ", ZoomOut to " << result.k_final
-      << "; time per object = its basis + descriptors + fit + ZoomOut + transfer (demo basis "
-         "cached: ";
+      << "; time per object = its basis + the map + transfer (demo basis cached: ";
   for (size_t i = 0; i < result.skills.size(); ++i) {
     out << (i ? ", " : "") << result.skills[i].skill << " " << num(result.skills[i].demo_basis_s)
         << " s";
   }
-  out << ").\n";
+  out << ").\nMean time per object, wall / process CPU (all threads) s:";
+  for (const SkillResult& s : result.skills)
+    out << " " << s.skill << " " << num(s.time_s_mean) << " / " << num(s.time_cpu_s_mean) << ";";
+  out << " wall time is inflated when the machine is loaded.\n";
   return out.str();
 }
 

@@ -19,10 +19,28 @@
 // the transfer (the demo basis is computed once and cached with the skill,
 // as in the method; its time is reported apart).
 //
+// Map (Table1Options::init):
+//   aligned (default): the map the bench's imitation uses (MatchOptions::init
+//     "aligned", gift/pipeline/aligned_map.h): upright principal-axes initial
+//     point map (both objects stand on the table: z_O is up), its functional
+//     map at k_init, ZoomOut to k_final. Time = test basis + that map.
+//   descriptors: the paper's WKS fit at k0 (map_pipeline.h) + ZoomOut, an
+//     ablation. Time = test basis + descriptors + fit + ZoomOut.
+//
 // Selection: for every (demo, test object, distractor) triple, whether
-// R(C_demo->test) > R(C_demo->distractor) at k0, R the spectral-band score
-// (gift/fmap/selection_score.h) (distractors: the cup, can
-// and box categories).
+// R(demo->test) > R(demo->distractor), R the diagonal-dominance score of a
+// k0 x k0 functional map (gift/fmap/selection_score.h), read from the same
+// map the transfer uses, as the imitation selects (ImitationOptions::select):
+//   aligned: R(C) (index band) of the functional map of the final point map
+//            at k0 (the imitation's "aligned_score");
+//   descriptors: the spectral-band R of the fitted C at k0.
+// Distractors: the cup, can and box categories.
+//
+// Images (images_dir): one PNG per transfer, DIR/<skill>_<object>.png, one
+// row per function: the demo function on the demo mesh, the transferred one
+// and the ground truth on the test object, heat maps (viridis over [0, 1]),
+// 3/4 view from above, or from below when the demo function lies on the
+// underside (the table EIF); sim/viz/function_figure.h.
 #pragma once
 
 #include <cstdint>
@@ -33,10 +51,12 @@
 #include "gift/fmap/map_pipeline.h"
 #include "gift/objects/demo_regions.h"
 #include "gift/objects/generated_object.h"
+#include "gift/pipeline/aligned_map.h"
 
 namespace sim {
 
 enum class TransferMethod { kPointMap, kFunctionalMap };
+enum class MapInit { kAligned, kDescriptors };
 
 struct Table1Options {
   std::vector<std::string> skills{"D1", "D2", "D3", "D4"};
@@ -44,10 +64,14 @@ struct Table1Options {
   std::uint64_t seed = 1;       // generator seed when objects_dir is empty
   int max_test_objects = 0;     // 0: every test object of the category
   TransferMethod transfer = TransferMethod::kPointMap;
+  MapInit init = MapInit::kAligned;
   gift::MapPipelineOptions map;  // paper: k0 = 85, ZoomOut to 200
+  gift::AlignedMapOptions aligned;  // init kAligned: k_init 20 (ZoomOut target from map.k_final)
   gift::RegionOptions regions;   // lambda_D, lambda_p
   bool selection = true;         // also score demo -> distractor maps
   int max_distractors = 0;       // 0: all distractor objects
+  std::string images_dir;        // non-empty: a figure per transfer here (created if missing)
+  int image_panel_px = 320;      // side of one mesh panel of a figure
 };
 
 struct FunctionScore {
@@ -55,6 +79,8 @@ struct FunctionScore {
   double mae_symmetric = 0.0;  // same against the best category symmetry
   Eigen::VectorXd abs_error;   // nV, |g - gt|
   Eigen::VectorXd abs_error_symmetric;
+  Eigen::VectorXd transferred;  // nV, g
+  Eigen::VectorXd truth;        // nV, gt (plain)
 };
 
 struct TransferRecord {  // one test object
@@ -64,9 +90,12 @@ struct TransferRecord {  // one test object
   FunctionScore rif;
   bool has_eif = false;
   FunctionScore eif;
-  double time_s = 0.0;  // basis + descriptors + fit + ZoomOut + transfer
-  double score = 0.0;   // R(C) at k0 (index band)
-  double score_spectral = 0.0;  // R(C) at k0, spectral band: used for selection
+  double time_s = 0.0;      // wall s: basis + the map (+ descriptors and fit) + transfer
+  double time_cpu_s = 0.0;  // process CPU s of the same (all threads; less inflated by load)
+  double score = 0.0;           // R(C) at k0, index band (aligned: of the final point map's C)
+  double score_spectral = 0.0;  // R(C) at k0, spectral band
+  double selection = 0.0;       // the one ranked against distractors (see the top)
+  std::string image;            // the figure written, if any
   gift::MapTimings timings;
 };
 
@@ -85,6 +114,7 @@ struct SkillResult {
   Stat rif, eif, total;                          // plain
   Stat rif_symmetric, eif_symmetric, total_symmetric;
   double time_s_mean = 0.0;
+  double time_cpu_s_mean = 0.0;
   int selection_triples = 0;  // (this demo, a test object, a distractor) triples scored
   int selection_correct = 0;  // ... where the test object scored higher
   bool has_eif() const { return !eif_name.empty(); }
@@ -94,7 +124,7 @@ struct SelectionResult {
   int triples = 0;
   int correct = 0;
   double fraction() const { return triples ? double(correct) / triples : 0.0; }
-  std::vector<std::string> failures;  // "demo > distractor over test" lines, for the report
+  std::vector<std::string> failures;  // "D1: R(test) = .. <= R(distractor) = .." lines, for the report
 };
 
 struct Table1Result {
@@ -102,13 +132,16 @@ struct Table1Result {
   SelectionResult selection;
   bool selection_run = false;
   std::string transfer_method;  // "point map" or "functional map"
+  std::string init;             // "aligned" or "descriptors"
+  std::string selection_score;  // what `selection` is
   int k0 = 0, k_final = 0;
 };
 
 using Progress = std::function<void(const std::string&)>;
 
 // The whole table. Throws gift::InputError for an unknown skill, a missing
-// objects dir or objects that cannot carry the bases.
+// objects dir, objects that cannot carry the bases, or an images dir that
+// cannot be created or written (checked before any map is computed).
 Table1Result run_table1(const Table1Options& options, const Progress& progress = {});
 
 // One demo -> test transfer, scored (what run_table1 does per object).
@@ -117,6 +150,13 @@ TransferRecord evaluate_transfer(const gift::GeneratedObject& demo,
                                  const gift::LaplaceBasis& demo_basis,
                                  const gift::DemoFunction& rif, const gift::DemoFunction* eif,
                                  const gift::GeneratedObject& test, const Table1Options& options);
+
+// The figure of one scored transfer (see Images above), written to path.
+// Throws gift::InputError when the file cannot be written.
+void write_transfer_figure(const std::string& path, const std::string& skill,
+                           const gift::GeneratedObject& demo, const gift::GeneratedObject& test,
+                           const gift::DemoFunction& rif, const gift::DemoFunction* eif,
+                           const TransferRecord& record, const Table1Options& options);
 
 // Aggregates (MAE, pooled STD) of a skill's records, filled into `skill`.
 void aggregate(SkillResult& skill);

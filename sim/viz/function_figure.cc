@@ -24,11 +24,16 @@ void paste(cv::Mat& canvas, const Image& image, int x0, int y0) {
     }
 }
 
-// Text with its baseline-left at (x, y), shrunk to fit max_width pixels.
-void text(cv::Mat& canvas, const std::string& s, int x, int y, double scale, int max_width) {
+// The font scale <= scale at which s fits in max_width pixels.
+double fitted_scale(const std::string& s, double scale, int max_width) {
   int baseline = 0;
   const cv::Size size = cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
-  if (size.width > max_width && size.width > 0) scale *= double(max_width) / size.width;
+  return size.width > max_width && size.width > 0 ? scale * double(max_width) / size.width : scale;
+}
+
+// Text with its baseline-left at (x, y), shrunk to fit max_width pixels.
+void text(cv::Mat& canvas, const std::string& s, int x, int y, double scale, int max_width) {
+  scale = fitted_scale(s, scale, max_width);
   cv::putText(canvas, s, cv::Point(x, y), cv::FONT_HERSHEY_SIMPLEX, scale, kInk, 1, cv::LINE_AA);
 }
 
@@ -67,6 +72,10 @@ Image function_figure(const std::vector<FigureRow>& rows, const FigureOptions& o
   gift::ColormapOptions cm;
   cm.lo = o.lo;
   cm.hi = o.hi;
+  // One label size for the figure: the largest at which every label fits its panel.
+  double label_scale = 0.45;
+  for (const FigureRow& row : rows)
+    for (const FigurePanel& p : row.panels) label_scale = std::min(label_scale, fitted_scale(p.label, 0.45, pw - 16));
   for (size_t r = 0; r < rows.size(); ++r) {
     const int y0 = title + int(r) * row_h;
     text(canvas, rows[r].caption, 8, y0 + 18, 0.5, int(columns) * pw - 16);
@@ -74,7 +83,7 @@ Image function_figure(const std::vector<FigureRow>& rows, const FigureOptions& o
       const FigurePanel& p = rows[r].panels[c];
       const int x0 = int(c) * pw;
       paste(canvas, render_mesh(*p.mesh, gift::colormap(p.values, cm), o.view), x0, y0 + kCaptionBand);
-      text(canvas, p.label, x0 + 8, y0 + kCaptionBand + ph + 16, 0.45, pw - 16);
+      text(canvas, p.label, x0 + 8, y0 + kCaptionBand + ph + 16, label_scale, pw - 16);
     }
   }
 

@@ -1,4 +1,5 @@
-// gift table1 [--json OUT] [--objects DIR] [--skills D1,D2,...] [--max-objects N] ...
+// gift table1 [--json OUT] [--objects DIR] [--skills D1,D2,...] [--max-objects N]
+//             [--init aligned|descriptors] [--images DIR] ...
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -22,6 +23,9 @@ struct Table1Args {
   int max_objects = 0;
   std::uint64_t seed = 1;
   std::string transfer = "pointmap";
+  std::string init = "aligned";
+  std::string images_dir;
+  int image_px = 320;
   int k0 = 85;
   int k_final = 200;
   bool no_selection = false;
@@ -52,7 +56,11 @@ nlohmann::json to_json(const sim::Table1Result& result) {
                          {"eif_mae", or_null(r.has_eif, r.eif.mae)},
                          {"eif_mae_symmetric", or_null(r.has_eif, r.eif.mae_symmetric)},
                          {"score", r.score},
+                         {"score_spectral", r.score_spectral},
+                         {"selection", r.selection},
+                         {"image", r.image.empty() ? nlohmann::json() : nlohmann::json(r.image)},
                          {"time_s", r.time_s},
+                         {"time_cpu_s", r.time_cpu_s},
                          {"basis_s", r.timings.basis_s},
                          {"descriptors_s", r.timings.descriptors_s},
                          {"fit_s", r.timings.fit_s},
@@ -65,6 +73,7 @@ nlohmann::json to_json(const sim::Table1Result& result) {
                   {"total_mae", s.total.mae},
                   {"total_std", s.total.std},
                   {"time_s", s.time_s_mean},
+                  {"time_cpu_s", s.time_cpu_s_mean},
                   {"objects", int(s.objects.size())},
                   {"symmetric",
                    {{"rif_mae", s.rif_symmetric.mae},
@@ -81,6 +90,8 @@ nlohmann::json to_json(const sim::Table1Result& result) {
                   {"selection_triples", s.selection_triples},
                   {"selection_correct", s.selection_correct},
                   {"transfer", result.transfer_method},
+                  {"init", result.init},
+                  {"selection_score", result.selection_score},
                   {"k0", result.k0},
                   {"k_final", result.k_final},
                   {"per_object", objects}};
@@ -104,6 +115,17 @@ void run_table1_command(const Table1Args& args) {
     throw gift::InputError("--transfer '" + args.transfer + "'", "unknown method",
                            "use pointmap or fmap");
   }
+  if (args.init == "aligned") {
+    options.init = sim::MapInit::kAligned;
+  } else if (args.init == "descriptors") {
+    options.init = sim::MapInit::kDescriptors;
+  } else {
+    throw gift::InputError("--init '" + args.init + "'", "unknown map init", "use aligned or descriptors");
+  }
+  options.images_dir = args.images_dir;
+  if (args.image_px < 32 || args.image_px > 2048)
+    throw gift::InputError("--image-size", "must be 32 .. 2048 pixels");
+  options.image_panel_px = args.image_px;
   options.map.k0 = args.k0;
   options.map.k_final = args.k_final;
   const sim::Table1Result result =
@@ -129,7 +151,7 @@ void add_table1_command(CLI::App& root) {
   CLI::App* cmd = root.add_subcommand(
       "table1",
       "The paper's Table I: transfer each skill's demo RIF/EIF to the category's test objects\n"
-      "through the functional map, score against the ground truth carried by canonical\n"
+      "through the functional map (--init), score against the ground truth carried by canonical\n"
       "coordinates (plain and symmetry-aware MAE), time each transfer, and rank same-category\n"
       "objects above distractors by R(C). Prints Markdown next to the paper's figures.");
   cmd->add_option("--json", args->json_path,
@@ -147,6 +169,15 @@ void add_table1_command(CLI::App& root) {
                   "pointmap (g = f at the matched vertex) or fmap (g = Phi2 C Phi1^+ f, clamped "
                   "to [0, 1])")
       ->capture_default_str();
+  cmd->add_option("--init", args->init,
+                  "aligned (the imitation's map: upright principal axes + ZoomOut; selection by R of "
+                  "its functional map) or descriptors (the paper's WKS fit + ZoomOut; selection by "
+                  "the spectral-band R of the fit)")
+      ->capture_default_str();
+  cmd->add_option("--images", args->images_dir,
+                  "write a PNG per transfer here (DIR/<skill>_<object>.png): demo function, "
+                  "transferred function and ground truth as heat maps");
+  cmd->add_option("--image-size", args->image_px, "pixels per mesh panel of --images")->capture_default_str();
   cmd->add_option("--k", args->k0, "eigenfunctions of the fitted map (k0)")->capture_default_str();
   cmd->add_option("--zoomout", args->k_final, "ZoomOut target size")->capture_default_str();
   cmd->add_flag("--no-selection", args->no_selection, "skip the distractor ranking");

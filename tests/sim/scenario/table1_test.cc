@@ -1,6 +1,9 @@
 #include "sim/scenario/table1.h"
 
+#include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -8,6 +11,7 @@
 #include "gift/core/error.h"
 #include "gift/objects/object_catalog.h"
 #include "gift/spectral/eigenbasis.h"
+#include "sim/viz/image.h"
 #include "tests/support/run_command.h"
 
 namespace sim {
@@ -20,11 +24,12 @@ Table1Options small_options() {
   return o;
 }
 
-TEST(Table1, SelfTransferIsExact) {
-  // The demo onto itself: the map must be (nearly) the identity, so the
-  // transferred functions equal the ground truth.
+// The demo onto itself: the map must be (nearly) the identity, so the
+// transferred functions equal the ground truth, with either map init.
+void expect_self_transfer_exact(MapInit init) {
   const gift::GeneratedObject demo = gift::generate_demo_object(gift::ObjectCategory::kBottles);
-  const Table1Options options = small_options();
+  Table1Options options = small_options();
+  options.init = init;
   const gift::LaplaceBasis basis = gift::compute_laplace_basis(demo.mesh, 50);
   const auto functions = gift::demo_functions(demo, options.regions);
   const gift::DemoFunction* rif = nullptr;
@@ -40,6 +45,62 @@ TEST(Table1, SelfTransferIsExact) {
   EXPECT_LE(r.rif.mae_symmetric, r.rif.mae + 1e-12);
   EXPECT_EQ(r.vertices, demo.mesh.num_vertices());
   EXPECT_GT(r.time_s, 0.0);
+  EXPECT_EQ(r.rif.transferred.size(), demo.mesh.num_vertices());
+  EXPECT_LT((r.rif.transferred - r.rif.truth).cwiseAbs().mean(), 0.01);
+  // The identity map is the most diagonal one there is.
+  EXPECT_GT(r.selection, init == MapInit::kAligned ? 0.9 : 0.5);
+}
+
+TEST(Table1, SelfTransferIsExactAligned) { expect_self_transfer_exact(MapInit::kAligned); }
+TEST(Table1, SelfTransferIsExactDescriptors) { expect_self_transfer_exact(MapInit::kDescriptors); }
+
+TEST(Table1, ImagesAreWrittenPerTransfer) {
+  Table1Options o = small_options();
+  o.skills = {"D4"};
+  o.max_test_objects = 1;
+  o.selection = false;
+  o.images_dir = ::testing::TempDir() + "/table1_images";
+  o.image_panel_px = 96;
+  const Table1Result result = run_table1(o);
+  ASSERT_EQ(result.skills.size(), 1u);
+  ASSERT_EQ(result.skills[0].objects.size(), 1u);
+  const TransferRecord& r = result.skills[0].objects[0];
+  EXPECT_EQ(r.image, o.images_dir + "/D4_" + r.object + ".png");
+  const Image im = read_png(r.image);
+  EXPECT_EQ(im.width, 3 * 96 + 80);  // demo, transferred, ground truth + colour bar
+  EXPECT_EQ(im.height, 36 + 26 + 96 + 24);  // title + one row (D4 has no EIF)
+  // The button RIF is hot (viridis' green to yellow, t >~ 0.6) on the demo
+  // panel's button and cold (purple to blue) on the rest of the box.
+  int hot = 0, cold = 0;
+  for (int y = 36 + 26; y < 36 + 26 + 96; ++y)
+    for (int x = 0; x < 96; ++x) {
+      const Rgb c = im.pixel(x, y);
+      hot += c[1] > 140 && c[1] > c[2] + 20;
+      cold += c[2] > c[1] && c[0] < 120;
+    }
+  EXPECT_GT(hot, 5);
+  EXPECT_GT(cold, 200);
+  std::filesystem::remove_all(o.images_dir);
+}
+
+TEST(Table1, UnwritableImagesDirFailsBeforeAnyMap) {
+  const std::string file = ::testing::TempDir() + "/table1_not_a_dir";
+  { std::ofstream(file) << "x"; }
+  Table1Options o = small_options();
+  o.skills = {"D4"};
+  o.images_dir = file + "/images";  // under a regular file: cannot be created, even as root
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    run_table1(o);
+    FAIL() << "no error";
+  } catch (const gift::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--images '" + o.images_dir + "'"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  const auto r = gift::testing::run_gift("table1 --skills D4 --images " + o.images_dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--images"), std::string::npos) << r.err;
+  std::remove(file.c_str());
 }
 
 FunctionScore score_of(std::vector<double> errors) {
@@ -100,6 +161,12 @@ TEST(Table1, CommandWritesTheJsonContract) {
   EXPECT_GE(j["D4"]["rif_mae"].get<double>(), 0.0);
   EXPECT_LE(j["D4"]["rif_mae"].get<double>(), 1.0);
   std::remove(json.c_str());
+}
+
+TEST(Table1, CommandRejectsBadInit) {
+  const auto r = gift::testing::run_gift("table1 --skills D4 --init magic");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--init 'magic'"), std::string::npos) << r.err;
 }
 
 TEST(Table1, CommandRejectsBadTransfer) {
