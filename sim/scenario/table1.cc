@@ -160,8 +160,9 @@ void check_images_dir(const std::string& dir) {
   std::filesystem::remove(probe, ec);
 }
 
-// +1 (view from above) or -1 (from below): the side from which more of f is
-// seen, by sum_i a_i f_i max(0, n_i . e) over the two view directions.
+// +1 (view from above) or -1 (from below): from below when f is seen more
+// than twice as much from there, by sum_i a_i f_i max(0, n_i . e) over the
+// two view directions (a side pad is seen about equally from both).
 double view_side(const gift::TriangleMesh& mesh, const Eigen::VectorXd& f, const ViewOptions& view) {
   const Eigen::MatrixX3d n = gift::vertex_normals(mesh);
   const Eigen::VectorXd a = gift::lumped_vertex_areas(mesh);
@@ -172,7 +173,7 @@ double view_side(const gift::TriangleMesh& mesh, const Eigen::VectorXd& f, const
                             (side ? -1.0 : 1.0) * std::sin(el));
     for (int i = 0; i < mesh.num_vertices(); ++i) seen[side] += a[i] * f[i] * std::max(0.0, n.row(i).dot(e));
   }
-  return seen[1] > seen[0] ? -1.0 : 1.0;
+  return seen[1] > 2.0 * seen[0] ? -1.0 : 1.0;  // below only when f is clearly on the underside
 }
 
 }  // namespace
