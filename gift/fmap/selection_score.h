@@ -7,6 +7,19 @@
 //   w_ij = exp(-(i - j)² / (2 b²))   (Gaussian band, 1 on the diagonal),
 // b = band_fraction · k (at least 1). Higher is better. Only comparable
 // between maps of the same size k (use C at k0, before ZoomOut).
+//
+// Which C is scored matters more than the band. Table I selection (gift
+// table1, 4 demos x 6 test objects x 18 distractors = 432 triples, k0 = 85):
+//   C fitted from WKS descriptors (the paper):   index band 38.7 %, spectral 79.2 %;
+//   C of the aligned map's final point map
+//   (gift/pipeline/aligned_map.h, what the imitation selects by):
+//                                                 index band 95.6 %, spectral 93.1 %
+// (seed 1; held-out seed 2: 94.9 % and 91.4 %). The descriptor fit of box-like
+// and revolution shapes is a patchwork of their symmetric copies, so its C is
+// spread whatever the object; the aligned map's C is diagonal when the shapes
+// correspond. The remaining failures are distractors that are the
+// category's shape up to per-axis scale (the 55 x 36 x 16 mm box boxes_03
+// against blocks and button boxes, the tall can cans_03 against bottles).
 #pragma once
 
 #include <Eigen/Core>

@@ -69,8 +69,10 @@ TargetMap map_to_target(const gift::GeneratedObject& demo, const gift::LaplaceBa
   if (options.init == MapInit::kDescriptors) {
     gift::MapPipelineOptions o = options.map;
     if (!full) o.k_final = o.k0;  // R(C) is read at k0: no ZoomOut needed
-    gift::MapPipelineResult r = gift::estimate_map_from_bases(
-        demo_basis.truncated(std::max(o.k0, o.k_final)), std::move(target_basis), o, &demo.mesh, &target.mesh);
+    // Bases of max(k0, k_final) pairs also without ZoomOut: the descriptors use every pair.
+    const int k = std::min(demo_basis.size(), basis_size(options.map));
+    gift::MapPipelineResult r = gift::estimate_map_from_bases(demo_basis.truncated(k), std::move(target_basis), o,
+                                                              &demo.mesh, &target.mesh);
     m.dst_to_src = std::move(r.dst_to_src);
     m.C = std::move(r.C);
     m.score = r.score;
@@ -332,9 +334,12 @@ Table1Result run_table1(const Table1Options& options, const Progress& progress) 
     for (size_t i = 0; i < distractors.size(); ++i) {
       say("basis of distractor " + distractors[i].name + " (" + std::to_string(i + 1) + "/" +
           std::to_string(distractors.size()) + ")");
-      // Descriptors: R(C) at k0 needs k0 eigenpairs; aligned: the ZoomOut's k_final.
-      const int k = options.init == MapInit::kDescriptors ? options.map.k0 : basis_size(options.map);
-      distractor_bases.push_back(gift::compute_laplace_basis(distractors[i].mesh, k, options.map.eigen));
+      // As many eigenpairs as a test object's: the aligned map's ZoomOut needs
+      // k_final, and the WKS descriptors of the paper's fit depend on the
+      // basis size (a k0 basis here against the k_final bases of the test
+      // objects gave the distractors other descriptors: 77.5 % instead of 79.2 %).
+      distractor_bases.push_back(
+          gift::compute_laplace_basis(distractors[i].mesh, basis_size(options.map), options.map.eigen));
     }
     result.selection_run = true;
   }
