@@ -15,9 +15,10 @@
 // spread does). Total: MAE = mean of the RIF and EIF MAEs, STD pooled over
 // both. The symmetry-aware variant replaces gt by the best of the
 // category's symmetries per object and function (category_symmetries).
-// Time per object: the test object's basis, descriptors, fit, ZoomOut and
-// the transfer (the demo basis is computed once and cached with the skill,
-// as in the method; its time is reported apart).
+// Time per object: the test object's basis, the map (below) and the
+// transfer, wall and process CPU (the demo basis is computed once and cached
+// with the skill, as in the method; its time is reported apart). Figures
+// are drawn outside the timed part.
 //
 // Map (Table1Options::init):
 //   aligned (default): the map the bench's imitation uses (MatchOptions::init
