@@ -414,7 +414,41 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
 
   const PoseTrajectory approach = moved(concat(skill, 0, close_segment), out.X_WG_goal, skill.X_WG_contact);
   const int task_from = close_segment == skill.contact_segment ? skill.contact_index : 0;
-  const PoseTrajectory task = moved(concat(skill, close_segment, open_segment, task_from), out.X_WG_task_goal, x_e);
+  // The task's departure (the lift after the close) is replayed at the grasp,
+  // as the approach is: the demo's task poses up to the first one at its
+  // greatest height along the EIF plane's normal before the EIF pose (x_e),
+  // x'_i = X_grasp x_contact* x_i; the rest is rebuilt at x_eff^n and blended
+  // in from the lifted pose, in the air. Rebuilt rigidly at x_eff^n, the lift
+  // would rise where the demo object lay, and the blend-in from the grasp ran
+  // along the table at grasp height, dragging the object (D1 blocks_04 seed 2:
+  // slid 4 mm up the pads and turned, then never touched the table: 48 %).
+  const PoseTrajectory task_all = concat(skill, close_segment, open_segment, task_from);
+  size_t lift = 0;
+  if (o.depart_at_grasp && eif->segment >= close_segment && eif->segment < open_segment && !task_all.empty()) {
+    long e = long(eif->pose_index) - long(task_from);
+    for (int k = close_segment; k < eif->segment; ++k) e += long(skill.segments[size_t(k)].poses.size());
+    e = std::clamp(e, 0L, long(task_all.size()) - 1);
+    const Eigen::Vector3d up = eif->normal_W.normalized();
+    const auto height = [&](size_t i) { return up.dot(task_all[i].X_WG.translation()); };
+    double h_max = -std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i <= size_t(e); ++i) h_max = std::max(h_max, height(i));
+    if (h_max - height(0) >= o.depart_min_lift_m)
+      for (size_t i = 1; i <= size_t(e); ++i)
+        if (height(i) >= h_max - 0.001) {
+          lift = i;
+          break;
+        }
+  }
+  const PoseTrajectory departure =
+      lift > 0 ? moved(PoseTrajectory(task_all.begin(), task_all.begin() + long(lift) + 1), out.X_WG_goal, skill.X_WG_contact)
+               : PoseTrajectory{};
+  const PoseTrajectory task = moved(PoseTrajectory(task_all.begin() + long(lift), task_all.end()), out.X_WG_task_goal, x_e);
+  if (lift > 0) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "task departure: %zu of %zu task poses (%.1f s) replayed at the grasp, the rest at x_eff^n",
+                  lift + 1, task_all.size(), task_all[lift].t_s - task_all.front().t_s);
+    out.notes.push_back(buf);
+  }
   const PoseTrajectory retreat = moved(concat(skill, open_segment, int(skill.segments.size())), out.X_WG_task_goal, x_e);
   out.stage_s.push_back({"plan", since(t0)});
 
@@ -436,7 +470,8 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     out.stage_s.push_back({"execute", since(t0)});
     return fail("grasp", s);
   }
-  if (!task.empty()) s = follow_from_here(robot, task, o, &out.execute_robot_s, &out.notes, false);
+  if (s.ok() && !departure.empty()) s = follow_from_here(robot, departure, o, &out.execute_robot_s, &out.notes, false);
+  if (s.ok() && !task.empty()) s = follow_from_here(robot, task, o, &out.execute_robot_s, &out.notes, false);
   if (s.ok() && open_segment < int(skill.segments.size())) {
     s = robot.move_gripper(skill.parameters.open_width_m);
     if (s.ok()) s = robot.wait(o.gripper_settle_s);

@@ -102,6 +102,11 @@ struct ImitationOptions {
   double joint_move_min_deg = 10.0;
   double joint_speed_rad_s = 0.6;        // the joint move's largest joint speed (rad/s)
   double gripper_settle_s = 0.2;   // s of hold after each gripper event
+  // Grasp skills: replay the task's departure (the lift after the close, up to
+  // the demo's highest pose before the EIF pose) at the grasp, the rest at
+  // x_eff^n (imitation.cc); only when the demo lifts by at least depart_min_lift_m.
+  bool depart_at_grasp = true;
+  double depart_min_lift_m = 0.01;
 };
 
 struct ObjectMatch {

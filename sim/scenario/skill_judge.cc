@@ -268,6 +268,15 @@ class WipeJudge : public JudgeBase {
     const double coverage = double(std::count(covered_.begin(), covered_.end(), 1)) / double(covered_.size());
     v.figures["coverage"] = coverage;
     v.figures["coverage_min"] = j_.coverage_min;
+    // The grid, one string per row from +y_W (top) to -y_W, x_W left to right:
+    // '#' swept, '.' missed (where the strokes leave gaps).
+    nlohmann::json rows = nlohmann::json::array();
+    for (int kk = ny_ - 1; kk >= 0; --kk) {
+      std::string row;
+      for (int i = 0; i < nx_; ++i) row += covered_[std::size_t(i * ny_ + kk)] ? '#' : '.';
+      rows.push_back(row);
+    }
+    v.figures["coverage_map"] = rows;
     v.figures["contact_samples"] = contact_samples_;
     v.figures["held_from_s"] = first_held_;
     v.figures["lost_grasp_at_s"] = lost_at_;
