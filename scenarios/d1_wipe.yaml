@@ -1,7 +1,7 @@
 # D1 wiping (paper Sec. V): grasp a block/sponge, wipe the marked area of the
 # table while pressing on it. Success (sim/scenario/skill_judge.h): grasp held
 # and >= 90 % of the marked area swept by the object's contact with the table.
-description: "D1 wiping: kitchen sponge demonstration, zig-zag wipe of a 12 x 8 cm area"
+description: "D1 wiping: kitchen sponge demonstration, five overlapping strokes over a 12 x 8 cm area"
 skill: D1
 demo:
   scene: ../scenes/skill_table.xml
@@ -10,22 +10,41 @@ demo:
   yaw_deg: 0                   # long side along x_W: the jaws (along y_W) close on the long sides
 # The demonstrator's hand (= TCP, world frame; "x y z qw qx qy qz"; the home TCP
 # is (0.55, 0, 0.45), approach down, quaternion 0 0 1 0). Pads span TCP +- 20 mm
-# along the approach: TCP 25 mm above the table keeps the finger tips 5 mm clear.
+# along the approach: the grasp high on the sponge (TCP 32 mm above the table,
+# 3 mm below its top) keeps the finger tips 12 mm clear, so that a test block
+# grasped at the same relative height (30 mm blocks_03: TCP ~27 mm) keeps them
+# clear through the press too.
+# Wipe: five overlapping back-and-forth strokes along x_W, 16-17 mm apart in y
+# (less than half the narrowest test block's 40 mm contact face, blocks_04),
+# each reaching 8 mm beyond where that block's face just covers the marked
+# area (x 0.49-0.61, y -0.14 to -0.06: stroke ends x 0.515 / 0.585, rows
+# y -0.125 .. -0.060; a block lags ~1-1.7 cm behind the hand across a +y
+# step). The demo sponge (100 x 60 mm) stays inside keep_out.
+# Press: the hand goes 2 mm below where the sponge touches and then 3.7 mm
+# further, steadily, through the strokes (~0.4 mm/s): a position-tracked hand
+# pressing a rigid block on a rigid table makes the block slip up the pads
+# until the press is gone (a fixed press depth left blocks_04/06 0.5-2 mm
+# above the table after the first stroke); pressing on while wiping keeps the
+# block sliding up the pads under the friction of the grip, i.e. pressing
+# with about that force, on every stroke.
 hand_path:
   - {t: 2.5,  pose: "0.45 0.15 0.12   0 0 1 0"}
-  - {t: 4.0,  pose: "0.45 0.15 0.025  0 0 1 0"}
-  - {t: 4.3,  pose: "0.45 0.15 0.025  0 0 1 0", gripper: close}
-  - {t: 5.3,  pose: "0.45 0.15 0.025  0 0 1 0"}
+  - {t: 4.0,  pose: "0.45 0.15 0.032  0 0 1 0"}
+  - {t: 4.3,  pose: "0.45 0.15 0.032  0 0 1 0", gripper: close}
+  - {t: 5.3,  pose: "0.45 0.15 0.032  0 0 1 0"}
   - {t: 6.5,  pose: "0.45 0.15 0.08   0 0 1 0"}
-  - {t: 8.5,  pose: "0.52 -0.12 0.08  0 0 1 0"}
-  # press: the hand 4 mm below where the sponge touches (the soft weld pushes down)
-  - {t: 9.7,  pose: "0.52 -0.12 0.021 0 0 1 0"}
-  - {t: 11.2, pose: "0.58 -0.12 0.021 0 0 1 0"}
-  - {t: 11.9, pose: "0.58 -0.10 0.021 0 0 1 0"}
-  - {t: 13.4, pose: "0.52 -0.10 0.021 0 0 1 0"}
-  - {t: 14.1, pose: "0.52 -0.08 0.021 0 0 1 0"}
-  - {t: 15.6, pose: "0.58 -0.08 0.021 0 0 1 0"}
-  - {t: 16.8, pose: "0.58 -0.08 0.08  0 0 1 0"}
+  - {t: 8.5,  pose: "0.515 -0.125 0.08  0 0 1 0"}
+  - {t: 9.7, pose: "0.515 -0.125 0.0300 0 0 1 0"}
+  - {t: 11.2, pose: "0.585 -0.125 0.0294 0 0 1 0"}
+  - {t: 11.8, pose: "0.585 -0.109 0.0292 0 0 1 0"}
+  - {t: 13.3, pose: "0.515 -0.109 0.0287 0 0 1 0"}
+  - {t: 13.9, pose: "0.515 -0.092 0.0284 0 0 1 0"}
+  - {t: 15.4, pose: "0.585 -0.092 0.0279 0 0 1 0"}
+  - {t: 16.0, pose: "0.585 -0.076 0.0276 0 0 1 0"}
+  - {t: 17.5, pose: "0.515 -0.076 0.0271 0 0 1 0"}
+  - {t: 18.1, pose: "0.515 -0.060 0.0269 0 0 1 0"}
+  - {t: 19.6, pose: "0.585 -0.060 0.0263 0 0 1 0"}
+  - {t: 20.8, pose: "0.585 -0.060 0.08  0 0 1 0"}
 test_objects: [blocks_01, blocks_03, blocks_04, blocks_06]
 distractors: [cups_03, cans_06]
 placement: {x: [0.36, 0.64], y: [0.02, 0.32], yaw_deg: [-30, 30]}
