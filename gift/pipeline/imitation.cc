@@ -13,6 +13,7 @@
 #include "gift/mesh/mesh_geometry.h"
 #include "gift/motion/blend.h"
 #include "gift/motion/path_rebuild.h"
+#include "gift/perception/poisson_mesher.h"
 #include "gift/pipeline/axial_symmetry.h"
 #include "gift/spectral/eigenbasis.h"
 
@@ -37,6 +38,15 @@ PoseTrajectory moved(const PoseTrajectory& path, const DualQuaternion& goal, con
   const DualQuaternion g = (goal * ref.conjugate()).normalized();
   PoseTrajectory out = path;
   for (TimedPose& p : out) p.X_WG = (g * p.X_WG).normalized();
+  return out;
+}
+
+// x'_i = x_i h with h = ref* goal: the demo's motion applied in the moved
+// frame, so the object follows the demo object's own trajectory (below).
+PoseTrajectory moved_in_tool(const PoseTrajectory& path, const DualQuaternion& goal, const DualQuaternion& ref) {
+  const DualQuaternion h = (ref.conjugate() * goal).normalized();
+  PoseTrajectory out = path;
+  for (TimedPose& p : out) p.X_WG = (p.X_WG * h).normalized();
   return out;
 }
 
@@ -375,12 +385,50 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     // normals within 30 deg of it (twice), so that the rim of a side face the
     // region spills onto does not tilt it (blocks_04: 18 deg otherwise).
     const Eigen::MatrixX3d N = vertex_normals(obj.mesh_W);
+    const double cos30 = std::cos(30.0 * M_PI / 180.0);
     Eigen::Vector3d n_face = eif_region.normal_W;
     for (int it = 0; it < 2; ++it) {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       for (int i = 0; i < obj.mesh_W.num_vertices(); ++i)
-        if (g_eif[i] >= 0.5 && N.row(i).dot(n_face) > std::cos(30.0 * M_PI / 180.0)) sum += g_eif[i] * N.row(i).transpose();
+        if (g_eif[i] >= 0.5 && N.row(i).dot(n_face) > cos30) sum += g_eif[i] * N.row(i).transpose();
       if (sum.norm() > 0) n_face = sum.normalized();
+    }
+    // A contact with a plane touches the object's convex hull: when the hull
+    // has a flat face (coplanar facets within 2 deg, >= hull_face_min_area_m2)
+    // within 30 deg of that normal, the largest one's normal is the contact
+    // face's (a pillowed block's bottom bulges: half of it, all a camera-
+    // scanned demo's EIF carried, blocks_04, tilts its normals by ~15 deg).
+    if (o.hull_face_min_area_m2 > 0) {
+      const Eigen::Matrix3Xd pts = obj.mesh_W.V.transpose();
+      try {
+        const TriangleMesh hull = convex_hull_surface(pts);
+        const Eigen::Vector3d c_hull = hull.V.colwise().mean().transpose();
+        const Eigen::VectorXd area = face_areas(hull);
+        Eigen::MatrixX3d fn = face_normals(hull);
+        for (int f = 0; f < hull.num_faces(); ++f) {
+          Eigen::Vector3d fc = Eigen::Vector3d::Zero();
+          for (int k = 0; k < 3; ++k) fc += hull.V.row(hull.F(f, k)).transpose() / 3.0;
+          if (fn.row(f).dot(fc - c_hull) < 0) fn.row(f) *= -1.0;  // outward
+        }
+        const double cos2 = std::cos(2.0 * M_PI / 180.0);
+        double best_area = 0.0;
+        Eigen::Vector3d best_n = n_face;
+        for (int f = 0; f < hull.num_faces(); ++f) {
+          if (fn.row(f).dot(n_face) <= cos30) continue;
+          double a = 0.0;
+          Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+          for (int g = 0; g < hull.num_faces(); ++g)
+            if (fn.row(g).dot(fn.row(f)) > cos2) a += area[g], sum += area[g] * fn.row(g).transpose();
+          if (a > best_area) best_area = a, best_n = sum.normalized();
+        }
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "EIF contact face: convex hull face of %.1f cm^2, %.1f deg from the region's normal%s",
+                      1e4 * best_area, std::acos(std::clamp(best_n.dot(n_face), -1.0, 1.0)) * 180.0 / M_PI,
+                      best_area >= o.hull_face_min_area_m2 ? "" : " (too small: the region's normal kept)");
+        out.notes.push_back(buf);
+        if (best_area >= o.hull_face_min_area_m2) n_face = best_n;
+      } catch (const InputError&) {
+      }
     }
     const Eigen::Vector3d n_now = T_fit.rotation() * n_face;
     const Eigen::Vector3d c_now = T_fit.transform_point(eif_region.centroid_W);
@@ -442,14 +490,28 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   const PoseTrajectory departure =
       lift > 0 ? moved(PoseTrajectory(task_all.begin(), task_all.begin() + long(lift) + 1), out.X_WG_goal, skill.X_WG_contact)
                : PoseTrajectory{};
-  const PoseTrajectory task = moved(PoseTrajectory(task_all.begin() + long(lift), task_all.end()), out.X_WG_task_goal, x_e);
+  // The task at x_eff^n. "world" (NOTES.md, the paper's recursion): x'_i = g x_i,
+  // g = x_eff^n x_e*, the whole path moved rigidly in W; a grasp turned or
+  // tilted against the demo's turns the path with it (a grasp tilted 2 deg
+  // tilted the D1 strokes' plane: the block rose 2 mm off the table over them).
+  // "object": x'_i = x_i (x_e* x_eff^n), so the object held at the new grasp
+  // follows the demo object's trajectory: X_O'(i) = X_Od(i) (X_Od(e)* X_END),
+  // with X_Od(i) = x_i G_d* (the demo grasp G_d rigid); the two agree when
+  // the new grasp in O equals the demo's.
+  const bool in_tool = o.task_rebuild == "object";
+  if (!in_tool && o.task_rebuild != "world")
+    throw InputError("task_rebuild '" + o.task_rebuild + "'", "is not world or object");
+  const auto rebuild = [&](const PoseTrajectory& p) {
+    return in_tool ? moved_in_tool(p, out.X_WG_task_goal, x_e) : moved(p, out.X_WG_task_goal, x_e);
+  };
+  const PoseTrajectory task = rebuild(PoseTrajectory(task_all.begin() + long(lift), task_all.end()));
   if (lift > 0) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "task departure: %zu of %zu task poses (%.1f s) replayed at the grasp, the rest at x_eff^n",
                   lift + 1, task_all.size(), task_all[lift].t_s - task_all.front().t_s);
     out.notes.push_back(buf);
   }
-  const PoseTrajectory retreat = moved(concat(skill, open_segment, int(skill.segments.size())), out.X_WG_task_goal, x_e);
+  const PoseTrajectory retreat = rebuild(concat(skill, open_segment, int(skill.segments.size())));
   out.stage_s.push_back({"plan", since(t0)});
 
   // Execute: approach, grasp, task, release, retreat.

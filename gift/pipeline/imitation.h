@@ -107,6 +107,13 @@ struct ImitationOptions {
   // x_eff^n (imitation.cc); only when the demo lifts by at least depart_min_lift_m.
   bool depart_at_grasp = true;
   double depart_min_lift_m = 0.01;
+  // EIF levelling: the contact face's normal from the object's convex hull when
+  // it has a flat face this large (m^2) near the region's normal (imitation.cc); 0 = off.
+  double hull_face_min_area_m2 = 1e-4;
+  // Grasp skills: how the task (and retreat) is rebuilt at x_eff^n: "object"
+  // (x'_i = x_i x_e* x_eff^n: the object follows the demo object's trajectory)
+  // or "world" (x'_i = x_eff^n x_e* x_i, NOTES.md: the path moved rigidly in W).
+  std::string task_rebuild = "object";
 };
 
 struct ObjectMatch {
