@@ -2,6 +2,8 @@
 // taught kinesthetically (sim/demo/kinesthetic_teacher.h) in the built demo
 // scene, performs the skill as the physics judge measures it. The best test of
 // both the hand paths and the judges.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -20,6 +22,23 @@ namespace fs = std::filesystem;
 
 class SkillDemo : public ::testing::TestWithParam<const char*> {};
 
+// D1: the coverage map (one row per cell row, '#' swept) has the grid's shape
+// and its share of '#' is the reported coverage.
+void expect_coverage_map_matches(const Verdict& v, const ScenarioSpec& spec) {
+  const nlohmann::json& rows = v.figures.at("coverage_map");
+  const long nx = std::lround(spec.judge.area_size_m.x() / spec.judge.area_cell_m);
+  const long ny = std::lround(spec.judge.area_size_m.y() / spec.judge.area_cell_m);
+  ASSERT_EQ(long(rows.size()), ny);
+  long swept = 0;
+  for (const auto& r : rows) {
+    const std::string row = r.get<std::string>();
+    ASSERT_EQ(long(row.size()), nx);
+    EXPECT_EQ(row.find_first_not_of("#."), std::string::npos) << row;
+    swept += std::count(row.begin(), row.end(), '#');
+  }
+  EXPECT_DOUBLE_EQ(double(swept) / double(nx * ny), v.figures.at("coverage").get<double>());
+}
+
 TEST_P(SkillDemo, DemonstrationPassesItsJudge) {
   const ScenarioSpec spec = load_scenario(testing::scenario_path(GetParam()));
   const BuiltScene scene = build_demo_scene(spec, testing::objects_dir());
@@ -34,6 +53,7 @@ TEST_P(SkillDemo, DemonstrationPassesItsJudge) {
   std::printf("%s demo: %s (hand offset max %.1f mm) %s\n", spec.skill.c_str(), v.success ? "success" : "FAILURE",
               1e3 * taught.max_hand_offset_m, v.figures.dump().c_str());
   EXPECT_TRUE(v.success) << v.failure_reason << "\n" << v.figures.dump(2);
+  if (spec.skill == "D1") expect_coverage_map_matches(v, spec);
   fs::remove(path);
 }
 
@@ -72,6 +92,7 @@ TEST_P(SkillDemo, SpoiltDemonstrationFails) {
   std::printf("%s spoilt: %s: %s\n", spec.skill.c_str(), v.success ? "success" : "failure", v.failure_reason.c_str());
   EXPECT_FALSE(v.success) << v.figures.dump(2);
   EXPECT_NE(v.failure_reason.find(expect), std::string::npos) << v.failure_reason;
+  if (spec.skill == "D1") expect_coverage_map_matches(v, spec);
   fs::remove(file);
 }
 
