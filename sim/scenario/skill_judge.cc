@@ -209,11 +209,15 @@ class WipeJudge : public JudgeBase {
 
  protected:
   void record(const mjModel*, const mjData*, const Sample& s) override {
-    if (s.held && first_held_ < 0) first_held_ = s.t;
-    if (s.held) last_held_ = s.t;
-    if (first_held_ >= 0 && !s.held && s.t - last_held_ > 0.05) {
-      // a drop after the grasp: remember the first time it let go
-      if (lost_at_ < 0) lost_at_ = s.t;
+    // The grasp is held when it never lets go for more than kGap once settled
+    // (kSettle after the first hold: the pads' contacts flicker while the jaws
+    // squeeze); D1 has no release, so a let-go at any later time is a slip.
+    constexpr double kGap = 0.05, kSettle = 0.5;
+    if (s.held) {
+      if (first_held_ < 0) first_held_ = s.t;
+      last_held_ = s.t;
+    } else if (first_held_ >= 0 && s.t - last_held_ > kGap && last_held_ >= first_held_ + kSettle) {
+      if (lost_at_ < 0) lost_at_ = last_held_;
     }
     if (!(s.on_table && s.held)) return;
     // Footprint: object vertices within 2 mm of the table plane, their xy
@@ -227,7 +231,7 @@ class WipeJudge : public JudgeBase {
     }
     if (pts.size() < 3) return;
     ++contact_samples_;
-    if (lost_at_ < 0) last_wipe_ = s.t;
+    last_wipe_ = s.t;
     // Convex hull (monotone chain).
     std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
       return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
@@ -279,10 +283,14 @@ class WipeJudge : public JudgeBase {
     v.figures["coverage_map"] = rows;
     v.figures["contact_samples"] = contact_samples_;
     v.figures["held_from_s"] = first_held_;
-    v.figures["lost_grasp_at_s"] = lost_at_;
+    v.figures["lost_grasp_at_s"] = lost_at_;  // -1: held from the settled grasp to the end
+    v.figures["last_wipe_s"] = last_wipe_;
     std::string reason;
     if (first_held_ < 0) reason = "object never grasped";
-    else if (lost_at_ >= 0 && lost_at_ < last_wipe_) reason = "slip: grasp lost during the wipe";
+    else if (lost_at_ >= 0)
+      reason = fmt(lost_at_ < last_wipe_ ? "slip: grasp lost at %.2f s, during the wipe (last contact %.2f s)"
+                                         : "slip: grasp lost at %.2f s (last wipe contact %.2f s)",
+                   lost_at_, last_wipe_);
     else if (coverage < j_.coverage_min)
       reason = fmt("wiped %.1f %% of the area (< %.0f %%)", 100 * coverage, 100 * j_.coverage_min);
     return finish(v, reason);

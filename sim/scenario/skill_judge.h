@@ -4,11 +4,14 @@
 // attach() installs an observer (MujocoRobot::set_observer, called after
 // every mj_step1 when positions and contacts are current) that records what
 // the verdict needs; verdict() scores it. Criteria (JudgeParams):
-//   D1 wipe: the object-table contact footprint (contact points of the
-//      object's geoms with the table top while the object is held) swept
-//      over a grid on the marked area (cell area_cell_m, a cell counts when
-//      a contact point fell within half a cell of it); coverage >= 90 % and
-//      the grasp held until the end of the wipe (held_body() == the object).
+//   D1 wipe: the object's footprint on the table (the xy convex hull of its
+//      mesh vertices within 2 mm of the table plane, sampled while the object
+//      touches the table top and both fingers touch it) swept over a grid on
+//      the marked area (cell area_cell_m; a cell counts when its centre falls
+//      in a footprint; figures.coverage_map draws it); coverage >= 90 % and
+//      the grasp held: after it settles (0.5 s from the first hold) the
+//      fingers never let go for more than 50 ms until the end (D1 has no
+//      release; lost_grasp_at_s, -1 when held).
 //   D2 draw: the tip (the marker's far end, O's (0, 0, z_max), the canonical
 //      tip region) sampled while within contact_height_m (2 mm) of the surface;
 //      >= 90 % of the square's outline (1 mm samples) within 1 cm of the

@@ -57,6 +57,37 @@ TEST_P(SkillDemo, DemonstrationPassesItsJudge) {
   fs::remove(path);
 }
 
+// D1: the gripper opens in the middle of the wipe (the sponge is left on the
+// table, or pushed about by the open jaws): the judge must call it a slip,
+// whatever was swept before.
+TEST(SkillDemoD1, GripperOpenedDuringTheWipeIsASlip) {
+  const ScenarioSpec spec = load_scenario(testing::scenario_path("d1_wipe.yaml"));
+  std::vector<Waypoint> path;
+  bool opened = false;
+  for (Waypoint w : spec.hand_path) {
+    if (!opened && w.t_s > 15.0) {
+      w.gripper = GripperAction::kOpen;
+      opened = true;
+    }
+    path.push_back(w);
+  }
+  ASSERT_TRUE(opened);
+  const BuiltScene scene = build_demo_scene(spec, testing::objects_dir());
+  const std::string file = (fs::temp_directory_path() / "gift_d1_opened.xml").string();
+  write_built_scene(scene, file);
+  std::unique_ptr<SkillJudge> judge = make_judge(spec, scene, spec.demo_object, testing::objects_dir());
+  TeachOptions options;
+  options.observer = [&](const mjModel* m, mjData* d) { judge->observe(m, d); };
+  const TeachResult taught = teach(file, path, options);
+  ASSERT_TRUE(taught.status.ok()) << taught.status.message();
+  const Verdict v = judge->verdict();
+  std::printf("D1 opened mid-wipe: %s\n", v.failure_reason.c_str());
+  EXPECT_FALSE(v.success) << v.figures.dump(2);
+  EXPECT_NE(v.failure_reason.find("slip"), std::string::npos) << v.failure_reason;
+  EXPECT_GT(v.figures.at("lost_grasp_at_s").get<double>(), 15.0);
+  fs::remove(file);
+}
+
 // The same demonstrations, spoilt so that the skill is NOT performed: the
 // judge must say failure, for the right reason.
 TEST_P(SkillDemo, SpoiltDemonstrationFails) {
