@@ -215,7 +215,7 @@ std::string ensure_skill(const std::string& scenario_path, const std::string& ou
   req.scenario = scenario_path;
   req.objects_dir = objects_dir;
   req.out = path;
-  (void)perception;  // the demonstration scan uses DemoRecordRequest's default
+  req.perception = perception;  // the demo scene is scanned as the trials' scenes are
   const DemoRecordResult res = record_demo(req);
   if (!res.demo_verdict.success)
     std::fprintf(stderr, "note: the demonstration of %s fails its own judge: %s\n", scenario_path.c_str(),

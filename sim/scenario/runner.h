@@ -81,7 +81,8 @@ nlohmann::json run_trial(const TrialPlan& trial, const std::string& skill_path,
                          const std::string& backend = "sim", const std::string& keys_dir = "");
 
 // The skill of a scenario under OUT/skills/<stem>.skill.json, recorded
-// through the kinesthetic demonstrator if missing.
+// through the kinesthetic demonstrator if missing, its scene scanned with
+// `perception` (camera or oracle) as the trials are.
 std::string ensure_skill(const std::string& scenario_path, const std::string& out_dir,
                          const std::string& objects_dir, const std::string& perception);
 
