@@ -46,6 +46,7 @@ add_library(gift STATIC
   skill/skill_builder.cc
   pipeline/goal_pose.cc
   pipeline/aligned_map.cc
+  pipeline/anchored_path.cc
   pipeline/axial_symmetry.cc
   pipeline/imitation.cc
   pipeline/planner_grasps.cc

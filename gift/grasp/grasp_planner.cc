@@ -35,15 +35,17 @@ void check_options(const GraspPlannerOptions& o, int n) {
   positive(o.surface_radius_m, "surface_radius_m", "about half a pad, e.g. 0.015");
   positive(o.zero_moment_sigma_m, "zero_moment_sigma_m", "e.g. 0.01");
   positive(o.gripper.max_opening_m, "gripper.max_opening_m", "the PG70 opens 0.07 m");
+  positive(o.cone_rotation_step_rad, "cone_rotation_step_rad", "e.g. 10 deg = 0.1745");
   if (o.num_samples < 2) throw InputError("options.num_samples", "must be at least 2");
   if (o.num_rotations < 1) throw InputError("options.num_rotations", "must be at least 1");
   if (o.max_pairs < 1) throw InputError("options.max_pairs", "must be at least 1");
   if (o.max_grasps < 1) throw InputError("options.max_grasps", "must be at least 1");
   for (double v : {o.min_opening_m, o.clearance_m, o.patch_depth_m, o.approach_clearance_m,
-                   o.nms_distance_m, o.nms_angle_rad})
+                   o.nms_distance_m, o.nms_angle_rad, o.table_clearance_m, o.pad_edge_margin_m})
     if (!(v >= 0.0) || !std::isfinite(v))
       throw InputError("options", "lengths and angles must be finite and >= 0",
-                       "check min_opening_m, clearance_m, patch_depth_m, approach_clearance_m, nms_*");
+                       "check min_opening_m, clearance_m, patch_depth_m, approach_clearance_m, nms_*, "
+                       "table_clearance_m, pad_edge_margin_m");
   if (o.pregrasp_opening_m > o.gripper.max_opening_m)
     throw InputError("options.pregrasp_opening_m",
                      "exceeds the gripper's maximum opening " + fmt_m(o.gripper.max_opening_m) + " m");
@@ -144,15 +146,20 @@ struct PairCoords {
   int index;
 };
 
-// R_WG for the unflipped pose at rotation (c, s) = (cos, sin) about u.
-Eigen::Matrix3d R_of(const Eigen::Vector3d& u, const Eigen::Vector3d& e0, const Eigen::Vector3d& e1, double c,
-                     double s) {
-  Eigen::Matrix3d R;
-  R.col(0) = c * e1 - s * e0;
-  R.col(1) = u;
-  R.col(2) = c * e0 + s * e1;
-  return R;
-}
+// The pads at one pose: where they stop, the patches, the score.
+struct PadResult {
+  enum Reason { kNone, kMissing, kPlate, kOpening, kCone, kRegion };
+  bool ok = false;
+  Reason reason = kNone;
+  double centre = 0.0, opening = 0.0, score = 0.0;  // centre: G's offset along u from the pair midpoint
+  Eigen::Vector3d ca_G = Eigen::Vector3d::Zero(), cb_G = Eigen::Vector3d::Zero();  // patch centroids, unflipped G
+  Eigen::Vector3d p_WG = Eigen::Vector3d::Zero();
+  PadResult fail(Reason why) {
+    ok = false;
+    reason = why;
+    return *this;
+  }
+};
 
 bool in_box(const GripperBox& box, double x, double y, double z) {
   return x >= box.min_G.x() && x <= box.max_G.x() && y >= box.min_G.y() && y <= box.max_G.y() &&
@@ -336,7 +343,11 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
   const double r_bound = gripper_bounding_radius(g, pregrasp, o.approach_clearance_m);
   const double z_face = -g.tcp_offset_m + g.palm_size_m.z();  // palm face in G
   const double hw = 0.5 * g.pad_width_m, hl = 0.5 * g.pad_length_m;
-  const double rho_fp2 = hw * hw + z_face * z_face;  // footprint corner distance from the axis, squared
+  // With a table, G may slide in the pad plane (at most this far) to clear it.
+  const double max_shift = use_table ? std::hypot(std::max(0.0, hw - o.pad_edge_margin_m),
+                                                  std::max(0.0, hl - o.pad_edge_margin_m)) : 0.0;
+  const double rho_fp = std::sqrt(hw * hw + z_face * z_face) + max_shift;
+  const double rho_fp2 = rho_fp * rho_fp;  // footprint corner distance from the axis, squared
   const double r_fp = std::sqrt(4.0 * q_open * q_open + rho_fp2) + 1e-9;
   // The gripper's extent along y_G (for skipping collision points).
   double y_reach = 0.0;
@@ -356,6 +367,7 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
   std::vector<Pose> poses;
   std::vector<PairCoords> fp_pts, coll_pts;
   std::vector<FootPoint> foot;
+  std::vector<double> rotations;
   for (const Pair& pr : pairs) {
     const Eigen::Vector3d pa = S.col(pr.a), pb = S.col(pr.b);
     const Eigen::Vector3d u = (pa - pb).normalized();
@@ -384,7 +396,7 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
       if (q.a * q.a + q.b * q.b <= rho_fp2 && std::abs(q.y) < 2.0 * q_open) fp_pts.push_back(q);
     }
     // Points that can be inside the gripper at some rotation.
-    coll_index.radius(mid, r_bound + q_open, nb, false);
+    coll_index.radius(mid, r_bound + q_open + max_shift, nb, false);
     coll_pts.clear();
     for (int j : nb) {
       const Eigen::Vector3d d = Pc.col(j) - mid;
@@ -393,132 +405,186 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
     }
     int last_hit = 0;  // the last colliding point is tried first (collisions cluster)
 
-    for (int k = 0; k < o.num_rotations; ++k) {
-      const double th = 2.0 * kPi * k / o.num_rotations;
+    // Rotations about u: with an approach cone, evenly over the arc inside
+    // it (z_G(phi) = cos(phi) e0 + sin(phi) e1 makes angle acos(cos(phi) |ref_perp|)
+    // with the reference, so |phi| <= acos(cos(theta) / |ref_perp|)); else
+    // num_rotations around the full circle from e0.
+    rotations.clear();
+    const double ref_perp = use_cone ? (approach_ref - approach_ref.dot(u) * u).norm() : 1.0;
+    const double phi_max = use_cone ? std::acos(std::clamp(cos_approach / std::max(ref_perp, 1e-12), -1.0, 1.0)) : kPi;
+    if (phi_max >= kPi - 1e-9 || !use_cone) {
+      for (int k = 0; k < o.num_rotations; ++k) rotations.push_back(2.0 * kPi * k / o.num_rotations);
+    } else {
+      int half = int(std::floor(phi_max / o.cone_rotation_step_rad + 1e-9));
+      double step = o.cone_rotation_step_rad;
+      if (2 * half + 1 > o.num_rotations) half = (o.num_rotations - 1) / 2, step = half > 0 ? phi_max / half : 0.0;
+      rotations.push_back(0.0);
+      for (int k = 1; k <= half; ++k) rotations.push_back(k * step), rotations.push_back(-k * step);
+      st.outside_cone += o.num_rotations - int(rotations.size());
+    }
+
+    for (const double th : rotations) {
       const double c = std::cos(th), s = std::sin(th);
       // G axes for the unflipped pose: y = u, z = c e0 + s e1, x = y x z = c e1 - s e0.
-      if (use_cone && (c * e0 + s * e1).dot(approach_ref) < cos_approach - 1e-12) {
+      if (use_cone && (c * e0 + s * e1).dot(approach_ref) < cos_approach - 1e-9) {
         ++st.outside_cone;
         continue;
-      }
-      foot.clear();
-      for (const PairCoords& q : fp_pts) {
-        const double x = -q.a * s + q.b * c, z = q.a * c + q.b * s;
-        if (std::abs(x) <= hw && z <= hl && z >= z_face) foot.push_back({x, q.y, z, q.index});
-      }
-      // Pad stops, re-centred twice (the jaws stop at the extreme points of
-      // the footprint; G goes midway between them).
-      double centre = 0.0, y_max = 0.0, y_min = 0.0;
-      bool ok = false, plate_hit = false;
-      for (int iter = 0; iter < 2; ++iter) {
-        double pad_max = -1e9, pad_min = 1e9, plate_max = -1e9, plate_min = 1e9;
-        for (const FootPoint& f : foot) {
-          const double y = f.y - centre;
-          if (std::abs(y) >= q_open) continue;
-          if (f.z >= -hl) {
-            pad_max = std::max(pad_max, y);
-            pad_min = std::min(pad_min, y);
-          } else {
-            plate_max = std::max(plate_max, y);
-            plate_min = std::min(plate_min, y);
-          }
-        }
-        ok = pad_max > pad_min;
-        if (!ok) break;
-        // The plate (behind the pad, pad_thickness further out) must not
-        // touch before the pad does.
-        plate_hit = plate_max - g.pad_thickness_m > pad_max || plate_min + g.pad_thickness_m < pad_min;
-        y_max = pad_max + centre;
-        y_min = pad_min + centre;
-        centre = 0.5 * (y_max + y_min);
-      }
-      ++st.poses;
-      const double opening = y_max - y_min;
-      if (!ok || plate_hit || opening < o.min_opening_m || opening > max_pair) {
-        ++st.pad_rejected;
-        continue;
-      }
-      // Contact patches.
-      Eigen::Vector3d sum_a = Eigen::Vector3d::Zero(), sum_b = Eigen::Vector3d::Zero();
-      Eigen::Vector3d nrm_a = Eigen::Vector3d::Zero(), nrm_b = Eigen::Vector3d::Zero();
-      int cnt_a = 0, cnt_b = 0;
-      // Pad grid occupancy bits, 3 (x) x 5 (z) cells: odd counts, so the pad
-      // centre (where the sampled contacts lie) is inside a cell, not on a border.
-      unsigned cells_a = 0, cells_b = 0;
-      for (const FootPoint& f : foot) {
-        const double y = f.y - centre;
-        if (std::abs(y) >= q_open || f.z < -hl) continue;
-        const int cx = std::clamp(int((f.x + hw) / g.pad_width_m * 3.0), 0, 2);
-        const int cz = std::clamp(int((f.z + hl) / g.pad_length_m * 5.0), 0, 4);
-        if (y >= y_max - centre - o.patch_depth_m) {
-          sum_a += Eigen::Vector3d(f.x, y, f.z);
-          nrm_a += N.col(f.index);
-          ++cnt_a;
-          cells_a |= 1u << (cz * 3 + cx);
-        }
-        if (y <= y_min - centre + o.patch_depth_m) {
-          sum_b += Eigen::Vector3d(f.x, y, f.z);
-          nrm_b += N.col(f.index);
-          ++cnt_b;
-          cells_b |= 1u << (cz * 3 + cx);
-        }
       }
       const Eigen::Vector3d zG = c * e0 + s * e1, xG = c * e1 - s * e0;
       Eigen::Matrix3d R;
       R.col(0) = xG;
       R.col(1) = u;
       R.col(2) = zG;
-      // Friction: the patch normals (outward, W) against the pad normals ±y_G.
-      const double ang_a = std::acos(std::clamp(nrm_a.normalized().dot(u), -1.0, 1.0));
-      const double ang_b = std::acos(std::clamp(-nrm_b.normalized().dot(u), -1.0, 1.0));
-      if (cnt_a == 0 || cnt_b == 0 || ang_a > cone || ang_b > cone) {
-        ++st.pad_rejected;
+
+      // The pads with G shifted by (sx, 0, sz) in the unflipped G axes (the
+      // contact slides the other way on the pads): footprint, stops (re-centred
+      // twice: the jaws stop at the extreme points of the footprint, G goes
+      // midway between them), patches, friction, region, score.
+      const auto eval_pads = [&](double sx, double sz) {
+        PadResult r;
+        foot.clear();
+        for (const PairCoords& q : fp_pts) {
+          const double x = -q.a * s + q.b * c - sx, z = q.a * c + q.b * s - sz;
+          if (std::abs(x) <= hw && z <= hl && z >= z_face) foot.push_back({x, q.y, z, q.index});
+        }
+        double centre = 0.0, y_max = 0.0, y_min = 0.0;
+        bool ok = false, plate_hit = false;
+        for (int iter = 0; iter < 2; ++iter) {
+          double pad_max = -1e9, pad_min = 1e9, plate_max = -1e9, plate_min = 1e9;
+          for (const FootPoint& f : foot) {
+            const double y = f.y - centre;
+            if (std::abs(y) >= q_open) continue;
+            if (f.z >= -hl) {
+              pad_max = std::max(pad_max, y);
+              pad_min = std::min(pad_min, y);
+            } else {
+              plate_max = std::max(plate_max, y);
+              plate_min = std::min(plate_min, y);
+            }
+          }
+          ok = pad_max > pad_min;
+          if (!ok) break;
+          // The plate (behind the pad, pad_thickness further out) must not
+          // touch before the pad does.
+          plate_hit = plate_max - g.pad_thickness_m > pad_max || plate_min + g.pad_thickness_m < pad_min;
+          y_max = pad_max + centre;
+          y_min = pad_min + centre;
+          centre = 0.5 * (y_max + y_min);
+        }
+        r.centre = centre;
+        r.opening = y_max - y_min;
+        if (!ok) return r.fail(PadResult::kMissing);
+        if (plate_hit) return r.fail(PadResult::kPlate);
+        if (r.opening < o.min_opening_m || r.opening > max_pair) return r.fail(PadResult::kOpening);
+        // Contact patches.
+        Eigen::Vector3d sum_a = Eigen::Vector3d::Zero(), sum_b = Eigen::Vector3d::Zero();
+        Eigen::Vector3d nrm_a = Eigen::Vector3d::Zero(), nrm_b = Eigen::Vector3d::Zero();
+        int cnt_a = 0, cnt_b = 0;
+        // Pad grid occupancy bits, 3 (x) x 5 (z) cells: odd counts, so the pad
+        // centre (where the sampled contacts lie) is inside a cell, not on a border.
+        unsigned cells_a = 0, cells_b = 0;
+        for (const FootPoint& f : foot) {
+          const double y = f.y - centre;
+          if (std::abs(y) >= q_open || f.z < -hl) continue;
+          const int cx = std::clamp(int((f.x + hw) / g.pad_width_m * 3.0), 0, 2);
+          const int cz = std::clamp(int((f.z + hl) / g.pad_length_m * 5.0), 0, 4);
+          if (y >= y_max - centre - o.patch_depth_m) {
+            sum_a += Eigen::Vector3d(f.x, y, f.z);
+            nrm_a += N.col(f.index);
+            ++cnt_a;
+            cells_a |= 1u << (cz * 3 + cx);
+          }
+          if (y <= y_min - centre + o.patch_depth_m) {
+            sum_b += Eigen::Vector3d(f.x, y, f.z);
+            nrm_b += N.col(f.index);
+            ++cnt_b;
+            cells_b |= 1u << (cz * 3 + cx);
+          }
+        }
+        // Friction: the patch normals (outward, W) against the pad normals ±y_G.
+        const double ang_a = std::acos(std::clamp(nrm_a.normalized().dot(u), -1.0, 1.0));
+        const double ang_b = std::acos(std::clamp(-nrm_b.normalized().dot(u), -1.0, 1.0));
+        if (cnt_a == 0 || cnt_b == 0) return r.fail(PadResult::kMissing);
+        if (ang_a > cone || ang_b > cone) return r.fail(PadResult::kCone);
+        r.ca_G = sum_a / cnt_a;
+        r.cb_G = sum_b / cnt_b;
+        r.p_WG = mid + centre * u + sx * xG + sz * zG;
+        if (o.region_weights.size() != 0) {
+          // Both contacts in the region: the cloud point nearest to each patch
+          // centroid must carry a weight >= delta.
+          const int na = index.nearest(r.p_WG + R * r.ca_G);
+          const int nb_ = index.nearest(r.p_WG + R * r.cb_G);
+          if (o.region_weights[na] < o.region_threshold || o.region_weights[nb_] < o.region_threshold)
+            return r.fail(PadResult::kRegion);
+        }
+        // Zero-moment shift of each pad: the patch centroid off the pad centre.
+        const double shift2 = Eigen::Vector2d(r.ca_G.x(), r.ca_G.z()).squaredNorm() +
+                              Eigen::Vector2d(r.cb_G.x(), r.cb_G.z()).squaredNorm();
+        const double coverage = 0.5 * (__builtin_popcount(cells_a) + __builtin_popcount(cells_b)) / 15.0;
+        r.score = std::exp(-shift2 / (2.0 * two_s2)) * (0.5 + 0.5 * coverage) *
+                  (1.0 - 0.5 * std::max(ang_a, ang_b) / cone);
+        r.ok = true;
+        return r;
+      };
+      // Lowest box corner above the table (m; > 0 clears it) for a flip at G = p.
+      const auto table_height = [&](int flip, const Eigen::Vector3d& p) {
+        double lowest = 1e300;
+        for (const GripperBox& bx : boxes)
+          for (int cn = 0; cn < 8; ++cn) {
+            const double x = (cn & 1) ? bx.max_G.x() : bx.min_G.x(), y = (cn & 2) ? bx.max_G.y() : bx.min_G.y(),
+                         z = (cn & 4) ? bx.max_G.z() : bx.min_G.z();
+            lowest = std::min(lowest, table_n.dot(p + flip * x * xG + flip * y * u + z * zG) + table_d);
+          }
+        return lowest;
+      };
+
+      ++st.poses;
+      const PadResult centred = eval_pads(0.0, 0.0);
+      if (!centred.ok) {
+        st.count_pad_failure(centred.reason);
         continue;
       }
-      const Eigen::Vector3d ca_G = sum_a / cnt_a, cb_G = sum_b / cnt_b;
-      if (o.region_weights.size() != 0) {
-        // Both contacts in the region: the cloud point nearest to each patch
-        // centroid must carry a weight >= delta.
-        const int na = index.nearest(mid + R_of(u, e0, e1, c, s) * Eigen::Vector3d(ca_G.x(), ca_G.y() + centre, ca_G.z()));
-        const int nb_ = index.nearest(mid + R_of(u, e0, e1, c, s) * Eigen::Vector3d(cb_G.x(), cb_G.y() + centre, cb_G.z()));
-        if (o.region_weights[na] < o.region_threshold || o.region_weights[nb_] < o.region_threshold) {
-          ++st.pad_rejected;
-          continue;
-        }
-      }
-      // Zero-moment shift of each pad: the patch centroid off the pad centre.
-      const double shift2 = Eigen::Vector2d(ca_G.x(), ca_G.z()).squaredNorm() +
-                            Eigen::Vector2d(cb_G.x(), cb_G.z()).squaredNorm();
-      const double coverage = 0.5 * (__builtin_popcount(cells_a) + __builtin_popcount(cells_b)) / 15.0;
-      const double score = std::exp(-shift2 / (2.0 * two_s2)) * (0.5 + 0.5 * coverage) *
-                           (1.0 - 0.5 * std::max(ang_a, ang_b) / cone);
-
-      // Gripper collision (thinned cloud), both flips about z_G (the camera
-      // housing makes them differ).
+      // Both flips about z_G (the camera housing makes them differ).
       for (int flip : {1, -1}) {
+        PadResult pads = centred;
+        double sx = 0.0, sz = 0.0;
+        if (use_table) {
+          const double h = table_height(flip, centred.p_WG);
+          if (h < 0.0) {
+            // Below the table: slide G away from it within the pad plane (the
+            // contact slides towards the pads' far edge, e.g. up the fingers
+            // for a top grasp of a thin object lying on the table), just
+            // enough to clear it by table_clearance_m, while the pair's contact
+            // line (G's old place) stays on the pad, pad_edge_margin_m inside.
+            const Eigen::Vector3d t_W = table_n - table_n.dot(u) * u;  // in the x_G z_G plane
+            const double rise = t_W.norm();                             // height gained per m of shift
+            const double d = rise > 1e-3 ? (o.table_clearance_m - h) / (rise * rise) : 1e300;
+            sx = d * t_W.dot(xG);
+            sz = d * t_W.dot(zG);
+            if (!(std::abs(sx) <= hw - o.pad_edge_margin_m && std::abs(sz) <= hl - o.pad_edge_margin_m)) {
+              ++st.below_table;
+              continue;
+            }
+            pads = eval_pads(sx, sz);
+            if (!pads.ok) {
+              st.count_pad_failure(pads.reason);
+              continue;
+            }
+            if (table_height(flip, pads.p_WG) < 0.0) {
+              ++st.below_table;
+              continue;
+            }
+            ++st.lifted;
+          }
+        }
+        const double centre = pads.centre;
         auto collides = [&](const PairCoords& q) {
-          const double x = flip * (-q.a * s + q.b * c), z = q.a * c + q.b * s;
+          const double x = flip * (-q.a * s + q.b * c - sx), z = q.a * c + q.b * s - sz;
           const double y = flip * (q.y - centre);
           for (const GripperBox& bx : boxes)
             if (in_box(bx, x, y, z)) return true;
           return false;
         };
-        const Eigen::Vector3d p_WG = mid + centre * u;
-        if (use_table) {
-          // Box corners against the plane: x_G, y_G flip with the pose.
-          bool below = false;
-          for (const GripperBox& bx : boxes)
-            for (int cn = 0; cn < 8 && !below; ++cn) {
-              const double x = (cn & 1) ? bx.max_G.x() : bx.min_G.x(), y = (cn & 2) ? bx.max_G.y() : bx.min_G.y(),
-                           z = (cn & 4) ? bx.max_G.z() : bx.min_G.z();
-              const Eigen::Vector3d p = p_WG + flip * x * xG + flip * y * u + z * zG;
-              below = table_n.dot(p) + table_d < 0.0;
-            }
-          if (below) {
-            ++st.below_table;
-            continue;
-          }
-        }
         bool hit = !coll_pts.empty() && last_hit < int(coll_pts.size()) && collides(coll_pts[last_hit]);
         for (int i = 0; i < int(coll_pts.size()) && !hit; ++i)
           if (collides(coll_pts[i])) {
@@ -535,10 +601,10 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
           pose.R_WG.col(0) = -xG;
           pose.R_WG.col(1) = -u;
         }
-        pose.p_WG = mid + centre * u;
-        pose.opening = opening;
-        pose.score = score;
-        const Eigen::Vector3d ca_W = mid + centre * u + R * ca_G, cb_W = mid + centre * u + R * cb_G;
+        pose.p_WG = pads.p_WG;
+        pose.opening = pads.opening;
+        pose.score = pads.score;
+        const Eigen::Vector3d ca_W = pads.p_WG + R * pads.ca_G, cb_W = pads.p_WG + R * pads.cb_G;
         pose.contact_a = flip > 0 ? ca_W : cb_W;  // a: the +y_G (left) pad
         pose.contact_b = flip > 0 ? cb_W : ca_W;
         poses.push_back(pose);
@@ -597,8 +663,10 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
     msg << "no collision-free grasp: " << st.pairs << " antipodal pairs, " << st.poses << " poses";
     if (use_cone) msg << " within the approach cone (" << st.outside_cone << " outside)";
     if (use_table) msg << ", " << st.below_table << " reaching below the table";
-    msg << ", " << st.pad_rejected << " rejected at the pads (missing contact, friction cone, "
-        << "finger plate touching first), " << st.collisions << " colliding with the cloud";
+    msg << ", " << st.pad_rejected << " rejected at the pads (" << st.pad_missing << " missing contact, "
+        << st.pad_plate << " finger plate touching first, " << st.pad_opening << " opening, " << st.pad_cone
+        << " friction cone, " << st.pad_region << " outside the region), " << st.collisions
+        << " colliding with the cloud";
     plan.message = msg.str();
   }
   return plan;

@@ -13,7 +13,8 @@
 //     distance within the opening, the line between the contacts inside the
 //     friction cone (half-angle atan(mu)) of both outward normals;
 //  4. the best pairs (by profile scores) are expanded into num_rotations
-//     poses about the contact axis (y_G along the axis, z_G the approach);
+//     poses about the contact axis (y_G along the axis, z_G the approach;
+//     with an approach cone, poses spread over the arc inside the cone);
 //     for each pose the pads' footprint (30 x 40 mm) is intersected with the
 //     cloud: the extreme points along ±y_G are where the pads stop (the
 //     finger plate behind a pad must not touch first), the points within
@@ -23,7 +24,11 @@
 //     shifts s of the patch centroids from the pad centres, geometric mean)
 //               x (0.5 + 0.5 coverage)   (share of a 3 x 5 pad grid touched)
 //               x (1 - 0.5 max cone angle / cone half-angle);
-//  5. the gripper (palm, camera housing, fingers open at the pre-grasp
+//  5. with a table plane, a pose reaching below it slides G in the pad
+//     plane away from the table (the contact moves along the pad, e.g. up
+//     the fingers for a thin object lying on the table) and its pads are
+//     evaluated again there (table_clearance_m, pad_edge_margin_m);
+//  6. the gripper (palm, camera housing, fingers open at the pre-grasp
 //     opening, swept back along -z_G by approach_clearance_m) must not
 //     contain a cloud point; near-duplicates are suppressed; best first.
 // Every step depends only on distances and on point indices, so a rigid
@@ -85,10 +90,26 @@ struct GraspPlannerOptions {
   // afterwards, and it always tries the best-aligned approach).
   Eigen::Vector3d approach_W = Eigen::Vector3d::Zero();  // W, any length; zero = no cone
   double approach_max_angle_rad = 3.14159265358979323846;
+  // With a cone narrower than the full circle, the rotations about each
+  // contact axis are spread over the arc inside the cone at this step (the
+  // nearest approach and +-k steps, at most num_rotations in all), not on
+  // the full circle's 2 pi / num_rotations grid, which leaves at most one
+  // approach inside a 30 deg cone (rad).
+  double cone_rotation_step_rad = 10.0 * 3.14159265358979323846 / 180.0;
   // Optional support plane (the table) n.p + d = 0, n towards the free side:
   // poses whose gripper boxes (as for the cloud) reach below it are
   // dropped during planning. Zero = none. Same test as filter_by_plane.
   Eigen::Vector4d table_plane_W = Eigen::Vector4d::Zero();
+  // A pose whose gripper reaches below the table is not dropped at once: G
+  // slides in the pad plane (x_G, z_G) away from the table, the contact the
+  // other way on the pads (up the fingers for a top grasp of a marker lying
+  // on the table, whose axis is a few mm above it), just enough that the
+  // lowest box clears the table by table_clearance_m, and the pads are
+  // evaluated again there. The pair's contact line (G's old place) must stay
+  // pad_edge_margin_m inside the pad. The zero-moment score charges the
+  // off-centre contact.
+  double table_clearance_m = 0.002;
+  double pad_edge_margin_m = 0.002;
 };
 
 // What the planner saw, for messages and benchmarks.
@@ -97,9 +118,23 @@ struct GraspPlanStats {
   int samples = 0;           // contact samples drawn
   int pairs = 0;             // antipodal pairs within the opening
   int poses = 0;             // poses evaluated (pairs x rotations, after early stop)
-  int pad_rejected = 0;      // poses whose pad patches failed (missing side, cone, opening)
-  int outside_cone = 0;      // poses outside the approach cone (when one is given)
-  int below_table = 0;       // poses whose gripper reached below table_plane_W
+  int pad_rejected = 0;      // poses whose pad patches failed, the sum of:
+  int pad_missing = 0;       //   a pad touches nothing
+  int pad_plate = 0;         //   the finger plate behind a pad touches first
+  int pad_opening = 0;       //   the patches are too close or too far apart
+  int pad_cone = 0;          //   a patch's normal is outside the friction cone
+  int pad_region = 0;        //   a patch is outside the region (region_weights)
+  int outside_cone = 0;      // approaches of the full-circle grid outside the approach cone (when one is given)
+  int below_table = 0;       // poses whose gripper reached below table_plane_W (even after sliding G)
+  int lifted = 0;            // poses kept after sliding G away from the table
+  void count_pad_failure(int reason) {
+    ++pad_rejected;
+    if (reason == 1) ++pad_missing;
+    if (reason == 2) ++pad_plate;
+    if (reason == 3) ++pad_opening;
+    if (reason == 4) ++pad_cone;
+    if (reason == 5) ++pad_region;
+  }
   int collisions = 0;        // poses whose gripper contained a cloud point
   int accepted = 0;          // collision-free poses before suppression
   double extent_m = 0.0;     // largest side of the cloud's bounding box (m)

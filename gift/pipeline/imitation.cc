@@ -13,6 +13,7 @@
 #include "gift/mesh/mesh_geometry.h"
 #include "gift/motion/blend.h"
 #include "gift/motion/path_rebuild.h"
+#include "gift/pipeline/anchored_path.h"
 #include "gift/pipeline/axial_symmetry.h"
 #include "gift/spectral/eigenbasis.h"
 
@@ -243,6 +244,9 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   const WeightedRegion rl = weighted_region(obj.mesh_W, transferred_of(left), delta);
   const WeightedRegion rr = weighted_region(obj.mesh_W, transferred_of(right), delta);
   out.region_vertices = rl.vertices + rr.vertices;
+  out.notes.push_back(region_note("demo RIF left", weighted_region(skill.mesh_W, left->values, delta), skill.X_WO));
+  out.notes.push_back(region_note("transferred RIF left", rl, obj.X_WO));
+  out.notes.push_back(region_note("transferred RIF right", rr, obj.X_WO));
   if (o.grasp_proposer) {
     // The RIF at each cloud point: that of its nearest mesh vertex.
     const Eigen::VectorXd rif_V = transferred_of(left).cwiseMax(transferred_of(right));
@@ -366,7 +370,15 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   // height above that plane (its lowest point where the demo's was), which
   // the point-to-point fit of two differently shaped patches leaves loose.
   DualQuaternion T_fit = icp.T;
-  {
+  // A body of revolution with its EIF at an end of its axis (a marker's nib,
+  // a bottle's bottom): the end pose from the axes (axial_symmetry.h).
+  const AxialEndPose axial = o.symmetry_tolerance_m > 0.0
+      ? symmetric_end_pose(skill.mesh_W.V.transpose(), weighted_region(skill.mesh_W, eif->values, 0.5).centroid_W, M_e,
+                           obj.mesh_W.V.transpose(), eif_region.centroid_W, out.X_WG_goal, x_e, o.symmetry_tolerance_m)
+      : AxialEndPose{};
+  out.notes.push_back(axial.note);
+  if (axial.used) T_fit = axial.T;
+  if (!axial.used) {
     // The contact face lies flat on the plane: turn the aligned region's mean
     // normal onto the plane's inward normal, about the region's centroid (ICP
     // between two differently shaped flat patches tilted a block by ~20 deg,
@@ -436,7 +448,23 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     out.stage_s.push_back({"execute", since(t0)});
     return fail("grasp", s);
   }
-  if (!task.empty()) s = follow_from_here(robot, task, o, &out.execute_robot_s, &out.notes, false);
+  if (!task.empty() && o.anchor_task_at_grasp) {
+    // The task anchored at the hand's pose after the grasp, moving to the
+    // goal anchor as the path goes (anchored_path.h): x_e's index in the task.
+    const PoseTrajectory task_demo = concat(skill, close_segment, open_segment, task_from);
+    int ref = int(task_demo.size()) - 1;
+    if (eif->segment >= close_segment && eif->segment < open_segment) {
+      ref = eif->pose_index - (eif->segment == close_segment ? task_from : 0);
+      for (int k = close_segment; k < eif->segment; ++k)
+        ref += int(skill.segments[size_t(k)].poses.size()) - (k == close_segment ? task_from : 0);
+    }
+    RobotState held;
+    s = robot.read_state(held);
+    if (s.ok()) s = follow_from_here(robot, anchored_path(task_demo, held.X_WG, out.X_WG_task_goal, std::max(ref, 0)), o,
+                                     &out.execute_robot_s, &out.notes, false);
+  } else if (!task.empty()) {
+    s = follow_from_here(robot, task, o, &out.execute_robot_s, &out.notes, false);
+  }
   if (s.ok() && open_segment < int(skill.segments.size())) {
     s = robot.move_gripper(skill.parameters.open_width_m);
     if (s.ok()) s = robot.wait(o.gripper_settle_s);

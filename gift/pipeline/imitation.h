@@ -102,6 +102,11 @@ struct ImitationOptions {
   double joint_move_min_deg = 10.0;
   double joint_speed_rad_s = 0.6;        // the joint move's largest joint speed (rad/s)
   double gripper_settle_s = 0.2;   // s of hold after each gripper event
+  // Grasp skills: the task path anchored at the hand's pose after the grasp
+  // and moving to the goal anchor with the path's progress up to the EIF pose
+  // (anchored_path.h), instead of the goal-anchored path blended in over
+  // blend_s (which drags the held object along the table).
+  bool anchor_task_at_grasp = true;
 };
 
 struct ObjectMatch {

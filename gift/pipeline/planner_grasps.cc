@@ -21,8 +21,8 @@ GraspProposer planner_grasp_proposer(const PlannerProposerOptions& options) {
     GraspProposals out;
     out.filter_counts = "planner: " + std::to_string(st.samples) + " contact samples, " + std::to_string(st.pairs) +
                         " antipodal pairs, " + std::to_string(st.poses) + " poses (" + std::to_string(st.pad_rejected) +
-                        " pads failed, " + std::to_string(st.outside_cone) + " outside the approach cone, " +
-                        std::to_string(st.below_table) + " below the table, " + std::to_string(st.collisions) +
+                        " pads failed, " + std::to_string(st.below_table) + " below the table, " +
+                        std::to_string(st.lifted) + " slid off the table, " + std::to_string(st.collisions) +
                         " colliding) -> " + std::to_string(g.size()) + " grasps";
     if (!plan.message.empty()) out.filter_counts += " [" + plan.message + "]";
     const auto count = [&](const char* filter) { out.filter_counts += std::string(", ") + filter + " " + std::to_string(g.size()); };

@@ -1,0 +1,32 @@
+// The task part of a grasp skill rebuilt between two anchors.
+//
+// The paper rebuilds the task path at its goal, x'_i = g x_i with
+// g = x_goal x_ref* (NOTES.md), and blends in from the robot's actual pose
+// over the first seconds. After a grasp that is not where the demonstration
+// grasped, that blend slides the held object along the table to where the
+// demonstrated lift began (the demo path holds, then lifts): a marker or a
+// block dragged on the table slips in the hand. Here the anchor itself moves
+// along the path: y_i = g(s_i) x_i with
+//   g(s) = ScLERP(g_start, g_goal; s),  g_start = X_start x_0*  (y_0 = X_start),
+// and s_i the smoothstep of the path's progress from x_0 towards x_ref
+// (translation plus rotation_weight_m_per_rad x angle, summed along the
+// demonstrated poses), 1 from x_ref on (there y_i = g_goal x_i, the paper's
+// rebuild: the skill's contact part is exact). While the demonstration holds
+// still after the grasp, s stays 0 and the hand stays on the object; the
+// lift starts as demonstrated, and the change of anchor is spread over the
+// transfer. Frame-invariant: a change of world frame A (every pose A x)
+// gives A y_i (ScLERP is bi-invariant); of tool frame B (x B) gives y_i B.
+#pragma once
+
+#include "gift/core/dual_quaternion.h"
+#include "gift/motion/pose_trajectory.h"
+
+namespace gift {
+
+// demo: the demonstrated task poses (W), at least one; ref_index: the pose
+// that must land on x_goal (clamped to the last). Same times as demo.
+// Throws InputError for a malformed path, a negative ref_index or weight.
+PoseTrajectory anchored_path(const PoseTrajectory& demo, const DualQuaternion& X_start, const DualQuaternion& x_goal,
+                             int ref_index, double rotation_weight_m_per_rad = 0.05);
+
+}  // namespace gift
