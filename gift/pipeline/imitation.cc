@@ -460,7 +460,7 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     }
     RobotState held;
     s = robot.read_state(held);
-    if (s.ok()) s = follow_from_here(robot, anchored_path(task_demo, held.X_WG, out.X_WG_task_goal, std::max(ref, 0)), o,
+    if (s.ok()) s = follow_from_here(robot, anchored_path(task_demo, held.X_WG, out.X_WG_task_goal, std::max(ref, 0), eif->normal_W), o,
                                      &out.execute_robot_s, &out.notes, false);
   } else if (!task.empty()) {
     s = follow_from_here(robot, task, o, &out.execute_robot_s, &out.notes, false);
