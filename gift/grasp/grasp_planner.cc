@@ -614,8 +614,12 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
   // Rank, suppress near-duplicates, check the survivors against every point.
   std::vector<int> order(poses.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int x, int y) { return poses[x].score > poses[y].score; });
+  // Scores quantised to 1e-9 before ranking, ties in creation order (pair,
+  // rotation, flip): neighbouring approaches on a body of revolution score the
+  // same up to rounding, and a rigid motion of the cloud must not reorder them.
+  std::vector<long long> rank_key(poses.size());
+  for (size_t i = 0; i < poses.size(); ++i) rank_key[i] = std::llround(poses[i].score * 1e9);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return rank_key[size_t(x)] > rank_key[size_t(y)]; });
   const double cos_half_nms = std::cos(0.5 * o.nms_angle_rad);
   for (int id : order) {
     if (int(plan.grasps.size()) >= o.max_grasps) break;

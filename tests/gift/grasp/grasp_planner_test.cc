@@ -143,6 +143,78 @@ TEST(GraspPlanner, TablePlaneKeepsTheGripperAboveTheTable) {
   expect_collision_free(plan.grasps, c.points, o);
 }
 
+// A marker-like cylinder (r 6 mm) lying on the table: centred on the contact
+// axis (6 mm up) the 40 mm pads reach 14 mm below the table top, so every
+// top grasp slides G up the fingers; the contacts stay on the axis's height
+// and on the pads, the gripper clears the table by table_clearance_m.
+TEST(GraspPlanner, LyingCylinderIsGraspedHigherUpThePads) {
+  const double r = 0.006;
+  TriangleMesh cyl = make_cylinder(r, 0.12, 48, 40);  // axis z, centred
+  // Axis along x_W at height r: (x, y, z) -> (z, y, r - x), a turn about y_W.
+  Eigen::MatrixX3d V = cyl.V;
+  for (int i = 0; i < V.rows(); ++i) V.row(i) = Eigen::RowVector3d(cyl.V(i, 2), cyl.V(i, 1), r - cyl.V(i, 0));
+  cyl.V = V;
+  const OrientedCloud c = sample_oriented_cloud(cyl, 3000, 4);
+  GraspPlannerOptions o;
+  o.table_plane_W = Eigen::Vector4d(0, 0, 1, 0);
+  o.approach_W = Eigen::Vector3d(0, 0, -1);
+  o.approach_max_angle_rad = 30.0 * M_PI / 180.0;
+  const GraspPlan plan = plan_grasps_report(c.points, c.normals, o);
+  ASSERT_FALSE(plan.grasps.empty()) << plan.message;
+  EXPECT_GT(plan.stats.lifted, 0);
+  // Clear of the table plane raised by the clearance.
+  EXPECT_EQ(filter_by_plane(plan.grasps, Eigen::Vector4d(0, 0, 1, -o.table_clearance_m + 1e-4), {}).size(),
+            plan.grasps.size());
+  const double hl = 0.5 * o.gripper.pad_length_m;
+  for (const GraspCandidate& g : plan.grasps) {
+    for (const Eigen::Vector3d& p : {g.contact_a_W, g.contact_b_W}) {
+      EXPECT_NEAR(p.z(), r, 0.002);
+      // On the pad, towards its far end: z_G of the contact in (0, hl].
+      const Eigen::Vector3d p_G = g.X_WG.conjugate().transform_point(p);
+      EXPECT_GT(p_G.z(), 0.5 * hl);
+      EXPECT_LE(p_G.z(), hl);
+      EXPECT_LE(std::abs(p_G.x()), 0.5 * o.gripper.pad_width_m);
+    }
+    EXPECT_GE(g.X_WG.translation().z(), hl + o.table_clearance_m - 1e-6);
+  }
+  expect_collision_free(plan.grasps, c.points, o);
+  // A rigid motion of the cloud, the table and the approach moves every grasp by it.
+  std::mt19937_64 rng(21);
+  const DualQuaternion X = testing::random_pose(rng, 0.3);
+  GraspPlannerOptions om = o;
+  om.approach_W = X.transform_vector(o.approach_W);
+  const Eigen::Vector3d n_m = X.transform_vector(Eigen::Vector3d::UnitZ());
+  om.table_plane_W = Eigen::Vector4d(n_m.x(), n_m.y(), n_m.z(), -n_m.dot(X.translation()));
+  const OrientedCloud cm = moved(c, X);
+  const std::vector<GraspCandidate> b = plan_grasps(cm.points, cm.normals, om);
+  ASSERT_EQ(b.size(), plan.grasps.size());
+  for (size_t k = 0; k < b.size(); ++k) EXPECT_TRUE(testing::PoseNear(X * plan.grasps[k].X_WG, b[k].X_WG, 1e-7)) << k;
+  // Without room to slide on the pads, nothing is left.
+  GraspPlannerOptions no_slide = o;
+  no_slide.pad_edge_margin_m = hl;
+  EXPECT_TRUE(plan_grasps(c.points, c.normals, no_slide).empty());
+}
+
+// With a 30 deg approach cone the approaches spread over the cone (the full
+// circle's 30 deg grid leaves one of them, the reference itself).
+TEST(GraspPlanner, ApproachConeIsSampledInside) {
+  const GeneratedObject bottle = generate_demo_object(ObjectCategory::kBottles);
+  const OrientedCloud c = sample_oriented_cloud(bottle.mesh, 3000, 5);
+  GraspPlannerOptions o;
+  o.approach_W = Eigen::Vector3d(1, 0, 0);  // from the side
+  o.approach_max_angle_rad = 30.0 * M_PI / 180.0;
+  o.max_grasps = 60;
+  const std::vector<GraspCandidate> grasps = plan_grasps(c.points, c.normals, o);
+  ASSERT_FALSE(grasps.empty());
+  double widest = 0.0;
+  for (const GraspCandidate& g : grasps) {
+    const double a = std::acos(std::clamp(g.X_WG.transform_vector(Eigen::Vector3d::UnitZ()).x(), -1.0, 1.0));
+    EXPECT_LE(a, o.approach_max_angle_rad + 1e-9);
+    widest = std::max(widest, a);
+  }
+  EXPECT_GT(widest, 5.0 * M_PI / 180.0);
+}
+
 TEST(GraspPlanner, SameSeedSameGraspsOtherSeedStillValid) {
   const OrientedCloud c = box_cloud(0.05, 0.03, 0.08, 2000);
   GraspPlannerOptions o;
