@@ -3,11 +3,13 @@
 // turn; a function turned by +90 deg about z takes at p the value it had at
 // R(-90 deg) p (so x becomes y); the axis may sit anywhere.
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
 #include "gift/core/error.h"
 #include "gift/pipeline/axial_symmetry.h"
+#include "tests/support/poses.h"
 
 namespace {
 
@@ -58,6 +60,60 @@ TEST(AxialSymmetry, TurnedFunctionTakesTheValueOfTheBackTurnedPoint) {
   EXPECT_EQ(gift::turned_about_axis(cyl, f, c, z, 0.0), f);
   const Eigen::VectorXd back = gift::turned_about_axis(cyl, g, c, z, -M_PI / 2);
   EXPECT_LT((back - f).cwiseAbs().maxCoeff(), 0.003);  // two nearest-point roundings of <= 1 spacing
+}
+
+Eigen::Matrix3Xd moved_points(const Eigen::Matrix3Xd& P, const gift::DualQuaternion& X) {
+  Eigen::Matrix3Xd out(3, P.cols());
+  for (Eigen::Index i = 0; i < P.cols(); ++i) out.col(i) = X.transform_point(P.col(i));
+  return out;
+}
+
+TEST(AxialSymmetry, AxisOfATurnedCylinderNotOfABox) {
+  std::mt19937_64 rng(5);
+  const gift::DualQuaternion X = gift::testing::random_pose(rng, 0.3);
+  const Eigen::Matrix3Xd cyl = moved_points(cylinder(0.03, 0.1, Eigen::Vector3d::Zero()), X);
+  const gift::SymmetryAxis a = gift::find_symmetry_axis(cyl);
+  EXPECT_GT(std::abs(a.axis_W.dot(X.transform_vector(Eigen::Vector3d::UnitZ()))), 0.999);
+  const Eigen::Vector3d off = a.point_W - X.translation();
+  EXPECT_LT((off - off.dot(a.axis_W) * a.axis_W).norm(), 1e-3);  // the centroid is on the axis
+  EXPECT_LT(a.asymmetry_m, 0.0015);
+  EXPECT_GT(gift::find_symmetry_axis(box_sides(0.04, 0.02, 0.05, Eigen::Vector3d::Zero())).asymmetry_m, 0.003);
+}
+
+// The demo cylinder (EIF at its +z_O end) is moved by M_e; a new cylinder at
+// another pose, grasped as the demo was but turned by beta about its axis:
+// the axial end pose puts the new grasp exactly on the demo's task pose
+// x_e = M_e X_WG_demo (the azimuth undoes beta), whatever beta and the poses.
+TEST(AxialSymmetry, AxialEndPoseCarriesTheGraspOntoTheDemoTaskPose) {
+  const double h = 0.1;
+  const Eigen::Matrix3Xd cyl_O = cylinder(0.03, h, Eigen::Vector3d::Zero());
+  const Eigen::Vector3d eif_O(0, 0, h);
+  const gift::DualQuaternion X_OG = gift::DualQuaternion::from_position_quaternion(
+      Eigen::Vector3d(0.0, 0.0, 0.03), Eigen::Quaterniond(0, 0.7071068, 0, 0.7071068).normalized());
+  std::mt19937_64 rng(8);
+  for (int trial = 0; trial < 5; ++trial) {
+    const gift::DualQuaternion X_WD = gift::testing::random_pose(rng, 0.3), X_WN = gift::testing::random_pose(rng, 0.3);
+    const gift::DualQuaternion M_e = gift::testing::random_pose(rng, 0.3);
+    const double beta = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+    const gift::DualQuaternion turn =
+        gift::DualQuaternion::from_rotation(Eigen::Quaterniond(Eigen::AngleAxisd(beta, Eigen::Vector3d::UnitZ())));
+    const gift::DualQuaternion x_e = M_e * X_WD * X_OG;
+    const gift::DualQuaternion X_WG_new = X_WN * turn * X_OG;
+    const gift::AxialEndPose e =
+        gift::axial_end_pose(gift::find_symmetry_axis(moved_points(cyl_O, X_WD)), X_WD.transform_point(eif_O), M_e,
+                             gift::find_symmetry_axis(moved_points(cyl_O, X_WN)), X_WN.transform_point(eif_O), X_WG_new, x_e);
+    ASSERT_TRUE(e.used) << e.note;
+    EXPECT_LT(e.residual_rad, 2e-3) << trial;
+    EXPECT_LT(gift::translation_distance(e.T * X_WG_new, x_e), 2e-3) << trial;  // PCA axes of a sampled cylinder: ~1e-3
+    // The EIF end goes where the demo's went.
+    EXPECT_LT((e.T.transform_point(X_WN.transform_point(eif_O)) - M_e.transform_point(X_WD.transform_point(eif_O))).norm(), 2e-3);
+  }
+  // An EIF on the side of the body is not at an end of the axis.
+  const gift::DualQuaternion I;
+  const gift::AxialEndPose side = gift::axial_end_pose(gift::find_symmetry_axis(cyl_O), Eigen::Vector3d(0.03, 0, 0.05), I,
+                                                       gift::find_symmetry_axis(cyl_O), Eigen::Vector3d(0.03, 0, 0.05), X_OG, X_OG);
+  EXPECT_FALSE(side.used);
+  EXPECT_NE(side.note.find("not at an end"), std::string::npos);
 }
 
 TEST(AxialSymmetry, BadInputIsAnInputError) {
