@@ -79,6 +79,7 @@ gift_test(sim/scenario/table1_test.cc LIBS sim nlohmann_json::nlohmann_json)
 gift_test(gift/skill/skill_file_test.cc LABELS fast LIBS nlohmann_json::nlohmann_json)
 gift_test(gift/pipeline/goal_pose_test.cc LABELS fast)
 gift_test(gift/pipeline/axial_symmetry_test.cc LABELS fast)
+gift_test(gift/pipeline/anchored_path_test.cc LABELS fast)
 gift_test(gift/pipeline/aligned_map_test.cc LABELS fast)
 gift_test(sim/pipeline/d4_smoke_test.cc LIBS sim nlohmann_json::nlohmann_json)
 # Scenario layer (sim/scenario): spec, scene builder, judges; the demo tests
