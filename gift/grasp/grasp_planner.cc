@@ -37,6 +37,7 @@ void check_options(const GraspPlannerOptions& o, int n) {
   positive(o.gripper.max_opening_m, "gripper.max_opening_m", "the PG70 opens 0.07 m");
   positive(o.cone_rotation_step_rad, "cone_rotation_step_rad", "e.g. 10 deg = 0.1745");
   if (o.num_samples < 2) throw InputError("options.num_samples", "must be at least 2");
+  if (o.min_samples < 0) throw InputError("options.min_samples", "must be >= 0");
   if (o.num_rotations < 1) throw InputError("options.num_rotations", "must be at least 1");
   if (o.max_pairs < 1) throw InputError("options.max_pairs", "must be at least 1");
   if (o.max_grasps < 1) throw InputError("options.max_grasps", "must be at least 1");
@@ -235,8 +236,12 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
     plan.message = "no point has a region weight >= " + fmt_m(o.region_threshold);
     return plan;
   }
-  const std::vector<int> samples =
-      thin(P, seeded_order(eligible, o.seed), o.sample_spacing_m, o.num_samples);
+  const std::vector<int> sample_order = seeded_order(eligible, o.seed);
+  std::vector<int> samples = thin(P, sample_order, o.sample_spacing_m, o.num_samples);
+  // A small region (a transferred RIF under two pads): a finer spacing, so
+  // that both pads' spots get samples to pair.
+  for (int k = 1; k <= 2 && int(samples.size()) < std::min(o.min_samples, int(eligible.size())); ++k)
+    samples = thin(P, sample_order, o.sample_spacing_m / double(1 << k), o.num_samples);
   const int m = int(samples.size());
   st.samples = m;
 

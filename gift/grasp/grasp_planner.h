@@ -4,7 +4,8 @@
 //
 // Pipeline (frames: W world, G gripper TCP, see gripper_model.h):
 //  1. contact samples: a seeded random order of the points thinned to a
-//     minimum spacing (Poisson disk in that order), at most num_samples;
+//     minimum spacing (Poisson disk in that order), at most num_samples
+//     (a finer spacing when that leaves fewer than min_samples);
 //  2. contact profile at each sample: the points of the cloud within
 //     surface_radius_m, a plane fit (PCA normal, planarity) and the
 //     zero-moment shift z = mean(points in the sphere) - contact point,
@@ -60,6 +61,8 @@ struct GraspPlannerOptions {
                                           // the sim pads' 1.2 and LoCoMo's 45 deg for margin
   int num_samples = 500;                  // contact samples (at most)
   double sample_spacing_m = 0.004;        // minimum distance between contact samples (m)
+  int min_samples = 60;                   // fewer samples at that spacing (a small region): the
+                                          // spacing is halved, at most twice
   double surface_radius_m = 0.015;        // contact-profile sphere radius (m)
   double zero_moment_sigma_m = 0.01;      // sigma of exp(-|z|^2 / (2 sigma^2)) (m)
   int num_rotations = 12;                 // approaches about each contact axis, 2 pi / n apart, from the

@@ -286,6 +286,28 @@ TEST(GraspPlanner, RegionRestrictsBothContacts) {
   EXPECT_LT(kept.size(), all.size());  // the bottle's lower body grasps are dropped
 }
 
+// A small region (two pad-sized spots) gets a finer sample spacing, down to
+// a quarter, until min_samples samples are drawn.
+TEST(GraspPlanner, SmallRegionIsSampledFiner) {
+  const GeneratedObject bottle = generate_demo_object(ObjectCategory::kBottles);
+  const OrientedCloud c = sample_oriented_cloud(bottle.mesh, 5000, 9);
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(c.points.cols());
+  const Eigen::Vector3d spots[2] = {{0.0325, 0.0, 0.06}, {-0.0325, 0.0, 0.06}};
+  for (int i = 0; i < w.size(); ++i)
+    for (const Eigen::Vector3d& p : spots)
+      if ((c.points.col(i) - p).norm() < 0.012) w[i] = 1.0;
+  GraspPlannerOptions o;
+  o.region_weights = w;
+  o.min_samples = 0;
+  const GraspPlan coarse = plan_grasps_report(c.points, c.normals, o);
+  o.min_samples = 60;
+  const GraspPlan fine = plan_grasps_report(c.points, c.normals, o);
+  EXPECT_LT(coarse.stats.samples, 60);
+  EXPECT_GT(fine.stats.samples, coarse.stats.samples);
+  EXPECT_GE(fine.stats.pairs, coarse.stats.pairs);
+  EXPECT_FALSE(fine.grasps.empty()) << fine.message;
+}
+
 TEST(GraspPlanner, BadInputNamesTheInput) {
   using testing::input_error_message;
   const OrientedCloud c = box_cloud(0.05, 0.04, 0.1, 200);
