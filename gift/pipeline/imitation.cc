@@ -253,6 +253,9 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   const WeightedRegion rl = weighted_region(obj.mesh_W, transferred_of(left), delta);
   const WeightedRegion rr = weighted_region(obj.mesh_W, transferred_of(right), delta);
   out.region_vertices = rl.vertices + rr.vertices;
+  out.notes.push_back(region_note("demo RIF left", weighted_region(skill.mesh_W, left->values, delta), skill.X_WO));
+  out.notes.push_back(region_note("transferred RIF left", rl, obj.X_WO));
+  out.notes.push_back(region_note("transferred RIF right", rr, obj.X_WO));
   if (o.grasp_proposer) {
     // The RIF at each cloud point: that of its nearest mesh vertex.
     const Eigen::VectorXd rif_V = transferred_of(left).cwiseMax(transferred_of(right));
@@ -376,7 +379,15 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   // height above that plane (its lowest point where the demo's was), which
   // the point-to-point fit of two differently shaped patches leaves loose.
   DualQuaternion T_fit = icp.T;
-  {
+  // A body of revolution with its EIF at an end of its axis (a marker's nib,
+  // a bottle's bottom): the end pose from the axes (axial_symmetry.h).
+  const AxialEndPose axial = o.symmetry_tolerance_m > 0.0
+      ? symmetric_end_pose(skill.mesh_W.V.transpose(), weighted_region(skill.mesh_W, eif->values, 0.5).centroid_W, M_e,
+                           obj.mesh_W.V.transpose(), eif_region.centroid_W, out.X_WG_goal, x_e, o.symmetry_tolerance_m)
+      : AxialEndPose{};
+  out.notes.push_back(axial.note);
+  if (axial.used) T_fit = axial.T;
+  if (!axial.used) {
     // The contact face lies flat on the plane: turn the aligned region's mean
     // normal onto the plane's inward normal, about the region's centroid (ICP
     // between two differently shaped flat patches tilted a block by ~20 deg,
