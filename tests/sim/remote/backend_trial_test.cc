@@ -17,6 +17,7 @@
 
 #include "sim/remote/server_process.h"
 #include "tests/sim/scenario/scenario_test_support.h"
+#include "tests/sim/remote/remote_test_support.h"
 #include "tests/support/run_command.h"
 
 namespace sim {
@@ -36,16 +37,7 @@ std::string tmp(const std::string& name) {
   return ::testing::TempDir() + "/gift_backend_trial_" + std::to_string(::getpid()) + "_" + name;
 }
 
-std::string keys_dir() {
-  static const std::string dir = [] {
-    const std::string d = tmp("keys");
-    fs::remove_all(d);
-    const auto r = run_gift("sim keys --out " + d);
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    return d;
-  }();
-  return dir;
-}
+std::string keys_dir() { return sim::testing::test_keys_dir("backend_trial"); }
 
 std::string d4_skill() {
   static const std::string path = [] {

@@ -18,6 +18,7 @@
 #include "gift/remote/remote_robot.h"
 #include "gift/robot/move_to.h"
 #include "sim/remote/server_process.h"
+#include "tests/sim/remote/remote_test_support.h"
 #include "tests/support/run_command.h"
 
 namespace sim {
@@ -29,16 +30,7 @@ using gift::testing::run_gift;
 const std::string kSource = GIFT_SOURCE_DIR;
 const std::string kScene = kSource + "/scenes/table.xml";
 
-std::string keys_dir() {
-  static const std::string dir = [] {
-    const std::string d = ::testing::TempDir() + "/gift_serve_cli_keys_" + std::to_string(::getpid());
-    std::filesystem::remove_all(d);
-    const auto r = run_gift("sim keys --out " + d);
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    return d;
-  }();
-  return dir;
-}
+std::string keys_dir() { return sim::testing::test_keys_dir("serve_cli"); }
 
 // One taught demonstration for the replay tests (teaching takes seconds).
 std::string demo_file() {
