@@ -14,6 +14,7 @@ add_library(sim STATIC
   camera/depth_noise.cc
   camera/point_cloud.cc
   scenario/table1.cc
+  scenario/scanned_object.cc
   viz/image.cc
   viz/mesh_raster.cc
   viz/function_figure.cc
@@ -95,6 +96,8 @@ target_compile_definitions(gift_cli PRIVATE GIFT_SOURCE_DIR="${PROJECT_SOURCE_DI
 set_source_files_properties(perception/scene_loader.cc PROPERTIES
   COMPILE_DEFINITIONS GIFT_OBJECTS_DIR="${CMAKE_BINARY_DIR}/objects")
 set_source_files_properties(perception/object_reconstruction.cc PROPERTIES
+  COMPILE_DEFINITIONS GIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_source_files_properties(scenario/scanned_object.cc PROPERTIES
   COMPILE_DEFINITIONS GIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The generated category objects (gift objects generate): built with

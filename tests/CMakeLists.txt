@@ -75,6 +75,7 @@ gift_test(gift/spectral/descriptors_test.cc LABELS fast)
 gift_test(gift/spectral/basis_io_test.cc LABELS fast)
 gift_test(gift/fmap/fmap_cli_test.cc LABELS fast LIBS nlohmann_json::nlohmann_json)
 gift_test(sim/scenario/table1_test.cc LIBS sim nlohmann_json::nlohmann_json)
+gift_test(sim/scenario/scanned_object_test.cc LABELS fast LIBS sim)
 gift_test(sim/viz/mesh_raster_test.cc LABELS fast LIBS sim)
 gift_test(sim/viz/function_figure_test.cc LABELS fast LIBS sim)
 # Skills and the pipeline (skillpipe).

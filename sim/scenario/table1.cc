@@ -304,11 +304,77 @@ void aggregate(SkillResult& skill) {
   }
 }
 
+namespace {
+
+// The transfers of one skill from objects[0] (the demo) to objects[1..]
+// (already truncated to the test objects used); figures named with `tag`.
+SkillResult run_skill(const std::string& skill_name, const gift::CategoryInfo& info,
+                      const std::vector<gift::GeneratedObject>& objects, const Table1Options& options,
+                      const std::string& tag, const std::function<void(const std::string&)>& say,
+                      gift::LaplaceBasis* demo_basis_out) {
+  const gift::GeneratedObject& demo = objects.front();
+  const std::vector<gift::DemoFunction> functions = gift::demo_functions(demo, options.regions);
+  const gift::DemoFunction* rif = find_primary(functions, gift::FunctionKind::kRif);
+  const gift::DemoFunction* eif = find_primary(functions, gift::FunctionKind::kEif);
+  if (!rif) throw gift::InputError("demo object '" + demo.name + "'", "has no primary RIF");
+
+  SkillResult skill;
+  skill.skill = skill_name;
+  skill.category = info.name;
+  skill.demo_object = demo.name;
+  skill.rif_name = rif->name;
+  skill.eif_name = eif ? eif->name : "";
+  say(skill_name + tag + ": basis of demo " + demo.name);
+  const auto t0 = Clock::now();
+  gift::LaplaceBasis demo_basis =
+      gift::compute_laplace_basis(demo.mesh, basis_size(options.map), options.map.eigen);
+  skill.demo_basis_s = seconds_since(t0);
+
+  const size_t n_test = objects.size() - 1;
+  for (size_t i = 1; i <= n_test; ++i) {
+    say(skill_name + tag + ": " + demo.name + " -> " + objects[i].name + " (" + std::to_string(i) + "/" +
+        std::to_string(n_test) + ")");
+    skill.objects.push_back(evaluate_transfer(demo, demo_basis, *rif, eif, objects[i], options));
+    if (!options.images_dir.empty()) {
+      TransferRecord& r = skill.objects.back();
+      r.image = (std::filesystem::path(options.images_dir) / (skill_name + "_" + r.object + tag + ".png")).string();
+      write_transfer_figure(r.image, skill_name, demo, objects[i], *rif, eif, r, options);
+    }
+  }
+  aggregate(skill);
+  if (demo_basis_out) *demo_basis_out = std::move(demo_basis);
+  return skill;
+}
+
+// The scan figures of one object, into a record.
+void fill_scan(TransferRecord& r, const ScannedObject& s, const gift::GeneratedObject& clean) {
+  r.scanned = true;
+  r.scan_s = s.scan_s;
+  r.views_used = s.views_used;
+  r.true_vertices = clean.mesh.num_vertices();
+  r.recon_to_true_mean_m = s.recon_to_true_mean_m;
+  r.recon_to_true_p95_m = s.recon_to_true_p95_m;
+  r.true_to_recon_mean_m = s.true_to_recon_mean_m;
+  r.true_to_recon_p95_m = s.true_to_recon_p95_m;
+  r.moved_m = s.moved_m;
+  r.scan_warnings = s.warnings;
+}
+
+std::string mm(double m) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", 1000 * m);
+  return b;
+}
+
+}  // namespace
+
 Table1Result run_table1(const Table1Options& options, const Progress& progress) {
   auto say = [&](const std::string& m) {
     if (progress) progress(m);
   };
   if (options.skills.empty()) throw gift::InputError("--skills", "names no skill", "e.g. D1,D3");
+  const bool generated = options.meshes != MeshSource::kScanned;
+  const bool scanned = options.meshes != MeshSource::kGenerated;
   Table1Result result;
   result.transfer_method =
       options.transfer == TransferMethod::kPointMap ? "point map" : "functional map";
@@ -318,12 +384,13 @@ Table1Result run_table1(const Table1Options& options, const Progress& progress) 
   result.selection_score = options.init == MapInit::kAligned
                                ? "R(C) at k0 (index band) of the final point map's functional map"
                                : "spectral-band R(C) of the fitted map at k0";
+  for (const std::string& s : options.skills) gift::category_by_skill(s);  // unknown skill: before any work
   if (!options.images_dir.empty()) check_images_dir(options.images_dir);
 
-  // Distractor bases at k0, shared by all skills (selection only).
+  // Distractor bases at k0, shared by all skills (selection only, generated meshes).
   std::vector<gift::GeneratedObject> distractors;
   std::vector<gift::LaplaceBasis> distractor_bases;
-  if (options.selection) {
+  if (options.selection && generated) {
     for (const gift::CategoryInfo& info : gift::all_categories()) {
       if (!info.skill.empty()) continue;
       for (auto& object : load_category(info, options)) distractors.push_back(std::move(object));
@@ -352,59 +419,91 @@ Table1Result run_table1(const Table1Options& options, const Progress& progress) 
                              "need a demonstration object and at least one test object",
                              "run `gift objects generate --out DIR`");
     }
-    const gift::GeneratedObject& demo = objects.front();
-    const std::vector<gift::DemoFunction> functions = gift::demo_functions(demo, options.regions);
-    const gift::DemoFunction* rif = find_primary(functions, gift::FunctionKind::kRif);
-    const gift::DemoFunction* eif = find_primary(functions, gift::FunctionKind::kEif);
-    if (!rif) throw gift::InputError("demo object '" + demo.name + "'", "has no primary RIF");
-
-    SkillResult skill;
-    skill.skill = skill_name;
-    skill.category = info.name;
-    skill.demo_object = demo.name;
-    skill.rif_name = rif->name;
-    skill.eif_name = eif ? eif->name : "";
-    say(skill_name + ": basis of demo " + demo.name);
-    const auto t0 = Clock::now();
-    const gift::LaplaceBasis demo_basis =
-        gift::compute_laplace_basis(demo.mesh, basis_size(options.map), options.map.eigen);
-    skill.demo_basis_s = seconds_since(t0);
-
     size_t n_test = objects.size() - 1;
     if (options.max_test_objects > 0) n_test = std::min<size_t>(n_test, options.max_test_objects);
-    for (size_t i = 1; i <= n_test; ++i) {
-      say(skill_name + ": " + demo.name + " -> " + objects[i].name + " (" + std::to_string(i) +
-          "/" + std::to_string(n_test) + ")");
-      skill.objects.push_back(evaluate_transfer(demo, demo_basis, *rif, eif, objects[i], options));
-      if (!options.images_dir.empty()) {
-        TransferRecord& r = skill.objects.back();
-        r.image = (std::filesystem::path(options.images_dir) / (skill_name + "_" + r.object + ".png")).string();
-        write_transfer_figure(r.image, skill_name, demo, objects[i], *rif, eif, r, options);
-      }
-    }
-    aggregate(skill);
+    objects.resize(n_test + 1);
 
-    if (options.selection) {
-      for (size_t d = 0; d < distractors.size(); ++d) {
-        say(skill_name + ": selection, " + demo.name + " -> distractor " + distractors[d].name);
-        const double distractor_score =
-            map_to_target(demo, demo_basis, distractors[d], distractor_bases[d], options, false).selection;
-        for (const TransferRecord& r : skill.objects) {
-          ++result.selection.triples;
-          ++skill.selection_triples;
-          if (r.selection > distractor_score) {
-            ++result.selection.correct;
-            ++skill.selection_correct;
-          } else {
-            char line[256];
-            std::snprintf(line, sizeof line, "%s: R(%s) = %.4f <= R(%s) = %.4f", skill_name.c_str(),
-                          r.object.c_str(), r.selection, distractors[d].name.c_str(), distractor_score);
-            result.selection.failures.push_back(line);
+    if (generated) {
+      gift::LaplaceBasis demo_basis;
+      SkillResult skill = run_skill(skill_name, info, objects, options, "", say, &demo_basis);
+      const gift::GeneratedObject& demo = objects.front();
+      if (options.selection) {
+        for (size_t d = 0; d < distractors.size(); ++d) {
+          say(skill_name + ": selection, " + demo.name + " -> distractor " + distractors[d].name);
+          const double distractor_score =
+              map_to_target(demo, demo_basis, distractors[d], distractor_bases[d], options, false).selection;
+          for (const TransferRecord& r : skill.objects) {
+            ++result.selection.triples;
+            ++skill.selection_triples;
+            if (r.selection > distractor_score) {
+              ++result.selection.correct;
+              ++skill.selection_correct;
+            } else {
+              char line[256];
+              std::snprintf(line, sizeof line, "%s: R(%s) = %.4f <= R(%s) = %.4f", skill_name.c_str(),
+                            r.object.c_str(), r.selection, distractors[d].name.c_str(), distractor_score);
+              result.selection.failures.push_back(line);
+            }
           }
         }
       }
+      result.skills.push_back(std::move(skill));
     }
-    result.skills.push_back(std::move(skill));
+
+    if (scanned) {
+      // Scan the demo (unless scan_demo is off) and the test objects.
+      std::vector<gift::GeneratedObject> scans;
+      std::vector<ScannedObject> records;  // parallel to scans (demo: empty record if not scanned)
+      std::vector<const gift::GeneratedObject*> clean;
+      std::vector<std::string> failures;
+      for (size_t i = 0; i < objects.size(); ++i) {
+        if (i == 0 && !options.scan_demo) {
+          scans.push_back(objects[0]);
+          records.emplace_back();
+          clean.push_back(&objects[0]);
+          continue;
+        }
+        ScannedObjectOptions so = options.scan;
+        so.robot.depth_noise.seed = options.scan.robot.depth_noise.seed + i;
+        say(skill_name + " (scanned): scanning " + objects[i].name + (i == 0 ? " (demo)" : "") + " (" +
+            std::to_string(i + 1) + "/" + std::to_string(objects.size()) + ")");
+        ScannedObject s = scan_generated_object(objects[i], so);
+        if (!s.ok) {
+          std::string why = s.warnings.empty() ? "no mesh" : s.warnings.back();
+          failures.push_back(objects[i].name + ": " + why);
+          say(skill_name + " (scanned): " + objects[i].name + " failed: " + why);
+          if (i == 0) break;  // no demo, no transfers
+          continue;
+        }
+        char line[200];
+        std::snprintf(line, sizeof line, "%s: %d vertices, %.1f s, recon->true %.2f mm mean, true->recon %.2f mm mean / %.2f mm p95",
+                      objects[i].name.c_str(), s.object.mesh.num_vertices(), s.scan_s, 1000 * s.recon_to_true_mean_m,
+                      1000 * s.true_to_recon_mean_m, 1000 * s.true_to_recon_p95_m);
+        say(skill_name + " (scanned): " + line);
+        scans.push_back(std::move(s.object));
+        records.push_back(std::move(s));
+        clean.push_back(&objects[i]);
+      }
+      SkillResult skill;
+      const bool demo_ok = !scans.empty() && scans.front().demonstration;
+      if (demo_ok && scans.size() >= 2) {
+        skill = run_skill(skill_name, info, scans, options, "_scanned", say, nullptr);
+        for (size_t i = 1; i < scans.size(); ++i) fill_scan(skill.objects[i - 1], records[i], *clean[i]);
+      } else {
+        skill.skill = skill_name;
+        skill.category = info.name;
+        skill.demo_object = objects.front().name;
+      }
+      skill.scanned = true;
+      skill.demo_mesh = options.scan_demo ? "scanned" : "generated";
+      if (options.scan_demo && demo_ok) {
+        skill.demo_scan.object = objects.front().name;
+        skill.demo_scan.vertices = scans.front().mesh.num_vertices();
+        fill_scan(skill.demo_scan, records.front(), objects.front());
+      }
+      skill.scan_failures = failures;
+      result.scanned.push_back(std::move(skill));
+    }
   }
   return result;
 }
@@ -421,15 +520,20 @@ std::string table1_markdown(const Table1Result& result) {
     return mae < 0 ? std::string("- | -") : num(mae) + " | " + num(std);
   };
   std::ostringstream out;
+  const auto tables = [&](const std::vector<SkillResult>& skills, const std::string& on) {
   for (bool symmetric : {false, true}) {
-    out << (symmetric ? "\n### Table I, symmetry-aware (best category symmetry per object and "
+    out << (symmetric ? "\n### Table I" + on + ", symmetry-aware (best category symmetry per object and "
                         "function)\n\n"
-                      : "### Table I: function transfer, ours | paper\n\n");
+                      : "### Table I" + on + ": function transfer, ours | paper\n\n");
     out << "| Skill | RIF MAE | RIF STD | EIF MAE | EIF STD | Total MAE | Total STD | Time (s) "
            "| Paper RIF MAE | STD | Paper EIF MAE | STD | Paper total MAE | STD | Paper time (s) "
            "|\n";
     out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (const SkillResult& s : result.skills) {
+    for (const SkillResult& s : skills) {
+      if (s.objects.empty()) {
+        out << "| " << s.skill << " | no object (scans failed) | | | | | | | | | | | | | |\n";
+        continue;
+      }
       const Stat& rif = symmetric ? s.rif_symmetric : s.rif;
       const Stat& eif = symmetric ? s.eif_symmetric : s.eif;
       const Stat& total = symmetric ? s.total_symmetric : s.total;
@@ -448,7 +552,7 @@ std::string table1_markdown(const Table1Result& result) {
   }
   out << "\n### Per object\n\n| Skill | Object | Shape | Vertices | RIF MAE | EIF MAE | "
          "Total MAE (sym.) | R(C) index / spectral | Time (s) | CPU (s) |\n|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const SkillResult& s : result.skills) {
+  for (const SkillResult& s : skills) {
     for (const TransferRecord& r : s.objects) {
       const double total = r.has_eif ? 0.5 * (r.rif.mae + r.eif.mae) : r.rif.mae;
       const double total_sym =
@@ -461,7 +565,68 @@ std::string table1_markdown(const Table1Result& result) {
     }
   }
   out << "\n";
-  if (result.selection_run) {
+  };
+  if (!result.skills.empty()) tables(result.skills, "");
+  if (!result.scanned.empty()) {
+    if (!result.skills.empty()) out << "\n";
+    out << "## On meshes reconstructed from wrist depth renders (scanned)\n\n"
+        << "Each object alone on the table, scanned by `gift perceive`'s pipeline (default views, depth "
+           "noise on); ground truth per reconstructed vertex from the nearest point of the true surface "
+           "at the true MuJoCo pose. Demo mesh: "
+        << result.scanned.front().demo_mesh << ".\n\n";
+    tables(result.scanned, " (scanned meshes)");
+    out << "### Scans\n\n| Skill | Object | Vertices (true) | Views | recon->true mean / p95 (mm) | "
+           "true->recon mean / p95 (mm) | Moved (mm) | Scan (s) | Warnings |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const SkillResult& s : result.scanned) {
+      std::vector<const TransferRecord*> rows;
+      if (s.demo_scan.scanned) rows.push_back(&s.demo_scan);
+      for (const TransferRecord& r : s.objects) rows.push_back(&r);
+      for (const TransferRecord* r : rows) {
+        std::string warnings;
+        for (const std::string& w : r->scan_warnings) warnings += (warnings.empty() ? "" : "; ") + w;
+        out << "| " << s.skill << " | " << r->object << (r == &s.demo_scan ? " (demo)" : "") << " | " << r->vertices
+            << " (" << r->true_vertices << ") | " << r->views_used << " | " << mm(r->recon_to_true_mean_m) << " / "
+            << mm(r->recon_to_true_p95_m) << " | " << mm(r->true_to_recon_mean_m) << " / "
+            << mm(r->true_to_recon_p95_m) << " | " << mm(r->moved_m) << " | " << num(r->scan_s) << " | "
+            << warnings << " |\n";
+      }
+      for (const std::string& f : s.scan_failures) out << "| " << s.skill << " | left out: " << f << " | | | | | | | |\n";
+    }
+    out << "\n";
+  }
+  if (!result.skills.empty() && !result.scanned.empty()) {
+    out << "### Scanned - generated (total MAE target |difference| <= 0.03, issue 6)\n\n"
+           "| Skill | RIF MAE gen. | scanned | diff | EIF MAE gen. | scanned | diff | Total MAE gen. | scanned | "
+           "diff | Within 0.03 |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const SkillResult& g : result.skills) {
+      for (const SkillResult& c : result.scanned) {
+        if (c.skill != g.skill) continue;
+        if (c.objects.empty()) {
+          out << "| " << g.skill << " | " << num(g.rif.mae) << " | - | - | | | | " << num(g.total.mae)
+              << " | - | - | no scanned object |\n";
+          continue;
+        }
+        const auto diff = [&](double a, double b) {
+          char buf[32];
+          std::snprintf(buf, sizeof buf, "%+.3f", b - a);
+          return std::string(buf);
+        };
+        out << "| " << g.skill << " | " << num(g.rif.mae) << " | " << num(c.rif.mae) << " | "
+            << diff(g.rif.mae, c.rif.mae) << " | "
+            << (g.has_eif() ? num(g.eif.mae) + " | " + num(c.eif.mae) + " | " + diff(g.eif.mae, c.eif.mae)
+                            : std::string("- | - | -"))
+            << " | " << num(g.total.mae) << " | " << num(c.total.mae) << " | " << diff(g.total.mae, c.total.mae)
+            << " | " << (std::abs(c.total.mae - g.total.mae) <= 0.03 ? "yes" : "no")
+            << (c.objects.size() != g.objects.size()
+                    ? " (" + std::to_string(c.objects.size()) + " of " + std::to_string(g.objects.size()) +
+                          " objects scanned)"
+                    : std::string())
+            << " |\n";
+      }
+    }
+    out << "\n";
+  }
+  if (result.selection_run && !result.skills.empty()) {
     char b[400];
     std::snprintf(b, sizeof b,
                   "Selection: %d of %d (demo, test object, distractor) triples rank the test "
@@ -485,12 +650,14 @@ std::string table1_markdown(const Table1Result& result) {
       << ", transfer by " << result.transfer_method << ", k0 = " << result.k0
       << ", ZoomOut to " << result.k_final
       << "; time per object = its basis + the map + transfer (demo basis cached: ";
-  for (size_t i = 0; i < result.skills.size(); ++i) {
-    out << (i ? ", " : "") << result.skills[i].skill << " " << num(result.skills[i].demo_basis_s)
+  const std::vector<SkillResult>& timed = result.skills.empty() ? result.scanned : result.skills;
+  for (size_t i = 0; i < timed.size(); ++i) {
+    out << (i ? ", " : "") << timed[i].skill << " " << num(timed[i].demo_basis_s)
         << " s";
   }
-  out << ").\nMean time per object, wall / process CPU (all threads) s:";
-  for (const SkillResult& s : result.skills)
+  out << ").\nMean time per object" << (result.skills.empty() ? " (scanned meshes, scan excluded)" : "")
+      << ", wall / process CPU (all threads) s:";
+  for (const SkillResult& s : timed)
     out << " " << s.skill << " " << num(s.time_s_mean) << " / " << num(s.time_cpu_s_mean) << ";";
   out << " wall time is inflated when the machine is loaded.\n";
   return out.str();

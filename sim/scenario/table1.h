@@ -37,6 +37,21 @@
 //   descriptors: the spectral-band R of the fitted C at k0.
 // Distractors: the cup, can and box categories.
 //
+// Meshes (Table1Options::meshes; issues 4 and 6):
+//   generated (default): the clean generated meshes, as above;
+//   scanned: every object used (the demo too, unless scan_demo = false) is
+//     placed alone on the bench table, scanned through the simulated wrist
+//     camera by the perception pipeline (the code of `gift perceive`: its
+//     default views, depth noise on) and replaced by its reconstructed mesh
+//     in the world frame, ground truth from the nearest point of the true
+//     surface posed with the true MuJoCo pose (sim/scenario/scanned_object.h).
+//     The demo functions are then computed on the scanned demo mesh (the
+//     demo is a scan in the real pipeline too) and carried to each scanned
+//     test object by carry_function, as on the clean meshes. Objects whose
+//     scan fails are left out and listed (scan_failures). No selection
+//     figure on the scanned meshes (the distractors are not scanned).
+//   both: the two runs, reported side by side with the per-skill difference.
+//
 // Images (images_dir): one PNG per transfer, DIR/<skill>_<object>.png, one
 // row per function: the demo function on the demo mesh, the transferred one
 // and the ground truth on the test object, heat maps (viridis over [0, 1]),
@@ -53,11 +68,13 @@
 #include "gift/objects/demo_regions.h"
 #include "gift/objects/generated_object.h"
 #include "gift/pipeline/aligned_map.h"
+#include "sim/scenario/scanned_object.h"
 
 namespace sim {
 
 enum class TransferMethod { kPointMap, kFunctionalMap };
 enum class MapInit { kAligned, kDescriptors };
+enum class MeshSource { kGenerated, kScanned, kBoth };
 
 struct Table1Options {
   std::vector<std::string> skills{"D1", "D2", "D3", "D4"};
@@ -73,6 +90,11 @@ struct Table1Options {
   int max_distractors = 0;       // 0: all distractor objects
   std::string images_dir;        // non-empty: a figure per transfer here (created if missing)
   int image_panel_px = 320;      // side of one mesh panel of a figure
+  MeshSource meshes = MeshSource::kGenerated;  // see Meshes above
+  bool scan_demo = true;         // scanned run: scan the demo too (false: its generated mesh)
+  // Scene, views, camera and noise of the scanned run; the noise seed of the
+  // i-th object scanned of a skill is scan.robot.depth_noise.seed + i.
+  ScannedObjectOptions scan;
 };
 
 struct FunctionScore {
@@ -98,6 +120,15 @@ struct TransferRecord {  // one test object
   double selection = 0.0;       // the one ranked against distractors (see the top)
   std::string image;            // the figure written, if any
   gift::MapTimings timings;
+  // Scanned run only (scanned = true): the reconstruction of this object.
+  bool scanned = false;
+  double scan_s = 0.0;                   // wall s of its scan (scene, views, perception)
+  int views_used = 0;
+  int true_vertices = 0;                 // vertices of the clean mesh
+  double recon_to_true_mean_m = 0.0, recon_to_true_p95_m = 0.0;  // bulges, noise
+  double true_to_recon_mean_m = 0.0, true_to_recon_p95_m = 0.0;  // missing parts
+  double moved_m = 0.0;                  // true pose vs placement after the scan
+  std::vector<std::string> scan_warnings;
 };
 
 struct Stat {
@@ -118,6 +149,10 @@ struct SkillResult {
   double time_cpu_s_mean = 0.0;
   int selection_triples = 0;  // (this demo, a test object, a distractor) triples scored
   int selection_correct = 0;  // ... where the test object scored higher
+  bool scanned = false;       // the run on the scanned meshes
+  std::string demo_mesh = "generated";  // "generated" or "scanned"
+  TransferRecord demo_scan;   // scanned demo: its scan figures (scanned = true)
+  std::vector<std::string> scan_failures;  // "<object>: <why>" for objects left out
   bool has_eif() const { return !eif_name.empty(); }
 };
 
@@ -129,7 +164,8 @@ struct SelectionResult {
 };
 
 struct Table1Result {
-  std::vector<SkillResult> skills;
+  std::vector<SkillResult> skills;   // on the generated meshes (empty: meshes = scanned)
+  std::vector<SkillResult> scanned;  // on the scanned meshes (empty: meshes = generated)
   SelectionResult selection;
   bool selection_run = false;
   std::string transfer_method;  // "point map" or "functional map"
@@ -163,7 +199,9 @@ void write_transfer_figure(const std::string& path, const std::string& skill,
 void aggregate(SkillResult& skill);
 
 // The Markdown table in the paper's layout, ours beside the paper's figures,
-// then the symmetry-aware table, the selection figure and the settings.
+// then the symmetry-aware table, the selection figure and the settings;
+// with scanned meshes also their tables, the scan figures per object and the
+// per-skill difference scanned - generated.
 std::string table1_markdown(const Table1Result& result);
 
 // The paper's Table I (total MAE per skill) for comparison.

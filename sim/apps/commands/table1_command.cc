@@ -1,5 +1,7 @@
 // gift table1 [--json OUT] [--objects DIR] [--skills D1,D2,...] [--max-objects N]
-//             [--init aligned|descriptors] [--images DIR] ...
+//             [--init aligned|descriptors] [--images DIR]
+//             [--meshes generated|scanned|both] [--clean-demo] [--scan-seed N] ...
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -30,6 +32,10 @@ struct Table1Args {
   int k_final = 200;
   bool no_selection = false;
   int max_distractors = 0;
+  std::string meshes = "generated";
+  bool clean_demo = false;
+  std::uint64_t scan_seed = 1;
+  int scan_views = 0;  // 0: the perception defaults (`gift perceive`)
 };
 
 std::vector<std::string> split_commas(const std::string& text) {
@@ -42,10 +48,23 @@ std::vector<std::string> split_commas(const std::string& text) {
   return out;
 }
 
-nlohmann::json to_json(const sim::Table1Result& result) {
+nlohmann::json scan_json(const sim::TransferRecord& r) {
+  return {{"scan_s", r.scan_s},
+          {"views_used", r.views_used},
+          {"true_vertices", r.true_vertices},
+          {"recon_to_true_mean_mm", 1000 * r.recon_to_true_mean_m},
+          {"recon_to_true_p95_mm", 1000 * r.recon_to_true_p95_m},
+          {"true_to_recon_mean_mm", 1000 * r.true_to_recon_mean_m},
+          {"true_to_recon_p95_mm", 1000 * r.true_to_recon_p95_m},
+          {"moved_mm", 1000 * r.moved_m},
+          {"warnings", r.scan_warnings}};
+}
+
+// {"D1": {...}, ...} of one run (generated or scanned meshes).
+nlohmann::json skills_json(const std::vector<sim::SkillResult>& skills, const sim::Table1Result& result) {
   nlohmann::json j = nlohmann::json::object();
   auto or_null = [](bool has, double v) { return has ? nlohmann::json(v) : nlohmann::json(); };
-  for (const sim::SkillResult& s : result.skills) {
+  for (const sim::SkillResult& s : skills) {
     nlohmann::json objects = nlohmann::json::array();
     for (const sim::TransferRecord& r : s.objects) {
       objects.push_back({{"object", r.object},
@@ -65,6 +84,7 @@ nlohmann::json to_json(const sim::Table1Result& result) {
                          {"descriptors_s", r.timings.descriptors_s},
                          {"fit_s", r.timings.fit_s},
                          {"zoomout_s", r.timings.zoomout_s}});
+      if (r.scanned) objects.back()["scan"] = scan_json(r);
     }
     j[s.skill] = {{"rif_mae", s.rif.mae},
                   {"rif_std", s.rif.std},
@@ -95,6 +115,38 @@ nlohmann::json to_json(const sim::Table1Result& result) {
                   {"k0", result.k0},
                   {"k_final", result.k_final},
                   {"per_object", objects}};
+    if (s.scanned) {
+      j[s.skill]["demo_mesh"] = s.demo_mesh;
+      j[s.skill]["demo_scan"] = s.demo_scan.scanned ? scan_json(s.demo_scan) : nlohmann::json();
+      j[s.skill]["scan_failures"] = s.scan_failures;
+      if (s.objects.empty()) {  // no transfer: no figures
+        for (const char* k : {"rif_mae", "rif_std", "eif_mae", "eif_std", "total_mae", "total_std"})
+          j[s.skill][k] = nullptr;
+      }
+    }
+  }
+  return j;
+}
+
+// The existing keys (D1..D4: the generated meshes), plus "scanned" (same
+// fields per skill) and "scanned_minus_generated" (per skill, MAE differences).
+nlohmann::json to_json(const sim::Table1Result& result) {
+  nlohmann::json j = skills_json(result.skills, result);
+  if (!result.scanned.empty()) {
+    j["scanned"] = skills_json(result.scanned, result);
+    nlohmann::json diff = nlohmann::json::object();
+    for (const sim::SkillResult& g : result.skills)
+      for (const sim::SkillResult& c : result.scanned) {
+        if (c.skill != g.skill || c.objects.empty()) continue;
+        diff[g.skill] = {{"rif_mae", c.rif.mae - g.rif.mae},
+                         {"eif_mae", g.has_eif() ? nlohmann::json(c.eif.mae - g.eif.mae) : nlohmann::json()},
+                         {"total_mae", c.total.mae - g.total.mae},
+                         {"total_mae_symmetric", c.total_symmetric.mae - g.total_symmetric.mae},
+                         {"within_0_03", std::abs(c.total.mae - g.total.mae) <= 0.03},
+                         {"objects_generated", int(g.objects.size())},
+                         {"objects_scanned", int(c.objects.size())}};
+      }
+    if (!result.skills.empty()) j["scanned_minus_generated"] = diff;
   }
   return j;
 }
@@ -128,6 +180,22 @@ void run_table1_command(const Table1Args& args) {
   options.image_panel_px = args.image_px;
   options.map.k0 = args.k0;
   options.map.k_final = args.k_final;
+  if (args.meshes == "generated") {
+    options.meshes = sim::MeshSource::kGenerated;
+  } else if (args.meshes == "scanned") {
+    options.meshes = sim::MeshSource::kScanned;
+  } else if (args.meshes == "both") {
+    options.meshes = sim::MeshSource::kBoth;
+  } else {
+    throw gift::InputError("--meshes '" + args.meshes + "'", "unknown mesh source", "use generated, scanned or both");
+  }
+  options.scan_demo = !args.clean_demo;
+  options.scan.robot.depth_noise.seed = args.scan_seed;
+  if (args.scan_views < 0 || args.scan_views > 16) throw gift::InputError("--scan-views", "must be 0 .. 16");
+  if (args.scan_views > 0) {
+    options.scan.scan.views.views = args.scan_views;
+    options.scan.scan.views.azimuths_deg.clear();  // spread over the default arc, as `gift perceive --views N`
+  }
   const sim::Table1Result result =
       sim::run_table1(options, [](const std::string& m) { note("table1: " + m); });
   const std::string markdown = sim::table1_markdown(result);
@@ -183,6 +251,19 @@ void add_table1_command(CLI::App& root) {
   cmd->add_flag("--no-selection", args->no_selection, "skip the distractor ranking");
   cmd->add_option("--max-distractors", args->max_distractors,
                   "distractor objects for the ranking (0: all)")
+      ->capture_default_str();
+  cmd->add_option("--meshes", args->meshes,
+                  "generated (the clean meshes), scanned (each object alone on the table, scanned by the "
+                  "wrist camera with `gift perceive`'s pipeline, noise on; ground truth from the nearest "
+                  "true surface point) or both (the two tables and their difference)")
+      ->capture_default_str();
+  cmd->add_flag("--clean-demo", args->clean_demo,
+                "scanned meshes: keep the demo's generated mesh (default: the demo is scanned too)");
+  cmd->add_option("--scan-seed", args->scan_seed,
+                  "depth-noise seed of the scans (object i of a skill: seed + i)")
+      ->capture_default_str();
+  cmd->add_option("--scan-views", args->scan_views,
+                  "scanned meshes: N views spread over the default arc (0: `gift perceive`'s default views)")
       ->capture_default_str();
   cmd->callback([args] { run_table1_command(*args); });
 }

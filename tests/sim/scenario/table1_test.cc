@@ -175,5 +175,79 @@ TEST(Table1, CommandRejectsBadTransfer) {
   EXPECT_NE(r.err.find("--transfer 'magic'"), std::string::npos) << r.err;
 }
 
+// Scanned meshes (OSMesa renders, seconds per object): one skill, one test
+// object. The generated table is the same as without scans; the scanned one
+// is computed on reconstructed meshes that differ from the clean ones.
+TEST(Table1, ScannedMeshesBesideGenerated) {
+  Table1Options o = small_options();
+  o.skills = {"D3"};
+  o.max_test_objects = 1;
+  o.selection = false;
+  o.scan.robot.camera_options.width = 320;  // a quicker scan than gift perceive's 640 x 480
+  o.scan.robot.camera_options.height = 240;
+  const Table1Result generated_only = run_table1(o);
+  o.meshes = MeshSource::kBoth;
+  std::vector<std::string> progress;
+  const Table1Result both = run_table1(o, [&](const std::string& m) { progress.push_back(m); });
+  ASSERT_EQ(both.skills.size(), 1u);
+  ASSERT_EQ(both.scanned.size(), 1u);
+  ASSERT_TRUE(generated_only.scanned.empty());
+  // The generated run is untouched by the option.
+  EXPECT_DOUBLE_EQ(both.skills[0].rif.mae, generated_only.skills[0].rif.mae);
+  EXPECT_DOUBLE_EQ(both.skills[0].eif.mae, generated_only.skills[0].eif.mae);
+  const SkillResult& s = both.scanned[0];
+  ASSERT_EQ(s.objects.size(), 1u) << (s.scan_failures.empty() ? "" : s.scan_failures[0]);
+  EXPECT_TRUE(s.scanned);
+  EXPECT_EQ(s.demo_mesh, "scanned");
+  EXPECT_TRUE(s.demo_scan.scanned);
+  const TransferRecord& r = s.objects[0];
+  EXPECT_EQ(r.object, both.skills[0].objects[0].object);
+  EXPECT_TRUE(r.scanned);
+  EXPECT_GE(r.views_used, 3);
+  EXPECT_NE(r.vertices, r.true_vertices);  // the remeshed reconstruction, not the clean mesh
+  EXPECT_LT(r.recon_to_true_mean_m, 0.003);
+  EXPECT_LT(r.true_to_recon_mean_m, 0.004);
+  EXPECT_LT(r.moved_m, 0.002);  // held during the scan
+  EXPECT_EQ(r.rif.truth.size(), r.vertices);
+  EXPECT_GE(r.rif.truth.minCoeff(), 0.0);
+  EXPECT_LE(r.rif.truth.maxCoeff(), 1.0);
+  EXPECT_GT(r.rif.truth.sum(), 1.0);  // the ground-truth region exists on the scan
+  EXPECT_GT(r.eif.truth.sum(), 1.0);
+  // A sanity bound only (the 0.03 is measured by the command on all objects).
+  EXPECT_LT(std::abs(s.total.mae - both.skills[0].total.mae), 0.15);
+  bool scanning_said = false;
+  for (const std::string& m : progress) scanning_said |= m.find("scanning") != std::string::npos;
+  EXPECT_TRUE(scanning_said);
+  const std::string md = table1_markdown(both);
+  EXPECT_NE(md.find("(scanned meshes)"), std::string::npos);
+  EXPECT_NE(md.find("### Scanned - generated"), std::string::npos);
+  EXPECT_NE(md.find("(demo)"), std::string::npos);
+}
+
+TEST(Table1, CommandReportsScannedBesideGenerated) {
+  const std::string json = ::testing::TempDir() + "/table1_scanned.json";
+  const auto r = gift::testing::run_gift(
+      "table1 --skills D4 --max-objects 1 --no-selection --k 30 --zoomout 40 --meshes both --json " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("scanning"), std::string::npos) << r.err;  // progress on stderr
+  const nlohmann::json j = nlohmann::json::parse(gift::testing::read_file(json));
+  ASSERT_TRUE(j.contains("D4"));
+  ASSERT_TRUE(j.contains("scanned"));
+  ASSERT_TRUE(j["scanned"].contains("D4"));
+  for (const auto& [key, value] : j["D4"].items()) EXPECT_TRUE(j["scanned"]["D4"].contains(key)) << key;
+  EXPECT_TRUE(j["scanned"]["D4"]["total_mae"].is_number());
+  EXPECT_TRUE(j["scanned"]["D4"]["eif_mae"].is_null());
+  EXPECT_FALSE(j["D4"].contains("demo_mesh"));  // the existing keys keep their meaning
+  const double diff = j["scanned_minus_generated"]["D4"]["total_mae"].get<double>();
+  EXPECT_NEAR(diff, j["scanned"]["D4"]["total_mae"].get<double>() - j["D4"]["total_mae"].get<double>(), 1e-12);
+  std::remove(json.c_str());
+}
+
+TEST(Table1, CommandRejectsBadMeshes) {
+  const auto r = gift::testing::run_gift("table1 --skills D4 --meshes photos");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--meshes 'photos'"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace sim
