@@ -1,8 +1,11 @@
 #include "sim/scenario/scanned_object.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <iostream>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -101,6 +104,33 @@ class SurfaceQuery {
   int k_;
   std::unique_ptr<Tree> tree_;
   std::vector<std::vector<int>> faces_of_;
+};
+
+// PCL's Poisson (poisson4/multi_grid_octree_data.hpp) printf()s "Vertex pair
+// not in list" to stdout, where `gift table1` prints its Markdown: stdout
+// goes to /dev/null for the duration of the scan (process-wide, fd 1).
+class QuietStdout {
+ public:
+  QuietStdout() {
+    std::cout.flush();
+    std::fflush(stdout);
+    saved_ = ::dup(1);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, 1);
+    if (null >= 0) ::close(null);
+  }
+  ~QuietStdout() {
+    std::fflush(stdout);
+    if (saved_ >= 0) {
+      ::dup2(saved_, 1);
+      ::close(saved_);
+    }
+  }
+  QuietStdout(const QuietStdout&) = delete;
+  QuietStdout& operator=(const QuietStdout&) = delete;
+
+ private:
+  int saved_ = -1;
 };
 
 double quantile(Eigen::VectorXd v, double q) {
@@ -209,7 +239,11 @@ ScannedObject scan_generated_object(const gift::GeneratedObject& object, const S
   hold_free_bodies(robot);  // a static scene for the scan, as `gift perceive`
   gift::ScanOptions scan_options = options.scan;
   scan_options.views.look_at_W = p_placed + Eigen::Vector3d(0, 0, 0.04);
-  const gift::SceneScan scan = gift::scan_scene(robot, scan_options);
+  gift::SceneScan scan;
+  {
+    const QuietStdout quiet;
+    scan = gift::scan_scene(robot, scan_options);
+  }
   robot.set_pre_step(nullptr);
   out.views_used = scan.views_used;
   out.warnings = scan.warnings;
@@ -241,11 +275,19 @@ ScannedObject scan_generated_object(const gift::GeneratedObject& object, const S
     out.scan_s = std::chrono::duration<double>(Clock::now() - t0).count();
     return out;
   }
-  for (const std::string& w : best->warnings) {  // unless the scan's warnings already carry it
-    bool known = false;
-    for (const std::string& s : scan.warnings) known |= s.find(w) != std::string::npos;
-    if (!known) out.warnings.push_back(w);
+  for (const std::string& w : best->warnings) out.warnings.push_back(w);
+  // Each once: drop repeats and texts another warning already carries ("object_0: " + w).
+  std::vector<std::string> unique;
+  for (size_t i = 0; i < out.warnings.size(); ++i) {
+    bool carried = false;
+    for (size_t j = 0; j < out.warnings.size() && !carried; ++j) {
+      const std::string& a = out.warnings[i];
+      const std::string& b = out.warnings[j];
+      carried = j != i && (b.size() > a.size() ? b.find(a) != std::string::npos : (b == a && j < i));
+    }
+    if (!carried) unique.push_back(out.warnings[i]);
   }
+  out.warnings = std::move(unique);
   out.object.mesh = best->mesh_W;
   out.object.mesh.name = object.name + "_scanned";
   // Ground truth from the true surface, in O.
