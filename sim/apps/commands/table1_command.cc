@@ -36,6 +36,7 @@ struct Table1Args {
   bool clean_demo = false;
   std::uint64_t scan_seed = 1;
   int scan_views = 0;  // 0: the perception defaults (`gift perceive`)
+  double scan_yaw_deg = 0.0;
 };
 
 std::vector<std::string> split_commas(const std::string& text) {
@@ -192,6 +193,8 @@ void run_table1_command(const Table1Args& args) {
   options.scan_demo = !args.clean_demo;
   options.scan.robot.depth_noise.seed = args.scan_seed;
   if (args.scan_views < 0 || args.scan_views > 16) throw gift::InputError("--scan-views", "must be 0 .. 16");
+  if (!std::isfinite(args.scan_yaw_deg)) throw gift::InputError("--scan-yaw", "must be a finite angle (deg)");
+  options.scan.yaw_rad = args.scan_yaw_deg * 3.14159265358979323846 / 180.0;
   if (args.scan_views > 0) {
     options.scan.scan.views.views = args.scan_views;
     options.scan.scan.views.azimuths_deg.clear();  // spread over the default arc, as `gift perceive --views N`
@@ -264,6 +267,9 @@ void add_table1_command(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--scan-views", args->scan_views,
                   "scanned meshes: N views spread over the default arc (0: `gift perceive`'s default views)")
+      ->capture_default_str();
+  cmd->add_option("--scan-yaw", args->scan_yaw_deg,
+                  "scanned meshes: each object placed turned this much about the vertical (deg)")
       ->capture_default_str();
   cmd->callback([args] { run_table1_command(*args); });
 }
