@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up (packages + build) and runs the main job, headless.
 # The motion module on the bundled demonstration path, the generated category
-# objects, the paper's Table I on them, and the paper's Table II: the sweep of
+# objects, the paper's Table I on them and on their scans (with a figure per
+# transfer), and the paper's Table II: the sweep of
 # scenarios/paper.yaml (all four skills, every test object, five randomised
 # trials each, wrist-camera perception with sensor noise), two trials at a time.
 # The sweep is long (see README.md); an interrupted one goes on with
@@ -34,9 +35,10 @@ echo "== objects: generate the category objects with ground truth (deterministic
 echo "== motion benchmark"
 "$gift" bench motion --json "$out/bench_motion.json"
 
-echo "== Table I: function transfer on the generated category objects (a few minutes)"
-"$gift" table1 --objects "$root/build/objects" --json "$out/table1.json" --markdown "$out/table1.md"
-echo "Table I written to $out/table1.md and $out/table1.json"
+echo "== Table I: function transfer on the generated category objects and on their wrist-camera scans (a few minutes)"
+"$gift" table1 --objects "$root/build/objects" --meshes both --images "$out/table1_images" \
+  --json "$out/table1.json" --markdown "$out/table1.md"
+echo "Table I written to $out/table1.md and $out/table1.json, a figure per transfer in $out/table1_images"
 
 echo "== Table II: the paper sweep (scenarios/paper.yaml, --jobs 2; long)"
 "$gift" run "$root/scenarios/paper.yaml" --jobs 2 --objects "$root/build/objects" \
