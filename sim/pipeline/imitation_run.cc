@@ -109,6 +109,7 @@ ImitationResult run_imitation_in(TrialWorld& world, const ImitationRequest& req,
     gift::ImitationOptions opt;
     opt.match.init = req.map_init;
     opt.select = req.select;
+    opt.task_rebuild = req.task_rebuild;
     res.details["grasp_method"] = req.grasp;
     // The bench's robot: the URDF beside the scenes (models/, scenes/README.md);
     // its base is the world origin. Reachability of grasps and the joint-space
@@ -129,6 +130,7 @@ ImitationResult run_imitation_in(TrialWorld& world, const ImitationRequest& req,
     }
     res.details["select"] = req.select;
     res.details["map_init"] = req.map_init;
+    res.details["task_rebuild"] = req.task_rebuild;
     const gift::ImitationOutcome out = gift::imitate(robot, skill, scan, opt);
     for (const auto& [name, s_wall] : out.stage_s) res.stage_s[name] = s_wall;
     res.imitation_time_sim_s = world.time_s() - t_start;

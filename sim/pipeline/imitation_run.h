@@ -31,6 +31,10 @@ struct ImitationRequest {
   // RIF >= delta, with the collision, table, cone and reachability filters) or
   // "fingers" (the two transferred per-finger RIF regions, goal_pose.h).
   std::string grasp = "planner";
+  // Grasp skills: the task rebuilt at x_eff^n as "object" (x'_i = x_i x_e* x_eff^n:
+  // the held object follows the demo object's motion in W) or "world" (the
+  // paper's rigid move x'_i = x_eff^n x_e* x_i, NOTES.md); ImitationOptions::task_rebuild.
+  std::string task_rebuild = "object";
   std::string backend = "sim";  // "sim" | tcp://HOST:PORT (sim/remote/robot_factory.h)
   std::string keys_dir;         // remote only: client.key + server.pub ("": $GIFT_KEYS_DIR, ~/.config/gift/keys)
 };

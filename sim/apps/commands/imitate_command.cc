@@ -22,6 +22,7 @@ struct ImitateArgs {
   std::string perception = "camera";
   std::string map_init = "aligned";
   std::string select = "aligned_score";
+  std::string task_rebuild = "object";
   std::string grasp = "planner";
   sim::BackendArgs backend;
 };
@@ -37,6 +38,7 @@ void run_imitate(const ImitateArgs& a) {
   req.perception = a.perception;
   req.map_init = a.map_init;
   req.select = a.select;
+  req.task_rebuild = a.task_rebuild;
   req.grasp = a.grasp;
   req.backend = a.backend.backend;
   req.keys_dir = a.backend.keys_dir;
@@ -99,6 +101,11 @@ void add_imitate_command(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--grasp", a->grasp,
                   "grasp skills: planner (gift/grasp on the transferred RIF, filtered) | fingers (the two per-finger RIF regions)")
+      ->capture_default_str();
+  cmd->add_option("--task-rebuild", a->task_rebuild,
+                  "grasp skills: object (the held object follows the demo object's motion in the world) | world (the "
+                  "paper's rigid move of the demo path, x'_i = x_eff^n x_e* x_i)")
+      ->check(CLI::IsMember({"object", "world"}))
       ->capture_default_str();
   sim::add_backend_options(cmd, a->backend);
   cmd->callback([a] { run_imitate(*a); });
