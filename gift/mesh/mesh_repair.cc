@@ -16,17 +16,21 @@
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
+#include <CGAL/Polygon_mesh_processing/tangential_relaxation.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <boost/property_map/function_property_map.hpp>
 
 #include "gift/core/error.h"
 #include "gift/mesh/mesh_geometry.h"
@@ -167,11 +171,27 @@ void remesh_once(Mesh& sm, double L, int iterations, double sharp_deg) {
       }
     }
   }
-  PMP::isotropic_remeshing(faces(sm), L, sm,
-                           CGAL::parameters::number_of_iterations(unsigned(iterations))
-                               .edge_is_constrained_map(is_feature)
-                               .vertex_is_constrained_map(is_corner)
-                               .protect_constraints(false));
+  // CGAL 5.5's relaxation inside isotropic_remeshing segfaults when every
+  // face around a moved vertex is degenerate (its check_normals() then reads
+  // the constraint status of edge(null_halfedge), CGAL issue #7345; seen on
+  // Poisson scans with needle faces). So each iteration remeshes without
+  // relaxation and then relaxes through the public tangential_relaxation()
+  // with a constraint map that answers false for such an out-of-range edge.
+  auto safe_feature = boost::make_function_property_map<Mesh::Edge_index>([&sm, &is_feature](Mesh::Edge_index e) {
+    return std::size_t(e) < sm.num_edges() && is_feature[e];
+  });
+  for (int it = 0; it < iterations; ++it) {
+    PMP::isotropic_remeshing(faces(sm), L, sm,
+                             CGAL::parameters::number_of_iterations(1)
+                                 .number_of_relaxation_steps(0)
+                                 .edge_is_constrained_map(is_feature)
+                                 .vertex_is_constrained_map(is_corner)
+                                 .protect_constraints(false));
+    PMP::tangential_relaxation(vertices(sm), sm,
+                               CGAL::parameters::number_of_iterations(1)
+                                   .edge_is_constrained_map(safe_feature)
+                                   .vertex_is_constrained_map(is_corner));
+  }
   sm.remove_property_map(is_feature);
   sm.remove_property_map(is_corner);
   sm.collect_garbage();
@@ -320,6 +340,53 @@ RepairResult repair_mesh(const TriangleMesh& mesh, const RepairOptions& options)
     if (kept) note(count(kept, "larger hole", "larger holes") + " kept as boundary");
   }
 
+  // 8b. Self-intersections and folds (faces folded back onto a neighbour):
+  //     cut the crossing/folded faces and
+  //     their 1-ring out, refill the holes (triangulate, refine, fair);
+  //     a few rounds, since a refill can fold again.
+  if (options.remove_self_intersections_rounds > 0) {
+    std::size_t removed = 0;
+    int round = 0;
+    for (; round < options.remove_self_intersections_rounds; ++round) {
+      std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+      PMP::self_intersections(sm, std::back_inserter(pairs));
+      // Folds: neighbours whose normals turn by more than ~155 deg (cos <
+      // -0.9) touch without crossing; the remesher crashes on them too.
+      for (Mesh::Edge_index e : sm.edges()) {
+        if (sm.is_border(e)) continue;
+        const Mesh::Face_index f0 = sm.face(sm.halfedge(e, 0)), f1 = sm.face(sm.halfedge(e, 1));
+        const Kernel::Vector_3 n0 = PMP::compute_face_normal(f0, sm), n1 = PMP::compute_face_normal(f1, sm);
+        if (n0 * n1 < -0.9) pairs.emplace_back(f0, f1);
+      }
+      if (pairs.empty()) break;
+      std::set<Mesh::Face_index> cut;
+      for (const auto& p : pairs)
+        for (Mesh::Face_index f : {p.first, p.second})
+          for (Mesh::Vertex_index v : CGAL::vertices_around_face(sm.halfedge(f), sm))
+            for (Mesh::Face_index g : CGAL::faces_around_target(sm.halfedge(v), sm))
+              if (g != Mesh::null_face()) cut.insert(g);
+      for (Mesh::Face_index f : cut) CGAL::Euler::remove_face(sm.halfedge(f), sm);
+      removed += cut.size();
+      sm.collect_garbage();
+      PMP::duplicate_non_manifold_vertices(sm);
+      std::vector<Mesh::Halfedge_index> borders;
+      PMP::extract_boundary_cycles(sm, std::back_inserter(borders));
+      for (Mesh::Halfedge_index h : borders) {
+        std::vector<Mesh::Face_index> new_faces;
+        std::vector<Mesh::Vertex_index> new_vertices;
+        PMP::triangulate_refine_and_fair_hole(sm, h, std::back_inserter(new_faces),
+                                              std::back_inserter(new_vertices));
+      }
+      sm.collect_garbage();
+    }
+    if (removed) {
+      const bool still = PMP::does_self_intersect(sm);
+      note(std::string(still ? "warning: " : "") + "cut " + count(removed, "face", "faces") +
+           " around self-intersections and folds and refilled the holes (" + std::to_string(round) + " rounds)" +
+           (still ? "; the mesh still self-intersects" : ""));
+    }
+  }
+
   // 9. Outward orientation for closed meshes (open ones are already
   //    consistent from step 4; their side is arbitrary).
   if (CGAL::is_closed(sm)) {
@@ -334,6 +401,13 @@ RepairResult repair_mesh(const TriangleMesh& mesh, const RepairOptions& options)
   return result;
 }
 
+std::size_t count_self_intersections(const TriangleMesh& mesh) {
+  Mesh sm = to_surface_mesh(mesh);
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+  PMP::self_intersections(sm, std::back_inserter(pairs));
+  return pairs.size();
+}
+
 RemeshResult remesh_to_vertex_count(const TriangleMesh& mesh, const RemeshOptions& options) {
   if (options.target_vertices < 12)
     throw InputError("remesh target vertex count", "must be at least 12, got " + std::to_string(options.target_vertices));
@@ -344,15 +418,37 @@ RemeshResult remesh_to_vertex_count(const TriangleMesh& mesh, const RemeshOption
   const double area = PMP::area(input);
   if (!(area > 0) || !std::isfinite(area)) throw InputError(what(mesh), "has zero or non-finite area");
   const double target = options.target_vertices;
+  // CGAL's isotropic remeshing assumes an embedded surface: on faces folded
+  // back onto their neighbours (dihedral ~180 deg, seen on hole-filled
+  // Poisson scans) its tangential relaxation crashes (segfault, CGAL 5.5).
+  {
+    std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+    PMP::self_intersections(input, std::back_inserter(pairs));
+    if (!pairs.empty())
+      throw InputError(what(mesh),
+                       "self-intersects (" + count(pairs.size(), "pair", "pairs") +
+                           " of faces cross, e.g. faces folded back onto their neighbours); the isotropic "
+                           "remesher needs an embedded surface",
+                       "re-run the reconstruction, or remove the self-intersections before remeshing");
+  }
 
   if (double(input.number_of_vertices()) > options.simplify_above_ratio * target) {
     const std::size_t before = input.number_of_vertices();
+    Mesh simplified = input;
     // Stop at ~2x the target vertices: F ~ 2V, E ~ 3V.
     SMS::Count_stop_predicate<Mesh> stop(std::size_t(3 * 2 * target));
-    SMS::edge_collapse(input, stop);
-    input.collect_garbage();
-    result.notes.push_back("simplified by edge collapse from " + std::to_string(before) + " to " +
-                           std::to_string(input.number_of_vertices()) + " vertices before remeshing");
+    SMS::edge_collapse(simplified, stop);
+    simplified.collect_garbage();
+    // Collapses can fold faces over (same crash as above): then remesh the
+    // unsimplified input (slower, same result).
+    if (PMP::does_self_intersect(simplified)) {
+      result.notes.push_back("edge-collapse simplification made the mesh self-intersect: remeshing the " +
+                             std::to_string(before) + " input vertices directly");
+    } else {
+      input = std::move(simplified);
+      result.notes.push_back("simplified by edge collapse from " + std::to_string(before) + " to " +
+                             std::to_string(input.number_of_vertices()) + " vertices before remeshing");
+    }
   }
 
   // Equilateral estimate, times 1.12: first runs with the bare estimate gave

@@ -6,6 +6,7 @@
 // result, and give that file to fmap/transfer, which use meshes as given.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ struct RepairOptions {
   // Fill holes whose boundary has at most this many edges (triangulate,
   // refine and fair); 0 = keep all holes (boundaries are fine for spectral use).
   int fill_holes_max_edges = 0;
+  // Rounds of cutting out faces that intersect other faces (with their
+  // 1-ring) and refilling the holes (triangulate, refine, fair); 0 = leave
+  // self-intersections alone. The remesher needs an embedded surface.
+  int remove_self_intersections_rounds = 0;
 };
 
 struct RepairResult {
@@ -37,9 +42,15 @@ struct RepairResult {
 // non-manifold edges and vertices; build a halfedge mesh; remove zero-area
 // faces (edge collapses/flips); stitch duplicated borders; duplicate any
 // remaining non-manifold vertex; keep the largest component; fill small
-// holes (if asked); orient closed meshes outward.
+// holes (if asked); cut and refill self-intersections (if asked); orient
+// closed meshes outward.
 // Throws InputError (naming mesh.name) if nothing usable is left.
 RepairResult repair_mesh(const TriangleMesh& mesh, const RepairOptions& options = {});
+
+// Pairs of faces that intersect other than along a shared edge or vertex
+// (exact predicates); 0 = the surface is embedded. The mesh must be a
+// manifold triangle mesh (throws InputError otherwise).
+std::size_t count_self_intersections(const TriangleMesh& mesh);
 
 struct RemeshOptions {
   int target_vertices = 0;       // wanted vertex count, >= 12
@@ -72,7 +83,8 @@ struct RemeshResult {
 // space inside the bracket, until nV is within tolerance (the closest run
 // is returned, with a warning note if it missed). Unreferenced vertices are
 // dropped. The input must be a
-// manifold triangle mesh (run repair_mesh first); throws InputError
+// manifold triangle mesh (run repair_mesh first) that does not intersect
+// itself (CGAL's remesher crashes on folded-over faces); throws InputError
 // otherwise.
 RemeshResult remesh_to_vertex_count(const TriangleMesh& mesh, const RemeshOptions& options);
 

@@ -154,6 +154,18 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
       }
     }
     if (options.target_vertices > 0) {
+      // Poisson and hole filling can fold faces back onto their neighbours;
+      // CGAL's remesher crashes on such a surface: cut and refill them
+      // first (remesh_to_vertex_count throws if some remain).
+      if (const std::size_t crossing = count_self_intersections(mesh)) {
+        RepairOptions unfold = repair;
+        unfold.remove_self_intersections_rounds = 3;
+        RepairResult r = repair_mesh(mesh, unfold);
+        mesh = std::move(r.mesh);
+        std::string what;
+        for (const std::string& n : r.notes) what += (what.empty() ? "" : "; ") + n;
+        out.notes.push_back(std::to_string(crossing) + " pairs of self-intersecting faces: " + what + took());
+      }
       RemeshOptions remesh;
       remesh.target_vertices = options.target_vertices;
       remesh.sharp_edge_deg = 0.0;  // Poisson surfaces are smooth: no feature lines
