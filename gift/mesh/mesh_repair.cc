@@ -418,18 +418,15 @@ RemeshResult remesh_to_vertex_count(const TriangleMesh& mesh, const RemeshOption
   const double area = PMP::area(input);
   if (!(area > 0) || !std::isfinite(area)) throw InputError(what(mesh), "has zero or non-finite area");
   const double target = options.target_vertices;
-  // CGAL's isotropic remeshing assumes an embedded surface: on faces folded
-  // back onto their neighbours (dihedral ~180 deg, seen on hole-filled
-  // Poisson scans) its tangential relaxation crashes (segfault, CGAL 5.5).
+  // Self-intersections (faces folded back onto neighbours, seen on
+  // hole-filled Poisson scans) are remeshed as they are, with a warning:
+  // the remesher keeps them (repair_mesh can cut and refill them first).
   {
     std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
     PMP::self_intersections(input, std::back_inserter(pairs));
     if (!pairs.empty())
-      throw InputError(what(mesh),
-                       "self-intersects (" + count(pairs.size(), "pair", "pairs") +
-                           " of faces cross, e.g. faces folded back onto their neighbours); the isotropic "
-                           "remesher needs an embedded surface",
-                       "re-run the reconstruction, or remove the self-intersections before remeshing");
+      result.notes.push_back("warning: the input self-intersects (" + count(pairs.size(), "pair", "pairs") +
+                             " of faces cross); remeshed as it is");
   }
 
   if (double(input.number_of_vertices()) > options.simplify_above_ratio * target) {

@@ -83,9 +83,8 @@ struct RemeshResult {
 // space inside the bracket, until nV is within tolerance (the closest run
 // is returned, with a warning note if it missed). Unreferenced vertices are
 // dropped. The input must be a
-// manifold triangle mesh (run repair_mesh first) that does not intersect
-// itself (CGAL's remesher crashes on folded-over faces); throws InputError
-// otherwise.
+// manifold triangle mesh (run repair_mesh first); throws InputError
+// otherwise. A self-intersecting input gets a warning note (it stays so).
 RemeshResult remesh_to_vertex_count(const TriangleMesh& mesh, const RemeshOptions& options);
 
 }  // namespace gift

@@ -154,17 +154,26 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
       }
     }
     if (options.target_vertices > 0) {
-      // Poisson and hole filling can fold faces back onto their neighbours;
-      // CGAL's remesher crashes on such a surface: cut and refill them
-      // first (remesh_to_vertex_count throws if some remain).
+      // Poisson and hole filling can fold faces back onto their neighbours:
+      // cut and refill them first; the result is kept only if it is one
+      // closed manifold without self-intersections (else the folded mesh
+      // is remeshed as it is, with a warning).
       if (const std::size_t crossing = count_self_intersections(mesh)) {
         RepairOptions unfold = repair;
         unfold.remove_self_intersections_rounds = 3;
-        RepairResult r = repair_mesh(mesh, unfold);
-        mesh = std::move(r.mesh);
-        std::string what;
-        for (const std::string& n : r.notes) what += (what.empty() ? "" : "; ") + n;
-        out.notes.push_back(std::to_string(crossing) + " pairs of self-intersecting faces: " + what + took());
+        bool used = false;
+        try {
+          RepairResult r = repair_mesh(mesh, unfold);
+          const MeshReport rep = validate_mesh(r.mesh);
+          if (rep.is_closed() && rep.is_valid_for_spectral() && count_self_intersections(r.mesh) == 0) {
+            mesh = std::move(r.mesh);
+            used = true;
+          }
+        } catch (const InputError&) {
+        }
+        out.notes.push_back(std::string(used ? "" : "warning: ") + std::to_string(crossing) +
+                            " pairs of self-intersecting faces: " +
+                            (used ? "cut and refilled" : "cutting and refilling failed, kept them") + took());
       }
       RemeshOptions remesh;
       remesh.target_vertices = options.target_vertices;

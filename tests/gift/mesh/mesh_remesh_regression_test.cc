@@ -3,8 +3,9 @@
 // that mesh_cluster() handed to the remesher, tests/data/meshes/
 // folded_poisson_markers.ply, 3107 vertices) crashed CGAL 5.5's isotropic
 // remeshing (segfault in tangential_relaxation: faces folded back onto
-// their neighbours, needle faces of ~1e-12 m^2, CGAL issue #7345). It must
-// now give a clear InputError as it is, and remesh once repaired.
+// their neighbours, needle faces of ~1e-12 m^2, CGAL issue #7345: every
+// face around a relaxed vertex degenerate). It must now remesh as it is
+// (with a warning) and, repaired, without self-intersections.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -36,9 +37,16 @@ TEST(RemeshRegression, FixtureIsTheDefectiveMesh) {
   EXPECT_GT(count_self_intersections(m), 0u);
 }
 
-TEST(RemeshRegression, SelfIntersectingInputIsAnInputErrorNotACrash) {
-  const TriangleMesh m = read_mesh(kFolded);
-  EXPECT_THROW(remesh_to_vertex_count(m, cluster_mesher_remesh()), InputError);
+TEST(RemeshRegression, DefectiveMeshRemeshesWithAWarningNotACrash) {
+  // This call segfaulted before the fix.
+  const RemeshResult r = remesh_to_vertex_count(read_mesh(kFolded), cluster_mesher_remesh());
+  const MeshReport rep = validate_mesh(r.mesh);
+  EXPECT_TRUE(rep.is_closed());
+  EXPECT_TRUE(rep.is_manifold());
+  EXPECT_NEAR(r.mesh.num_vertices(), 2200, 0.15 * 2200);
+  bool warned = false;
+  for (const std::string& n : r.notes) warned = warned || n.find("warning: the input self-intersects") == 0;
+  EXPECT_TRUE(warned);
 }
 
 TEST(RemeshRegression, RepairedFoldsRemeshToAValidClosedMesh) {
