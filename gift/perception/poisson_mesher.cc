@@ -1,5 +1,10 @@
 #include "gift/perception/poisson_mesher.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
 #include <mutex>
 
 #include <pcl/point_cloud.h>
@@ -10,6 +15,38 @@
 #include "gift/core/error.h"
 
 namespace gift {
+namespace {
+
+// PCL's Poisson (poisson4/multi_grid_octree_data.hpp) printf()s "Vertex pair
+// not in list" to stdout, where our commands print their results (Markdown,
+// JSON): stdout goes to /dev/null while it runs. Process-wide (fd 1), so
+// only around the reconstruction, which the commands never overlap with
+// printing their results.
+class QuietStdout {
+ public:
+  QuietStdout() {
+    std::cout.flush();
+    std::fflush(stdout);
+    saved_ = ::dup(1);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, 1);
+    if (null >= 0) ::close(null);
+  }
+  ~QuietStdout() {
+    std::fflush(stdout);
+    if (saved_ >= 0) {
+      ::dup2(saved_, 1);
+      ::close(saved_);
+    }
+  }
+  QuietStdout(const QuietStdout&) = delete;
+  QuietStdout& operator=(const QuietStdout&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
+}  // namespace
 
 TriangleMesh poisson_surface(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
                              const PoissonOptions& options) {
@@ -44,7 +81,10 @@ TriangleMesh poisson_surface(const Eigen::Matrix3Xd& points, const Eigen::Matrix
   poisson.setInputCloud(cloud);
   pcl::PointCloud<pcl::PointNormal> vertices;
   std::vector<pcl::Vertices> polygons;
-  poisson.reconstruct(vertices, polygons);
+  {
+    const QuietStdout quiet;
+    poisson.reconstruct(vertices, polygons);
+  }
 
   TriangleMesh mesh;
   mesh.V.resize(Eigen::Index(vertices.size()), 3);

@@ -1,11 +1,8 @@
 #include "sim/scenario/scanned_object.h"
 
-#include <fcntl.h>
-#include <unistd.h>
+#include <unistd.h>  // getpid
 
 #include <algorithm>
-#include <cstdio>
-#include <iostream>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -104,33 +101,6 @@ class SurfaceQuery {
   int k_;
   std::unique_ptr<Tree> tree_;
   std::vector<std::vector<int>> faces_of_;
-};
-
-// PCL's Poisson (poisson4/multi_grid_octree_data.hpp) printf()s "Vertex pair
-// not in list" to stdout, where `gift table1` prints its Markdown: stdout
-// goes to /dev/null for the duration of the scan (process-wide, fd 1).
-class QuietStdout {
- public:
-  QuietStdout() {
-    std::cout.flush();
-    std::fflush(stdout);
-    saved_ = ::dup(1);
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (saved_ >= 0 && null >= 0) ::dup2(null, 1);
-    if (null >= 0) ::close(null);
-  }
-  ~QuietStdout() {
-    std::fflush(stdout);
-    if (saved_ >= 0) {
-      ::dup2(saved_, 1);
-      ::close(saved_);
-    }
-  }
-  QuietStdout(const QuietStdout&) = delete;
-  QuietStdout& operator=(const QuietStdout&) = delete;
-
- private:
-  int saved_ = -1;
 };
 
 double quantile(Eigen::VectorXd v, double q) {
@@ -239,11 +209,7 @@ ScannedObject scan_generated_object(const gift::GeneratedObject& object, const S
   hold_free_bodies(robot);  // a static scene for the scan, as `gift perceive`
   gift::ScanOptions scan_options = options.scan;
   scan_options.views.look_at_W = p_placed + Eigen::Vector3d(0, 0, 0.04);
-  gift::SceneScan scan;
-  {
-    const QuietStdout quiet;
-    scan = gift::scan_scene(robot, scan_options);
-  }
+  const gift::SceneScan scan = gift::scan_scene(robot, scan_options);
   robot.set_pre_step(nullptr);
   out.views_used = scan.views_used;
   out.warnings = scan.warnings;
