@@ -14,27 +14,26 @@
 
 namespace sim {
 
-ObjectReconstruction reconstruct_from_renders(const gift::GeneratedObject& object,
-                                              const ObjectReconstructionOptions& options) {
-  std::string source_dir = options.source_dir;
+ModelPtr single_object_scene(const gift::GeneratedObject& object, const Eigen::Vector2d& position_W, double yaw_rad,
+                             const std::string& source_dir_option, const std::string& model_name) {
+  std::string source_dir = source_dir_option;
 #ifdef GIFT_SOURCE_DIR
   if (source_dir.empty()) source_dir = GIFT_SOURCE_DIR;
 #endif
   if (source_dir.empty() || !std::filesystem::exists(source_dir + "/scenes/table_world.xml")) {
     throw gift::InputError("source directory '" + source_dir + "'", "has no scenes/table_world.xml",
-                           "set ObjectReconstructionOptions::source_dir to the project's source tree");
+                           "set the options' source_dir to the project's source tree");
   }
-  // The object's STL (MuJoCo reads meshes from files).
-  const std::filesystem::path tmp =
-      std::filesystem::temp_directory_path() / ("gift_reconstruct_" + std::to_string(::getpid()));
+  // The object's STL in a private directory (MuJoCo reads meshes from files).
+  const std::filesystem::path tmp = std::filesystem::temp_directory_path() /
+                                    ("gift_" + model_name + "_" + std::to_string(::getpid()));
   const gift::ObjectFiles files = gift::write_generated_object(object, tmp.string());
-
-  const Eigen::Quaterniond q(Eigen::AngleAxisd(options.yaw_rad, Eigen::Vector3d::UnitZ()));
-  const Eigen::Vector3d p(options.position_W.x(), options.position_W.y(), 0.0);
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()));
+  const Eigen::Vector3d p(position_W.x(), position_W.y(), 0.0);
   const gift::ObjectMjcf piece = gift::object_mjcf(object, std::filesystem::absolute(files.stl).string(), p);
   std::ostringstream xml;
   xml.precision(17);
-  xml << "<mujoco model=\"reconstruct_" << object.name << "\">\n"
+  xml << "<mujoco model=\"" << model_name << "\">\n"
       << "  <include file=\"../models/iiwa14_pg70.xml\"/>\n  <include file=\"table_world.xml\"/>\n"
       << "  <asset>" << piece.asset << "</asset>\n  <worldbody>" << piece.body << "</worldbody>\n"
       // Home configuration of models/README.md, jaws open, the object at rest.
@@ -42,8 +41,23 @@ ObjectReconstruction reconstruct_from_renders(const gift::GeneratedObject& objec
          "0.035 0.035 "
       << p.x() << ' ' << p.y() << ' ' << p.z() << ' ' << q.w() << ' ' << q.x() << ' ' << q.y() << ' ' << q.z()
       << "\"/></keyframe>\n</mujoco>\n";
-  const ModelPtr model = load_mjcf_string(xml.str(), source_dir + "/scenes/reconstruct_" + object.name + ".xml");
+  ModelPtr model;
+  try {
+    model = load_mjcf_string(xml.str(), source_dir + "/scenes/" + model_name + ".xml");
+  } catch (...) {
+    std::filesystem::remove_all(tmp);
+    throw;
+  }
   std::filesystem::remove_all(tmp);
+  return model;
+}
+
+ObjectReconstruction reconstruct_from_renders(const gift::GeneratedObject& object,
+                                              const ObjectReconstructionOptions& options) {
+  const ModelPtr model = single_object_scene(object, options.position_W, options.yaw_rad, options.source_dir,
+                                             "reconstruct_" + object.name);
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(options.yaw_rad, Eigen::Vector3d::UnitZ()));
+  const Eigen::Vector3d p(options.position_W.x(), options.position_W.y(), 0.0);
 
   ObjectReconstruction out;
   MujocoRobot robot(model, options.robot);

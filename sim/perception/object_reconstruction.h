@@ -13,6 +13,7 @@
 #include "gift/objects/generated_object.h"
 #include "gift/perception/scene_scan.h"
 #include "sim/backend/mujoco_robot.h"
+#include "sim/world/mjcf_model.h"
 
 namespace sim {
 
@@ -33,6 +34,15 @@ struct ObjectReconstruction {
   gift::SceneScan scan;            // the whole scan (world frame), warnings included
   bool ok() const { return mesh_O.num_faces() > 0; }
 };
+
+// The bench (robot + table, scenes/table_world.xml) with this object alone,
+// its bottom centre at position_W on the table turned yaw_rad about z, at
+// rest in the `home` keyframe. source_dir: as in the options ("" = this
+// build's source tree); model_name names the model and its scene path.
+// Throws InputError for a source tree without the scenes, or a model MuJoCo
+// refuses (the object's STL is written to a temporary directory, removed).
+ModelPtr single_object_scene(const gift::GeneratedObject& object, const Eigen::Vector2d& position_W, double yaw_rad,
+                             const std::string& source_dir, const std::string& model_name);
 
 // Composes robot + table + this object (its STL written to a temporary
 // directory), scans it, and maps the detected object nearest to the

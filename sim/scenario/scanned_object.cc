@@ -1,14 +1,11 @@
 #include "sim/scenario/scanned_object.h"
 
-#include <unistd.h>  // getpid
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <memory>
-#include <sstream>
 
 #include <mujoco/mujoco.h>
 #include <nanoflann.hpp>
@@ -16,8 +13,8 @@
 #include "gift/core/error.h"
 #include "gift/objects/object_catalog.h"
 #include "gift/objects/object_category.h"
-#include "gift/objects/object_files.h"
 #include "sim/perception/hold_free_bodies.h"
+#include "sim/perception/object_reconstruction.h"
 #include "sim/world/mjcf_model.h"
 
 namespace sim {
@@ -159,40 +156,9 @@ ScannedObject scan_generated_object(const gift::GeneratedObject& object, const S
   if (object.canon.rows() != object.mesh.num_vertices())
     throw gift::InputError("object '" + object.name + "'", "has no canonical coordinates",
                            "give a generated category object");
-  std::string source_dir = options.source_dir;
-#ifdef GIFT_SOURCE_DIR
-  if (source_dir.empty()) source_dir = GIFT_SOURCE_DIR;
-#endif
-  if (source_dir.empty() || !std::filesystem::exists(source_dir + "/scenes/table_world.xml")) {
-    throw gift::InputError("source directory '" + source_dir + "'", "has no scenes/table_world.xml",
-                           "set ScannedObjectOptions::source_dir to the project's source tree");
-  }
-  // MuJoCo reads meshes from files: the object's STL in a private directory.
-  const std::filesystem::path tmp = std::filesystem::temp_directory_path() /
-                                    ("gift_table1_scan_" + std::to_string(::getpid()) + "_" + object.name);
-  const gift::ObjectFiles files = gift::write_generated_object(object, tmp.string());
-  const Eigen::Quaterniond q_placed(Eigen::AngleAxisd(options.yaw_rad, Eigen::Vector3d::UnitZ()));
+  const ModelPtr model = single_object_scene(object, options.position_W, options.yaw_rad, options.source_dir,
+                                             "table1_scan_" + object.name);
   const Eigen::Vector3d p_placed(options.position_W.x(), options.position_W.y(), 0.0);
-  const gift::ObjectMjcf piece =
-      gift::object_mjcf(object, std::filesystem::absolute(files.stl).string(), p_placed);
-  std::ostringstream xml;
-  xml.precision(17);
-  xml << "<mujoco model=\"table1_scan_" << object.name << "\">\n"
-      << "  <include file=\"../models/iiwa14_pg70.xml\"/>\n  <include file=\"table_world.xml\"/>\n"
-      << "  <asset>" << piece.asset << "</asset>\n  <worldbody>" << piece.body << "</worldbody>\n"
-      // Home configuration of models/README.md, jaws open, the object at rest where placed.
-      << "  <keyframe><key name=\"home\" ctrl=\"0 0 0 0 0 0 0 0.035 0.035\" qpos=\"0 0.3718 0 -1.3124 0 1.4574 0 "
-         "0.035 0.035 "
-      << p_placed.x() << ' ' << p_placed.y() << ' ' << p_placed.z() << ' ' << q_placed.w() << ' ' << q_placed.x()
-      << ' ' << q_placed.y() << ' ' << q_placed.z() << "\"/></keyframe>\n</mujoco>\n";
-  ModelPtr model;
-  try {
-    model = load_mjcf_string(xml.str(), source_dir + "/scenes/table1_scan_" + object.name + ".xml");
-  } catch (...) {
-    std::filesystem::remove_all(tmp);
-    throw;
-  }
-  std::filesystem::remove_all(tmp);
 
   ScannedObject out;
   out.object.category = object.category;
