@@ -325,28 +325,48 @@ struct RobotServer::Impl {
                         std::string(gift::remote::to_string(MessageType(q.type))) + " is not served here: " + why);
   }
 
+  // A name field of a sim-extension request: a plain name, never a path.
+  static std::string plain_name(const json& h, const char* f) {
+    if (!h.contains(f) || !h[f].is_string() || !is_trial_name(h[f].get<std::string>()))
+      throw ProtocolError(ProtocolErrorCode::kBadField,
+                          std::string("'") + f + "' must be a plain name (1-64 of A-Z a-z 0-9 _ -)");
+    return h[f].get<std::string>();
+  }
+
+  // The scenario file a request names, under --scenarios, and its digest;
+  // refused when missing or when the client's scenario_fnv1a64 differs.
+  struct ServedScenario {
+    std::string path, digest;
+  };
+  ServedScenario served_scenario(const json& h, const std::string& scenario) const {
+    ServedScenario out;
+    out.path = (std::filesystem::path(options.scenarios_dir) / (scenario + ".yaml")).string();
+    if (!std::filesystem::is_regular_file(out.path))
+      throw ProtocolError(ProtocolErrorCode::kBadField, "no scenario '" + scenario + "' on the server");
+    out.digest = file_digest(out.path);
+    if (h.contains("scenario_fnv1a64") && h["scenario_fnv1a64"] != out.digest)
+      throw ProtocolError(ProtocolErrorCode::kBadField, "the server's scenario '" + scenario +
+                                                            "' differs from the client's (FNV-1a " + out.digest + ")");
+    return out;
+  }
+
+  // The placed objects' names and poses, as sim.trial and sim.teach answer them.
+  static json placed_json(const std::vector<PlacedObject>& objects) {
+    json placed = json::array();
+    for (const PlacedObject& o : objects) placed.push_back({{"name", o.name}, {"X_WO", gift::remote::pose_to_json(o.X_WO)}});
+    return placed;
+  }
+
   // sim.trial {scenario, scenario_fnv1a64?, object, seed}: names only.
   void start_trial(const Message& q, Message& r) {
     if (options.scenarios_dir.empty())
       unsupported(q, "the server was started without --scenarios (it serves one scene)");
     const json& h = q.header;
-    const auto name_field = [&](const char* f) {
-      if (!h.contains(f) || !h[f].is_string() || !is_trial_name(h[f].get<std::string>()))
-        throw ProtocolError(ProtocolErrorCode::kBadField,
-                            std::string("'") + f + "' must be a plain name (1-64 of A-Z a-z 0-9 _ -)");
-      return h[f].get<std::string>();
-    };
-    const std::string scenario = name_field("scenario"), object = name_field("object");
+    const std::string scenario = plain_name(h, "scenario"), object = plain_name(h, "object");
     if (!h.contains("seed") || !h["seed"].is_number_unsigned() || h["seed"].get<uint64_t>() > 0xffffffffull)
       throw ProtocolError(ProtocolErrorCode::kBadField, "'seed' must be an unsigned 32-bit integer");
     const unsigned seed = unsigned(h["seed"].get<uint64_t>());
-    const std::string path = (std::filesystem::path(options.scenarios_dir) / (scenario + ".yaml")).string();
-    if (!std::filesystem::is_regular_file(path))
-      throw ProtocolError(ProtocolErrorCode::kBadField, "no scenario '" + scenario + "' on the server");
-    const std::string digest = file_digest(path);
-    if (h.contains("scenario_fnv1a64") && h["scenario_fnv1a64"] != digest)
-      throw ProtocolError(ProtocolErrorCode::kBadField, "the server's scenario '" + scenario +
-                                                            "' differs from the client's (FNV-1a " + digest + ")");
+    const auto [path, digest] = served_scenario(h, scenario);
     auto next = std::make_unique<MujocoTrial>(load_scenario(path), object, seed, options.objects_dir);
     hold = nullptr;
     install_hooks(*next->robot);
@@ -354,10 +374,7 @@ struct RobotServer::Impl {
     trial = std::move(next);  // the previous world goes here
     owned_robot.reset();
     demo.reset();
-    json placed = json::array();
-    for (const PlacedObject& p : trial->scene.objects)
-      placed.push_back({{"name", p.name}, {"X_WO", gift::remote::pose_to_json(p.X_WO)}});
-    r.header["placed"] = placed;
+    r.header["placed"] = placed_json(trial->scene.objects);
     r.header["scenario_fnv1a64"] = digest;
     r.header["scene"] = scenario + "/" + object + "/seed " + std::to_string(seed);
     log("trial " + r.header["scene"].get<std::string>());
@@ -380,16 +397,8 @@ struct RobotServer::Impl {
     if (options.scenarios_dir.empty())
       unsupported(q, "the server was started without --scenarios (it serves one scene)");
     const json& h = q.header;
-    if (!h.contains("scenario") || !h["scenario"].is_string() || !is_trial_name(h["scenario"].get<std::string>()))
-      throw ProtocolError(ProtocolErrorCode::kBadField, "'scenario' must be a plain name (1-64 of A-Z a-z 0-9 _ -)");
-    const std::string scenario = h["scenario"].get<std::string>();
-    const std::string path = (std::filesystem::path(options.scenarios_dir) / (scenario + ".yaml")).string();
-    if (!std::filesystem::is_regular_file(path))
-      throw ProtocolError(ProtocolErrorCode::kBadField, "no scenario '" + scenario + "' on the server");
-    const std::string digest = file_digest(path);
-    if (h.contains("scenario_fnv1a64") && h["scenario_fnv1a64"] != digest)
-      throw ProtocolError(ProtocolErrorCode::kBadField, "the server's scenario '" + scenario +
-                                                            "' differs from the client's (FNV-1a " + digest + ")");
+    const std::string scenario = plain_name(h, "scenario");
+    const auto [path, digest] = served_scenario(h, scenario);
     TeachOptions p;
     p.grasp_force_n = number_in(h, "grasp_force_n", p.grasp_force_n, 0.0, 200.0);
     p.open_width_m = number_in(h, "open_width_m", p.open_width_m, 0.0, 0.2);
@@ -410,10 +419,7 @@ struct RobotServer::Impl {
       teach_samples.clear();
       teach_events.clear();
     }
-    json placed = json::array();
-    for (const PlacedObject& o : demo->scene.objects)
-      placed.push_back({{"name", o.name}, {"X_WO", gift::remote::pose_to_json(o.X_WO)}});
-    r.header["placed"] = placed;
+    r.header["placed"] = placed_json(demo->scene.objects);
     r.header["scenario_fnv1a64"] = digest;
     r.header["scene"] = scenario + "/demo";
     r.header["guide_s"] = demo->spec.hand_path.back().t_s + person.tail_s;
