@@ -38,6 +38,9 @@ add_library(sim STATIC
   pipeline/trial_world.cc
   pipeline/demo_record.cc
   pipeline/imitation_run.cc
+  camera/scene_camera.cc
+  viz/execution_video.cc
+  scenario/trial_artifacts.cc
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC gift mujoco::mujoco)
@@ -53,6 +56,9 @@ target_link_libraries(sim PRIVATE PkgConfig::OSMESA ${OpenCV_LIBS})
 target_include_directories(sim PRIVATE ${OpenCV_INCLUDE_DIRS})
 # sim/viz (table1 --images): captions and the colour bar are drawn with imgproc.
 find_package(OpenCV REQUIRED COMPONENTS imgproc)
+target_link_libraries(sim PRIVATE ${OpenCV_LIBS})
+# Execution videos of the runner's artifacts (sim/viz/execution_video.cc): videoio (FFmpeg backend).
+find_package(OpenCV REQUIRED COMPONENTS videoio)
 target_link_libraries(sim PRIVATE ${OpenCV_LIBS})
 
 add_executable(gift_cli

@@ -57,7 +57,8 @@ ImitationResult run_imitation(const ImitationRequest& req) {
       for (const PlacedObject& p : trial.scene.objects)
         placed.push_back({{"name", p.name}, {"X_WO", pose_json(p.X_WO)}});
       const double build_s = since(t0);
-      out = run_imitation_in(trial.world, req, placed);
+      TrialWorld& world = req.observer ? req.observer->observe(trial.world, &trial) : trial.world;
+      out = run_imitation_in(world, req, placed);
       out.stage_s["scene"] = build_s + out.stage_s.value("scene", 0.0);
     } else if (is_remote_backend(req.backend)) {
       gift::remote::ClientOptions co;
@@ -65,7 +66,8 @@ ImitationResult run_imitation(const ImitationRequest& req) {
       gift::remote::RemoteRobot robot(req.backend, co);
       RemoteTrialWorld world(robot, req.scenario, req.object_name, req.seed);
       const double build_s = since(t0);
-      out = run_imitation_in(world, req, world.resting_poses());
+      TrialWorld& observed = req.observer ? req.observer->observe(world, nullptr) : world;
+      out = run_imitation_in(observed, req, world.resting_poses());
       out.stage_s["scene"] = build_s + out.stage_s.value("scene", 0.0);
     } else {
       throw gift::InputError("--backend '" + req.backend + "'", "is neither sim nor a ZeroMQ endpoint",
@@ -132,6 +134,7 @@ ImitationResult run_imitation_in(TrialWorld& world, const ImitationRequest& req,
     res.details["map_init"] = req.map_init;
     res.details["task_rebuild"] = req.task_rebuild;
     const gift::ImitationOutcome out = gift::imitate(robot, skill, scan, opt);
+    if (req.observer) req.observer->imitated(skill, scan, out);
     for (const auto& [name, s_wall] : out.stage_s) res.stage_s[name] = s_wall;
     res.imitation_time_sim_s = world.time_s() - t_start;
     nlohmann::json matches = nlohmann::json::array();

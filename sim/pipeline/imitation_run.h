@@ -16,7 +16,32 @@
 #include "sim/scenario/scenario_spec.h"
 #include "sim/scenario/skill_judge.h"
 
+namespace gift {
+struct Skill;
+struct SceneObjects;
+struct ImitationOutcome;
+}  // namespace gift
+
 namespace sim {
+
+class TrialWorld;
+struct MujocoTrial;
+
+// Optional: sees a trial as it runs (the runner's artifacts: depth images,
+// transferred functions, execution video; sim/scenario/trial_artifacts.h).
+// Must not throw and must not change the physics (same seed, same verdict).
+class TrialObserver {
+ public:
+  virtual ~TrialObserver() = default;
+  // Before the robot starts: the world the pipeline runs on, `world` itself or
+  // a decorator of it (living as long as the observer). `trial`: the
+  // in-process scene, robot and judge; nullptr on a remote backend.
+  virtual TrialWorld& observe(TrialWorld& world, MujocoTrial* trial) = 0;
+  // After gift::imitate, before the verdict: the scan and the outcome
+  // (the functions transferred to the selected object).
+  virtual void imitated(const gift::Skill& skill, const gift::SceneObjects& scan,
+                        const gift::ImitationOutcome& outcome) = 0;
+};
 
 struct ImitationRequest {
   std::string skill_path;
@@ -37,6 +62,7 @@ struct ImitationRequest {
   std::string task_rebuild = "object";
   std::string backend = "sim";  // "sim" | tcp://HOST:PORT (sim/remote/robot_factory.h)
   std::string keys_dir;         // remote only: client.key + server.pub ("": $GIFT_KEYS_DIR, ~/.config/gift/keys)
+  TrialObserver* observer = nullptr;  // not owned; nullptr = none
 };
 
 struct ImitationResult {
@@ -52,7 +78,6 @@ struct ImitationResult {
 // for programming errors.
 ImitationResult run_imitation(const ImitationRequest& request);
 
-class TrialWorld;
 // The pipeline part on a started trial world (in process or remote):
 // scan, maps, selection, transfer, execution, verdict. `placed_at_rest`:
 // [{name, X_WO}] of the built scene (details.placed).

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -20,6 +21,7 @@
 #include "gift/core/error.h"
 #include "sim/pipeline/demo_record.h"
 #include "sim/pipeline/imitation_run.h"
+#include "sim/scenario/trial_artifacts.h"
 
 extern char** environ;
 
@@ -164,7 +166,8 @@ std::vector<TrialPlan> plan_trials(const RunOptions& o) {
 }
 
 json run_trial(const TrialPlan& t, const std::string& skill_path, const std::string& objects_dir,
-               const std::string& perception, const std::string& backend, const std::string& keys_dir) {
+               const std::string& perception, const std::string& backend, const std::string& keys_dir,
+               const std::string& artifacts_dir) {
   json r = {{"scenario", t.scenario}, {"skill", t.skill}, {"object", t.object}, {"seed", t.seed}};
   const double t0 = now_s();
   try {
@@ -177,7 +180,17 @@ json run_trial(const TrialPlan& t, const std::string& skill_path, const std::str
     req.perception = perception;
     req.backend = backend;
     req.keys_dir = keys_dir;
-    const ImitationResult res = run_imitation(req);
+    std::unique_ptr<TrialArtifacts> artifacts;
+    if (!artifacts_dir.empty()) {
+      artifacts = std::make_unique<TrialArtifacts>(
+          trial_artifacts_dir(artifacts_dir, t.scenario_path, t.object, t.seed));
+      req.observer = artifacts.get();
+    }
+    ImitationResult res = run_imitation(req);
+    if (artifacts) {
+      r["artifacts"] = artifacts->finish();
+      res.stage_s["artifacts"] = artifacts->render_s();  // already inside scan / execute: their cost
+    }
     r["success"] = res.verdict.success;
     r["failure_reason"] = res.verdict.success ? json(nullptr) : json(res.verdict.failure_reason);
     r["selected_object"] = res.selected_object;
@@ -292,6 +305,13 @@ json run_sweep(const RunOptions& o) {
                            "one robot server runs one trial at a time: --jobs 1 with --backend ENDPOINT");
   std::vector<TrialPlan> plan = plan_trials(o);
   fs::create_directories(o.out_dir);
+  if (!o.artifacts_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(o.artifacts_dir, ec);
+    if (!fs::is_directory(o.artifacts_dir))
+      throw gift::InputError("--artifacts '" + o.artifacts_dir + "'", "cannot be created: " + ec.message(),
+                             "give a writable directory");
+  }
   const std::string trials_file = (fs::path(o.out_dir) / "trials.jsonl").string();
   std::vector<json> records;
   std::set<std::string> done;
@@ -331,7 +351,8 @@ json run_sweep(const RunOptions& o) {
   };
   if (o.jobs == 1 || o.program.empty()) {
     for (const TrialPlan& t : todo)
-      finish(run_trial(t, skills[t.scenario_path], o.objects_dir, o.perception, o.backend, o.keys_dir));
+      finish(run_trial(t, skills[t.scenario_path], o.objects_dir, o.perception, o.backend, o.keys_dir,
+                       o.artifacts_dir));
   } else {
     // Parallel processes: `gift run SCENARIO --single OBJECT:SEED --skill S --record FILE` per trial.
     const fs::path tmp = fs::path(o.out_dir) / "running";
@@ -347,6 +368,7 @@ json run_sweep(const RunOptions& o) {
                                          t.object + ":" + std::to_string(t.seed), "--skill",
                                          skills[t.scenario_path], "--record", file, "--objects", o.objects_dir,
                                          "--perception", o.perception};
+        if (!o.artifacts_dir.empty()) args.insert(args.end(), {"--artifacts", o.artifacts_dir});
         std::vector<char*> argv;
         for (std::string& a : args) argv.push_back(a.data());
         argv.push_back(nullptr);

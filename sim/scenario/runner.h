@@ -55,6 +55,10 @@ struct RunOptions {
   bool progress = true;          // a progress bar on stderr when it is a terminal
   std::string backend = "sim";   // or tcp://HOST:PORT of a `gift sim serve --scenarios DIR --objects DIR` (jobs must be 1)
   std::string keys_dir;          // remote only ("": $GIFT_KEYS_DIR, ~/.config/gift/keys)
+  // "" = off. Else per trial DIR/<scenario stem>/<object>_s<seed>/: depth
+  // PNGs, functions.png, execution.mp4 (sim/scenario/trial_artifacts.h); the
+  // record gets "artifacts" (the files) and stage_s.artifacts (their wall s).
+  std::string artifacts_dir;
 };
 
 // A suite file (scenarios/ci.yaml, paper.yaml) lists scenarios with
@@ -75,10 +79,12 @@ std::vector<SweepEntry> expand_suites(const std::vector<std::string>& files);
 std::vector<TrialPlan> plan_trials(const RunOptions& options);
 
 // One trial record from run_imitation (the skill file is recorded on
-// demand by run_sweep). Never throws for trial failures.
+// demand by run_sweep). Never throws for trial failures. artifacts_dir: as
+// RunOptions::artifacts_dir (a folder that cannot be made fails the trial).
 nlohmann::json run_trial(const TrialPlan& trial, const std::string& skill_path,
                          const std::string& objects_dir, const std::string& perception,
-                         const std::string& backend = "sim", const std::string& keys_dir = "");
+                         const std::string& backend = "sim", const std::string& keys_dir = "",
+                         const std::string& artifacts_dir = "");
 
 // The skill of a scenario under OUT/skills/<stem>.skill.json, recorded
 // through the kinesthetic demonstrator if missing, its scene scanned with

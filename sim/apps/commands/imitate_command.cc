@@ -1,7 +1,9 @@
 // gift imitate SKILL SCENARIO --object NAME [--seed S] [--json OUT] [--objects DIR] [--perception P]
+//              [--artifacts DIR]
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -11,6 +13,7 @@
 #include "sim/apps/commands/commands.h"
 #include "sim/pipeline/imitation_run.h"
 #include "sim/remote/backend_cli.h"
+#include "sim/scenario/trial_artifacts.h"
 
 namespace gift_cli {
 namespace {
@@ -24,6 +27,7 @@ struct ImitateArgs {
   std::string select = "aligned_score";
   std::string task_rebuild = "object";
   std::string grasp = "planner";
+  std::string artifacts;  // "" = none
   sim::BackendArgs backend;
 };
 
@@ -47,7 +51,17 @@ void run_imitate(const ImitateArgs& a) {
                            "give sim or tcp://HOST:PORT of a `gift sim serve --scenarios DIR --objects DIR`");
   note("imitate: " + a.object + " seed " + std::to_string(a.seed) + " (" + a.perception + ", backend " +
        req.backend + ")");
-  const sim::ImitationResult r = sim::run_imitation(req);
+  std::optional<sim::TrialArtifacts> artifacts;
+  if (!a.artifacts.empty()) {
+    artifacts.emplace(sim::trial_artifacts_dir(a.artifacts, a.scenario, a.object, a.seed));
+    req.observer = &*artifacts;
+  }
+  sim::ImitationResult r = sim::run_imitation(req);
+  nlohmann::json artifact_files;
+  if (artifacts) {
+    artifact_files = artifacts->finish();
+    r.stage_s["artifacts"] = artifacts->render_s();  // already inside scan / execute: their cost
+  }
   nlohmann::json j;
   j["success"] = r.verdict.success;
   j["selected_object"] = r.selected_object;
@@ -60,6 +74,7 @@ void run_imitate(const ImitateArgs& a) {
   j["scenario"] = a.scenario;
   j["object"] = a.object;
   j["seed"] = a.seed;
+  if (artifacts) j["artifacts"] = artifact_files;
   if (!a.json_out.empty()) {
     std::ofstream out(a.json_out);
     if (!out) throw gift::InputError("--json '" + a.json_out + "'", "cannot be written");
@@ -72,6 +87,10 @@ void run_imitate(const ImitateArgs& a) {
   std::printf("  figures         %s\n", r.verdict.figures.dump().c_str());
   std::printf("  stage wall s    %s (loaded machine)\n", r.stage_s.dump().c_str());
   std::printf("  robot time      %.2f s\n", r.imitation_time_sim_s);
+  if (artifacts) {
+    std::printf("  artifacts       %s (%.1f s wall)\n", artifacts->dir().c_str(), artifacts->render_s());
+    for (const auto& n : artifact_files["notes"]) std::printf("  artifact note   %s\n", n.get<std::string>().c_str());
+  }
   if (!r.verdict.success) set_exit_code(kExitFailure);
 }
 
@@ -107,6 +126,11 @@ void add_imitate_command(CLI::App& root) {
                   "paper's rigid move of the demo path, x'_i = x_eff^n x_e* x_i)")
       ->check(CLI::IsMember({"object", "world"}))
       ->capture_default_str();
+  cmd->add_option("--artifacts", a->artifacts,
+                  "write DIR/<scenario>/<object>_s<seed>/: the scan's depth images (depth_NN.png 16-bit mm,\n"
+                  "depth_NN_colour.png), functions.png (demo and transferred RIF/EIF on the selected object),\n"
+                  "execution.mp4 (the whole trial from a fixed scene camera, 320x240, 15 frames per simulated s;\n"
+                  "MJPG execution.avi if MP4 cannot be written; none with --backend tcp://); JSON: \"artifacts\"");
   sim::add_backend_options(cmd, a->backend);
   cmd->callback([a] { run_imitate(*a); });
 }

@@ -1,5 +1,6 @@
 // gift run SCENARIO... [--trials N] [--jobs J] [--shard I/N] [--seed S] [--out DIR]
 //          [--json RESULTS] [--resume DIR] [--objects DIR] [--perception camera|oracle]
+//          [--artifacts DIR]
 // The scenario runner (sim/scenario/runner.h): seeded imitation trials, one
 // JSON line per trial in DIR/trials.jsonl, a per-skill summary on stdout.
 #include <unistd.h>
@@ -25,6 +26,7 @@ struct RunArgs {
   std::string shard = "0/1";
   long seed = -1;
   std::string out = "gift_run", json, resume, objects, perception = "camera";
+  std::string artifacts;  // "" = none (sim/scenario/trial_artifacts.h)
   bool no_progress = false;
   // One trial in this process (what --jobs > 1 starts): OBJECT:SEED.
   std::string single, skill, record;
@@ -50,6 +52,7 @@ void run_run(const RunArgs& a) {
     throw gift::InputError("--perception '" + a.perception + "'", "must be camera or oracle");
   o.backend = a.backend.backend;
   o.keys_dir = a.backend.keys_dir;
+  o.artifacts_dir = a.artifacts;
   if (o.backend != "sim" && !sim::is_remote_backend(o.backend))
     throw gift::InputError("--backend '" + o.backend + "'", "is neither sim nor a ZeroMQ endpoint",
                            "give sim or tcp://HOST:PORT of a `gift sim serve --scenarios DIR --objects DIR`");
@@ -63,7 +66,8 @@ void run_run(const RunArgs& a) {
     t.skill = sim::load_scenario(t.scenario_path).skill;
     t.object = a.single.substr(0, colon);
     t.seed = unsigned(std::stoul(a.single.substr(colon + 1)));
-    const nlohmann::json r = sim::run_trial(t, a.skill, o.objects_dir, o.perception, o.backend, o.keys_dir);
+    const nlohmann::json r = sim::run_trial(t, a.skill, o.objects_dir, o.perception, o.backend, o.keys_dir,
+                                               o.artifacts_dir);
     std::ofstream out(a.record);
     if (!out) throw gift::InputError("--record '" + a.record + "'", "cannot be written");
     out << r.dump() << '\n';
@@ -89,7 +93,8 @@ void run_run(const RunArgs& a) {
   const nlohmann::json s = sim::run_sweep(o);
   std::cout << sim::table2_markdown(s);
   note("trials recorded in " + (fs::path(a.out) / "trials.jsonl").string() +
-       (a.json.empty() ? "" : ", results in " + a.json));
+       (a.json.empty() ? "" : ", results in " + a.json) +
+       (a.artifacts.empty() ? "" : ", artifacts under " + a.artifacts + "/<scenario>/<object>_s<seed>/"));
 }
 
 }  // namespace
@@ -114,6 +119,12 @@ void add_run_command(CLI::App& root) {
   cmd->add_option("--resume", a->resume, "continue the sweep recorded in DIR/trials.jsonl (may be --out)");
   cmd->add_option("--objects", a->objects, "generated objects directory (default <build>/objects)");
   cmd->add_option("--perception", a->perception, "camera | oracle (ablation)")->capture_default_str();
+  cmd->add_option("--artifacts", a->artifacts,
+                  "per trial DIR/<scenario>/<object>_s<seed>/: the scan's depth images (depth_NN.png 16-bit mm,\n"
+                  "depth_NN_colour.png), functions.png (demo and transferred RIF/EIF on the selected object),\n"
+                  "execution.mp4 (the whole trial from a fixed scene camera, 320x240, 15 frames per simulated s;\n"
+                  "MJPG execution.avi if MP4 cannot be written; none with --backend tcp://). Off by default;\n"
+                  "records get \"artifacts\" and stage_s.artifacts (wall s spent on them)");
   cmd->add_flag("--no-progress", a->no_progress, "no progress bar (it is off anyway when stderr is not a terminal)");
   cmd->add_option("--single", a->single, "internal: run one trial OBJECT:SEED (used by --jobs)")->group("");
   cmd->add_option("--skill", a->skill, "internal: the skill file of --single")->group("");
