@@ -28,7 +28,7 @@ struct SceneCameraOptions {
   double azimuth_deg = 145.0;    // viewing direction about z, from +x (145: from the front right)
   double elevation_deg = -25.0;  // viewing direction above the horizontal (negative: from above)
   double fovy_deg = 45.0;        // vertical field of view
-  bool shadows = true;           // RGB only: shadows help reading contact
+  bool shadows = false;          // on: 3.5x the frame time in software (97 vs 28 ms, measured)
 };
 
 class SceneCamera {

@@ -135,7 +135,7 @@ TrialWorld& TrialArtifacts::observe(TrialWorld& world, MujocoTrial* trial) {
     return *world_;
   }
   try {
-    Timed t(render_s_);
+    Timed t(render_s_), tf(frames_s_);
     camera_ = std::make_unique<SceneCamera>(trial->scene.model, options_.camera);
     video_ = std::make_unique<ExecutionVideo>((fs::path(dir_) / "execution").string(), options_.camera.width_px,
                                               options_.camera.height_px, options_.video);
@@ -164,7 +164,13 @@ void TrialArtifacts::frame(const mjData* d) {
   if (d->time < next_frame_t_ - 1e-6) return;
   try {
     Timed t(render_s_);
-    video_->write(camera_->render(*d));
+    Image rgb;
+    {
+      Timed tf(frames_s_);
+      rgb = camera_->render(*d);
+    }
+    Timed te(encode_s_);
+    video_->write(rgb);
     next_frame_t_ = first_frame_t_ + double(video_->frames()) / options_.video.fps;
   } catch (const std::exception& e) {
     notes_.push_back(std::string("execution video stopped at t = ") + std::to_string(d->time) + " s: " + e.what());
@@ -173,7 +179,7 @@ void TrialArtifacts::frame(const mjData* d) {
 }
 
 void TrialArtifacts::depth_captured(const gift::DepthImage& image) {
-  Timed t(render_s_);
+  Timed t(render_s_), td(depth_s_);
   const std::string stem = "depth_" + two_digits(depth_.size());
   try {
     write_depth_png_mm((fs::path(dir_) / (stem + ".png")).string(), image);
@@ -187,7 +193,7 @@ void TrialArtifacts::depth_captured(const gift::DepthImage& image) {
 
 void TrialArtifacts::imitated(const gift::Skill& skill, const gift::SceneObjects& scan,
                               const gift::ImitationOutcome& outcome) {
-  Timed t(render_s_);
+  Timed t(render_s_), tf(functions_s_);
   if (outcome.selected < 0 || size_t(outcome.selected) >= scan.objects.size()) {
     notes_.push_back("no functions.png: no object was selected");
     return;
@@ -225,7 +231,7 @@ nlohmann::json TrialArtifacts::finish() {
   j["depth_colour"] = depth_colour_;
   j["functions"] = functions_.empty() ? nlohmann::json(nullptr) : nlohmann::json(functions_);
   if (video_) {
-    Timed t(render_s_);
+    Timed t(render_s_), te(encode_s_);
     video_->close();
     j["video"] = fs::path(video_->path()).filename().string();
     j["video_codec"] = video_->codec();
@@ -239,6 +245,7 @@ nlohmann::json TrialArtifacts::finish() {
   camera_.reset();
   video_.reset();
   j["render_s"] = render_s_;
+  j["render_parts_s"] = {{"frames", frames_s_}, {"encode", encode_s_}, {"depth", depth_s_}, {"functions", functions_s_}};
   j["notes"] = notes_;
   return j;
 }

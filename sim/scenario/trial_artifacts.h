@@ -68,7 +68,8 @@ class TrialArtifacts : public TrialObserver {
   //   {"dir": trial_dir, "depth": ["depth_00.png", ...], "depth_colour": [...],
   //    "functions": "functions.png" | null, "video": "execution.mp4" | null,
   //    "video_codec": "avc1", "video_frames": n, "video_fps": 15, "video_size": [320, 240],
-  //    "video_sim_s": [t_first, t_last], "render_s": s, "notes": [...]}
+  //    "video_sim_s": [t_first, t_last], "render_s": s,
+  //    "render_parts_s": {"frames": s, "encode": s, "depth": s, "functions": s}, "notes": [...]}
   // File names relative to dir. Call once, after the trial.
   nlohmann::json finish();
   double render_s() const { return render_s_; }
@@ -92,6 +93,8 @@ class TrialArtifacts : public TrialObserver {
   std::vector<std::string> depth_, depth_colour_, notes_;
   std::string functions_;
   double render_s_ = 0.0;
+  // Parts of render_s_: the scene camera, the video encoder, the depth PNGs, functions.png.
+  double frames_s_ = 0.0, encode_s_ = 0.0, depth_s_ = 0.0, functions_s_ = 0.0;
 };
 
 }  // namespace sim
