@@ -127,8 +127,8 @@ void add_imitate_command(CLI::App& root) {
       ->check(CLI::IsMember({"object", "world"}))
       ->capture_default_str();
   cmd->add_option("--artifacts", a->artifacts,
-                  "write DIR/<scenario>/<object>_s<seed>/: the scan's depth images (depth_NN.png 16-bit mm,\n"
-                  "depth_NN_colour.png), functions.png (demo and transferred RIF/EIF on the selected object),\n"
+                  "write DIR/<scenario>/<object>_s<seed>/: the camera scan's depth images (depth_NN.png 16-bit mm,\n"
+                  "depth_NN_colour.png; none with --perception oracle), functions.png (demo and transferred RIF/EIF on the selected object),\n"
                   "execution.mp4 (the whole trial from a fixed scene camera, 320x240, 15 frames per simulated s;\n"
                   "MJPG execution.avi if MP4 cannot be written; none with --backend tcp://); JSON: \"artifacts\"");
   sim::add_backend_options(cmd, a->backend);

@@ -120,8 +120,8 @@ void add_run_command(CLI::App& root) {
   cmd->add_option("--objects", a->objects, "generated objects directory (default <build>/objects)");
   cmd->add_option("--perception", a->perception, "camera | oracle (ablation)")->capture_default_str();
   cmd->add_option("--artifacts", a->artifacts,
-                  "per trial DIR/<scenario>/<object>_s<seed>/: the scan's depth images (depth_NN.png 16-bit mm,\n"
-                  "depth_NN_colour.png), functions.png (demo and transferred RIF/EIF on the selected object),\n"
+                  "per trial DIR/<scenario>/<object>_s<seed>/: the camera scan's depth images (depth_NN.png 16-bit mm,\n"
+                  "depth_NN_colour.png; none with --perception oracle), functions.png (demo and transferred RIF/EIF on the selected object),\n"
                   "execution.mp4 (the whole trial from a fixed scene camera, 320x240, 15 frames per simulated s;\n"
                   "MJPG execution.avi if MP4 cannot be written; none with --backend tcp://). Off by default;\n"
                   "records get \"artifacts\" and stage_s.artifacts (wall s spent on them)");

@@ -1,11 +1,14 @@
-// One cheap D4 trial (oracle perception: no scan) run by the runner with and
-// without artifacts: the same record apart from the artifacts and the wall
-// times (watching changes nothing), and the execution video opens with
+// One cheap D4 trial (oracle perception: no scan) run by the runner without
+// artifacts in process and with artifacts through `gift run --jobs 2
+// --artifacts DIR` (a trial process, as sweeps run): the same record apart
+// from the artifacts and the wall times (watching changes nothing), and the
+// execution video opens with
 // VideoCapture with one frame per 1/fps s of the simulated trial, at the
 // scene camera's size; functions.png shows the transferred functions.
 // Seconds of physics and OSMesa rendering: not `fast`.
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -14,6 +17,7 @@
 #include "sim/scenario/trial_artifacts.h"
 #include "sim/viz/execution_video.h"
 #include "tests/sim/scenario/scenario_test_support.h"
+#include "tests/support/run_command.h"
 
 namespace sim {
 namespace {
@@ -43,7 +47,17 @@ TEST(TrialArtifactsD4, SameRecordWithArtifactsAndAVideoOfTheTrial) {
   t.seed = 4;
 
   const json plain = run_trial(t, skill, objects, "oracle");
-  const json with = run_trial(t, skill, objects, "oracle", "sim", "", (base / "art").string());
+  // The sweep finds the skill ensure_skill recorded under OUT/skills.
+  const std::string suite = (base / "suite.yaml").string();
+  std::ofstream(suite) << "suite:\n  - {scenario: " << scenario << ", trials: 1, test_objects: [" << t.object
+                       << "], seed: " << t.seed << "}\n";
+  const auto run = gift::testing::run_gift("run " + suite + " --perception oracle --objects " + objects + " --out " +
+                                           (base / "run").string() + " --jobs 2 --artifacts " + (base / "art").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("artifacts under"), std::string::npos) << run.err;
+  const std::vector<json> records = read_records((base / "run" / "trials.jsonl").string());
+  ASSERT_EQ(records.size(), 1u);
+  const json& with = records[0];
   ASSERT_TRUE(plain["failure_reason"].is_null()) << plain.dump(1);  // the trial itself works
   EXPECT_FALSE(plain.contains("artifacts"));
   EXPECT_EQ(comparable(with).dump(), comparable(plain).dump());
@@ -78,6 +92,21 @@ TEST(TrialArtifactsD4, SameRecordWithArtifactsAndAVideoOfTheTrial) {
 
   ASSERT_EQ(a["functions"], "functions.png");
   EXPECT_GT(fs::file_size(dir / "functions.png"), 1000u);
+}
+
+// A folder that cannot be made stops the sweep before anything runs: bad
+// input (exit 2) naming --artifacts.
+TEST(TrialArtifactsCli, UnwritableArtifactsFolderIsBadInput) {
+  const fs::path base = fs::path(::testing::TempDir()) / "gift_trial_artifacts_cli_bad";
+  fs::remove_all(base);
+  fs::create_directories(base);
+  std::ofstream(base / "file") << "x";
+  const auto run = gift::testing::run_gift("run " + testing::scenario_path("d4_button.yaml") +
+                                           " --perception oracle --objects " + testing::objects_dir() + " --out " +
+                                           (base / "run").string() + " --artifacts " + (base / "file" / "art").string());
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("--artifacts"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(base / "run" / "skills")) << "nothing was recorded";
 }
 
 }  // namespace
