@@ -88,7 +88,13 @@ void run_imitate(const ImitateArgs& a) {
   std::printf("  stage wall s    %s (loaded machine)\n", r.stage_s.dump().c_str());
   std::printf("  robot time      %.2f s\n", r.imitation_time_sim_s);
   if (artifacts) {
-    std::printf("  artifacts       %s (%.1f s wall)\n", artifacts->dir().c_str(), artifacts->render_s());
+    const nlohmann::json& parts = artifact_files["render_parts_s"];
+    std::printf("  artifacts       %s (%.1f s wall: video frames %.1f, encoding %.1f, depth PNGs %.1f, functions %.1f)\n",
+                artifacts->dir().c_str(), artifacts->render_s(), parts.value("frames", 0.0), parts.value("encode", 0.0),
+                parts.value("depth", 0.0), parts.value("functions", 0.0));
+    if (artifact_files["video"].is_string())
+      std::printf("  video           %s, %s, %d frames\n", artifact_files["video"].get<std::string>().c_str(),
+                  artifact_files["video_codec"].get<std::string>().c_str(), artifact_files["video_frames"].get<int>());
     for (const auto& n : artifact_files["notes"]) std::printf("  artifact note   %s\n", n.get<std::string>().c_str());
   }
   if (!r.verdict.success) set_exit_code(kExitFailure);
