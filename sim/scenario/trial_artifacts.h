@@ -20,9 +20,13 @@
 // Watching changes nothing: frames are rendered from the observer hook after
 // mj_step1 and read the state only, depth images are copied after the robot
 // returned them, so the same seed gives the same verdict with or without
-// artifacts (tests/sim/scenario/trial_artifacts_test.cc). The cost is
+// artifacts (tests/sim/scenario/trial_artifacts_d4_test.cc). The cost is
 // render_s(): wall seconds spent rendering, encoding and writing (inside the
 // scan and execute stages' wall times; reported as stage_s.artifacts).
+// Measured 2026-12-14 (load 5-7 on 2 cores): a D4 camera trial, 25.1 s
+// simulated -> 377 frames, render_s 5.3-6.1 s (frames 4.1-4.9, encoding
+// 0.8-1.0, 5 depth images 0.2, functions 0.1), 1.9 MB in its folder
+// (execution.mp4 155 kB).
 #pragma once
 
 #include <memory>
