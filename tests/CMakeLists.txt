@@ -93,8 +93,8 @@ gift_test(sim/scenario/scene_builder_test.cc LABELS fast LIBS sim)
 gift_test(sim/scenario/runner_test.cc LABELS fast LIBS sim)
 gift_test(sim/scenario/run_cli_test.cc LIBS sim)
 # Runner artifacts (sim/scenario/trial_artifacts.h, sim/viz/execution_video.h):
-# the stand-in world and the video round trips need no GL (fast; the video test is clean under
-# ASan + UBSan + LSan with FFmpeg/libx264, checked 2026-12-14); the D4 trial renders (OSMesa).
+# the stand-in world and the video round trips need no GL (fast; both clean under ASan + UBSan +
+# LSan, the video one with FFmpeg/libx264, checked 2026-12-14); the D4 trial renders (OSMesa).
 gift_test(sim/scenario/trial_artifacts_test.cc LABELS fast LIBS sim)
 gift_test(sim/viz/execution_video_test.cc LABELS fast LIBS sim)
 gift_test(sim/scenario/trial_artifacts_d4_test.cc LIBS sim nlohmann_json::nlohmann_json)
