@@ -6,6 +6,13 @@ include(GoogleTest)
 # Label `fast` marks tests cheap enough to run under the sanitizers in CI;
 # GIFT_ONLY_FAST_TESTS=ON (the sanitizer build of scripts/test.sh) builds only those.
 option(GIFT_ONLY_FAST_TESTS "Build only the tests labelled fast" OFF)
+# One CTest test per program (default) or per GoogleTest case. A process start
+# costs 0.3 CPU-s for a program that links sim (Release) and 1.0 CPU-s under
+# ASan, two thirds of it the dynamic loader and the kernel mapping ~190 shared
+# libraries (perf, 2026-12-14); per case, ctest starts ~850 processes in CI and
+# discovery starts one more per program at build time. Per program, a failure
+# names the program; rerun one case with `<build>/tests/<program> --gtest_filter=...`.
+option(GIFT_TEST_PER_CASE "One CTest test per GoogleTest case (gtest_discover_tests)" OFF)
 function(gift_test source)
   cmake_parse_arguments(T "" "" "LABELS;LIBS" ${ARGN})
   if(GIFT_ONLY_FAST_TESTS AND NOT "fast" IN_LIST T_LABELS)
@@ -21,7 +28,12 @@ function(gift_test source)
   target_compile_definitions(${name} PRIVATE
     GIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GIFT_BIN="$<TARGET_FILE:gift_cli>")
   add_dependencies(${name} gift_cli)  # CLI tests run the program
-  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+  if(GIFT_TEST_PER_CASE)
+    gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
+  endif()
 endfunction()
 
 add_library(gift_test_support INTERFACE)
