@@ -49,6 +49,7 @@ add_library(gift STATIC
   pipeline/axial_symmetry.cc
   pipeline/imitation.cc
   pipeline/planner_grasps.cc
+  pipeline/path_feasibility.cc
   grasp/point_index.cc
   grasp/gripper_model.cc
   grasp/oriented_cloud.cc

@@ -15,6 +15,7 @@
 #include "gift/motion/path_rebuild.h"
 #include "gift/perception/poisson_mesher.h"
 #include "gift/pipeline/axial_symmetry.h"
+#include "gift/pipeline/path_feasibility.h"
 #include "gift/spectral/eigenbasis.h"
 
 namespace gift {
@@ -58,22 +59,18 @@ Status follow_from_here(RobotInterface& robot, PoseTrajectory path, const Imitat
   RobotState st;
   Status s = robot.read_state(st);
   if (!s.ok()) return s;
-  if (joint_move && o.kinematics && path.size() >= 2 && st.joints.q.size() == o.kinematics->dof() &&
-      (translation_distance(st.X_WG, path.front().X_WG) > o.joint_move_min_m ||
-       rotation_angle_between(st.X_WG, path.front().X_WG) > o.joint_move_min_deg * M_PI / 180.0)) {
-    size_t lowest = 0;
-    for (size_t i = 1; i < path.size(); ++i)
-      if (path[i].X_WG.translation().z() < path[lowest].X_WG.translation().z()) lowest = i;
-    const Eigen::Isometry3d X_BW = o.X_WB.inverse();
-    const IkResult hard = solve_ik(*o.kinematics, X_BW * path[lowest].X_WG.isometry(), st.joints.q, o.ik);
-    const IkResult start = solve_ik(*o.kinematics, X_BW * path.front().X_WG.isometry(),
-                                    hard.success ? hard.q : st.joints.q, o.ik);
+  if (joint_move && o.kinematics && st.joints.q.size() == o.kinematics->dof()) {
+    // The same targets as the whole-path check's (path_feasibility.h).
+    const JointMoveTarget jm = joint_move_target(*o.kinematics, o.X_WB, st.joints.q, st.X_WG, path, o.joint_move_min_m,
+                                                 o.joint_move_min_deg, o.ik);
+    const IkResult& hard = jm.lowest;
+    const IkResult& start = jm.start;
     char buf[200];
     std::snprintf(buf, sizeof buf, "joint move to the part's start: IK at its lowest pose %s (%.1f mm), at the start %s (%.1f mm)",
                   hard.success ? "solved" : "failed", 1e3 * hard.position_error_m, start.success ? "solved" : "failed",
                   1e3 * start.position_error_m);
-    notes->push_back(buf);
-    if (start.success) {
+    if (jm.needed) notes->push_back(buf);
+    if (jm.needed && start.success) {
       const double dq = (start.q - st.joints.q).cwiseAbs().maxCoeff();
       const double T = std::max(1.0, dq / o.joint_speed_rad_s);
       s = robot.follow_joint_trajectory({{0.0, st.joints.q}, {T, start.q}});
@@ -256,6 +253,20 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   out.notes.push_back(region_note("demo RIF left", weighted_region(skill.mesh_W, left->values, delta), skill.X_WO));
   out.notes.push_back(region_note("transferred RIF left", rl, obj.X_WO));
   out.notes.push_back(region_note("transferred RIF right", rr, obj.X_WO));
+  // Every other scanned point: the grasp's collision scene, the arm's obstacles.
+  Eigen::Index total = 0;
+  for (size_t i = 0; i < scan.objects.size(); ++i)
+    if (int(i) != out.selected) total += scan.objects[i].points_W.cols();
+  Eigen::Matrix3Xd others_W(3, total);
+  Eigen::Index at = 0;
+  for (size_t i = 0; i < scan.objects.size(); ++i)
+    if (int(i) != out.selected) others_W.middleCols(at, scan.objects[i].points_W.cols()) = scan.objects[i].points_W, at += scan.objects[i].points_W.cols();
+  // The grasps to try, best first (each planned and, with the arm's
+  // kinematics, checked along its whole path below; the first that passes is
+  // executed).
+  std::vector<GraspCandidateOption> candidates;
+  std::function<bool()> more_candidates = [] { return false; };  // appends the next turn's; false when none is left
+  const bool check_paths = o.check_path_feasibility && o.kinematics != nullptr;
   if (o.grasp_proposer) {
     // The RIF at each cloud point: that of its nearest mesh vertex.
     const Eigen::VectorXd rif_V = transferred_of(left).cwiseMax(transferred_of(right));
@@ -263,266 +274,322 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     const std::vector<int> nn = nearest_rows(verts, obj.points_W.transpose(), 1);
     Eigen::VectorXd rif(Eigen::Index(nn.size()));
     for (size_t i = 0; i < nn.size(); ++i) rif[Eigen::Index(i)] = rif_V[nn[i]];
-    Eigen::Index total = 0;
-    for (size_t i = 0; i < scan.objects.size(); ++i)
-      if (int(i) != out.selected) total += scan.objects[i].points_W.cols();
-    Eigen::Matrix3Xd scene(3, total);
-    Eigen::Index at = 0;
-    for (size_t i = 0; i < scan.objects.size(); ++i)
-      if (int(i) != out.selected) scene.middleCols(at, scan.objects[i].points_W.cols()) = scan.objects[i].points_W, at += scan.objects[i].points_W.cols();
     const auto tg = Clock::now();
     const auto propose = [&](const Eigen::VectorXd& f) {
-      return o.grasp_proposer(obj.points_W, obj.normals_W, f, delta, scene, skill.approach_W, skill.parameters.theta_rad);
+      return o.grasp_proposer(obj.points_W, obj.normals_W, f, delta, others_W, skill.approach_W, skill.parameters.theta_rad);
     };
     GraspProposals proposals = propose(rif);
     out.notes.push_back("grasp filters: " + proposals.filter_counts);
-    // A body of revolution: the map left the RIF's azimuth to chance; turn it
-    // (axial_symmetry.h) by the symmetries of the cloud, nearest turns first.
-    double turn_rad = 0.0;
-    const Eigen::Vector3d axis_W = obj.X_WO.rotation() * Eigen::Vector3d::UnitZ();
-    const Eigen::Vector3d centre_W = obj.X_WO.translation();
-    const double step = o.symmetric_turn_step_deg * M_PI / 180.0;
-    for (int k = 1; proposals.grasps.empty() && step > 0 && k * step <= M_PI + 1e-9; ++k)
-      for (const double a : {k * step, -k * step}) {
-        if (a < -M_PI + 1e-9) continue;  // +pi already tried
-        const double asym = axial_asymmetry_m(obj.points_W, centre_W, axis_W, a);
-        if (asym > o.symmetry_tolerance_m) continue;
-        GraspProposals turned = propose(turned_about_axis(obj.points_W, rif, centre_W, axis_W, a));
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "RIF turned %.0f deg about z_O (turned cloud %.2f mm off): ", a * 180 / M_PI,
-                      1e3 * asym);
-        out.notes.push_back(buf + turned.filter_counts);
-        if (!turned.grasps.empty()) {
-          proposals = std::move(turned);
-          turn_rad = a;
-          break;
-        }
-      }
-    const std::vector<ProposedGrasp>& grasps = proposals.grasps;
     out.stage_s.push_back({"grasp", since(tg)});
-    if (grasps.empty())
-      return fail("grasp", Status::Error(StatusCode::kGraspFailed, "no grasp on the transferred RIF passes the filters (" +
-                                                                        proposals.filter_counts + ")"));
     // A parallel gripper grasps the same way turned by π about its approach:
     // take the turn nearer the demonstrated grasp, or the rebuilt task path
     // (x'_i = g x_i) would be turned by π about the contact as well.
     const DualQuaternion turn = DualQuaternion::from_rotation(Eigen::Quaterniond(0, 0, 0, 1));
-    const auto nearer_turn = [&](const DualQuaternion& X, const DualQuaternion& ref) {
+    const auto nearer_turn = [turn](const DualQuaternion& X, const DualQuaternion& ref) {
       const DualQuaternion b = (X * turn).normalized();
       return rotation_angle_between(X, ref) <= rotation_angle_between(b, ref) ? X : b;
     };
-    // Of the planner's filtered grasps, the one nearest the grasp the two
-    // per-finger RIF regions imply (the demonstrated pads' place and height
-    // on the object; 5 cm per rad), when those regions exist; else its best.
-    size_t pick = 0;
-    if (rl.vertices > 0 && rr.vertices > 0) {
-      try {
-        // The finger regions turned with the RIF (identity when not turned).
-        const Eigen::Matrix3d R_turn = Eigen::AngleAxisd(turn_rad, axis_W.normalized()).toRotationMatrix();
-        const Eigen::Vector3d cl = R_turn * (rl.centroid_W - centre_W) + centre_W;
-        const Eigen::Vector3d cr = R_turn * (rr.centroid_W - centre_W) + centre_W;
-        const DualQuaternion G_f = grasp_from_finger_regions(cl, cr, skill.X_WG_contact,
-                                                             skill.finger_contacts_W[0], skill.finger_contacts_W[1],
-                                                             skill.approach_W);
-        double best = std::numeric_limits<double>::infinity();
-        for (size_t k = 0; k < grasps.size(); ++k) {
-          const DualQuaternion X = nearer_turn(grasps[k].X_WG, G_f);
-          const double c = translation_distance(X, G_f) + 0.05 * rotation_angle_between(X, G_f);
-          if (c < best) best = c, pick = k;
+    // One turn's grasps, nearest first to the grasp the two per-finger RIF
+    // regions imply (the demonstrated pads' place and height on the object;
+    // 5 cm per rad) when those regions exist; else in the planner's order.
+    const Eigen::Vector3d axis_W = obj.X_WO.rotation() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d centre_W = obj.X_WO.translation();
+    const auto add_candidates = [&, axis_W, centre_W, nearer_turn](const GraspProposals& p, double turn_rad) {
+      std::vector<GraspCandidateOption> c;
+      bool regions = rl.vertices > 0 && rr.vertices > 0;
+      DualQuaternion G_f;
+      if (regions) {
+        try {
+          // The finger regions turned with the RIF (identity when not turned).
+          const Eigen::Matrix3d R_turn = Eigen::AngleAxisd(turn_rad, axis_W.normalized()).toRotationMatrix();
+          const Eigen::Vector3d cl = R_turn * (rl.centroid_W - centre_W) + centre_W;
+          const Eigen::Vector3d cr = R_turn * (rr.centroid_W - centre_W) + centre_W;
+          G_f = grasp_from_finger_regions(cl, cr, skill.X_WG_contact, skill.finger_contacts_W[0],
+                                          skill.finger_contacts_W[1], skill.approach_W);
+        } catch (const InputError&) {
+          regions = false;
         }
-        out.notes.push_back("planner grasp " + std::to_string(pick) + " of " + std::to_string(grasps.size()) +
-                            " (nearest the finger-region grasp, cost " + std::to_string(best) + ")");
-      } catch (const InputError&) {
       }
-    }
-    out.X_WG_goal = nearer_turn(grasps[pick].X_WG, skill.X_WG_contact);
-    out.grasp_width_m = grasps[pick].opening_m;
+      for (size_t k = 0; k < p.grasps.size(); ++k) {
+        GraspCandidateOption g;
+        g.X_WG = nearer_turn(p.grasps[k].X_WG, skill.X_WG_contact);
+        g.opening_m = p.grasps[k].opening_m;
+        g.turn_rad = turn_rad;
+        g.planner_rank = int(k);
+        g.planner_count = int(p.grasps.size());
+        if (regions) {
+          const DualQuaternion X = nearer_turn(p.grasps[k].X_WG, G_f);
+          g.cost = translation_distance(X, G_f) + 0.05 * rotation_angle_between(X, G_f);
+        } else {
+          g.cost = double(k);
+        }
+        c.push_back(g);
+      }
+      std::stable_sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
+      candidates.insert(candidates.end(), c.begin(), c.end());
+    };
+    add_candidates(proposals, 0.0);
+    // A body of revolution: the map left the RIF's azimuth to chance; turn it
+    // (axial_symmetry.h) by the symmetries of the cloud, nearest turns first:
+    // without the path check until a turn has grasps; with it, one more turn
+    // each time every candidate so far has failed the check.
+    const double step = o.symmetric_turn_step_deg * M_PI / 180.0;
+    std::vector<double> turns;
+    for (int k = 1; step > 0 && k * step <= M_PI + 1e-9; ++k)
+      for (const double a : {k * step, -k * step})
+        if (a >= -M_PI + 1e-9) turns.push_back(a);  // +pi only once
+    auto next_turn = std::make_shared<size_t>(0);
+    more_candidates = [&, turns, next_turn, propose, rif, axis_W, centre_W, add_candidates]() {
+      while (*next_turn < turns.size()) {
+        const double a = turns[(*next_turn)++];
+        const double asym = axial_asymmetry_m(obj.points_W, centre_W, axis_W, a);
+        if (asym > o.symmetry_tolerance_m) continue;
+        const GraspProposals turned = propose(turned_about_axis(obj.points_W, rif, centre_W, axis_W, a));
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "RIF turned %.0f deg about z_O (turned cloud %.2f mm off): ", a * 180 / M_PI,
+                      1e3 * asym);
+        out.notes.push_back(buf + turned.filter_counts);
+        if (turned.grasps.empty()) continue;
+        add_candidates(turned, a);
+        return true;
+      }
+      return false;
+    };
+    if (candidates.empty()) more_candidates();
+    if (candidates.empty())
+      return fail("grasp", Status::Error(StatusCode::kGraspFailed, "no grasp on the transferred RIF passes the filters (" +
+                                                                        proposals.filter_counts + ")"));
+    if (!check_paths) more_candidates = [] { return false; };
   } else {
     if (rl.vertices == 0 || rr.vertices == 0) return plan_fail("a transferred finger RIF has no vertex >= delta");
+    GraspCandidateOption g;
     try {
-      out.X_WG_goal = grasp_from_finger_regions(rl.centroid_W, rr.centroid_W, skill.X_WG_contact,
-                                                skill.finger_contacts_W[0], skill.finger_contacts_W[1], skill.approach_W);
+      g.X_WG = grasp_from_finger_regions(rl.centroid_W, rr.centroid_W, skill.X_WG_contact,
+                                         skill.finger_contacts_W[0], skill.finger_contacts_W[1], skill.approach_W);
     } catch (const InputError& e) {
       return plan_fail(e.what());
     }
-    out.grasp_width_m = (rl.centroid_W - rr.centroid_W).norm();
+    g.opening_m = (rl.centroid_W - rr.centroid_W).norm();
+    candidates.push_back(g);
   }
 
-  // End pose from the EIF alignment (first EIF: the table).
-  const SkillFunction* eif = functions_of_kind(skill, FunctionKind::kEif).front();
-  const DualQuaternion x_e = skill.segments[size_t(eif->segment)].poses[size_t(eif->pose_index)].X_WG;
-  const DualQuaternion M_e = (x_e * skill.X_WG_contact.conjugate()).normalized();  // demo object: init -> end
-  const Eigen::VectorXd& g_eif = transferred_of(eif);
-  out.notes.push_back(region_note("demo EIF region", weighted_region(skill.mesh_W, eif->values, 0.5), skill.X_WO));
-  const WeightedRegion eif_region = weighted_region(obj.mesh_W, g_eif, 0.5);  // on the object, at its scan pose
-  out.notes.push_back(region_note("transferred EIF region", eif_region, obj.X_WO));
-  std::vector<int> src_idx;
-  std::vector<int> pair_src, pair_dst;
-  for (int i = 0; i < obj.mesh_W.num_vertices(); ++i) {
-    if (!(g_eif[i] >= 0.5)) continue;
-    src_idx.push_back(i);
-    const int j = match.dst_to_src[size_t(i)];
-    if (eif->values[j] >= 0.5) pair_src.push_back(i), pair_dst.push_back(j);
-  }
-  std::vector<int> dst_idx;
-  for (int j = 0; j < skill.mesh_W.num_vertices(); ++j)
-    if (eif->values[j] >= 0.5) dst_idx.push_back(j);
-  if (pair_src.size() < 3) return plan_fail("the transferred EIF and the demo EIF share fewer than 3 point-map pairs");
-  const auto pts_of = [](const TriangleMesh& m, const std::vector<int>& idx, const DualQuaternion& X) {
-    Eigen::Matrix3Xd P(3, idx.size());
-    for (size_t k = 0; k < idx.size(); ++k) P.col(Eigen::Index(k)) = X.transform_point(m.V.row(idx[k]).transpose());
-    return P;
-  };
-  const IcpResult icp = align_regions(pts_of(obj.mesh_W, pair_src, DualQuaternion()), pts_of(skill.mesh_W, pair_dst, M_e),
-                                      pts_of(obj.mesh_W, src_idx, DualQuaternion()), pts_of(skill.mesh_W, dst_idx, M_e), o.icp);
-  // The EIF is a contact with a plane: put the aligned region at the demo's
-  // height above that plane (its lowest point where the demo's was), which
-  // the point-to-point fit of two differently shaped patches leaves loose.
-  DualQuaternion T_fit = icp.T;
-  // A body of revolution with its EIF at an end of its axis (a marker's nib,
-  // a bottle's bottom): the end pose from the axes (axial_symmetry.h).
-  const AxialEndPose axial = o.symmetry_tolerance_m > 0.0
-      ? symmetric_end_pose(skill.mesh_W.V.transpose(), weighted_region(skill.mesh_W, eif->values, 0.5).centroid_W, M_e,
-                           obj.mesh_W.V.transpose(), eif_region.centroid_W, out.X_WG_goal, x_e, o.symmetry_tolerance_m)
-      : AxialEndPose{};
-  out.notes.push_back(axial.note);
-  if (axial.used) T_fit = axial.T;
-  if (!axial.used) {
-    // The contact face lies flat on the plane: turn the aligned region's mean
-    // normal onto the plane's inward normal, about the region's centroid (ICP
-    // between two differently shaped flat patches tilted a block by ~20 deg,
-    // and the arm's wrist into the table).
-    // The face's normal: the region's mean normal, then the mean of the
-    // normals within 30 deg of it (twice), so that the rim of a side face the
-    // region spills onto does not tilt it (blocks_04: 18 deg otherwise).
-    const Eigen::MatrixX3d N = vertex_normals(obj.mesh_W);
-    const double cos30 = std::cos(30.0 * M_PI / 180.0);
-    Eigen::Vector3d n_face = eif_region.normal_W;
-    for (int it = 0; it < 2; ++it) {
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (int i = 0; i < obj.mesh_W.num_vertices(); ++i)
-        if (g_eif[i] >= 0.5 && N.row(i).dot(n_face) > cos30) sum += g_eif[i] * N.row(i).transpose();
-      if (sum.norm() > 0) n_face = sum.normalized();
-    }
-    // A contact with a plane touches the object's convex hull: when the hull
-    // has a flat face (coplanar facets within 2 deg, >= hull_face_min_area_m2)
-    // within 30 deg of that normal, the largest one's normal is the contact
-    // face's (a pillowed block's bottom bulges: half of it, all a camera-
-    // scanned demo's EIF carried, blocks_04, tilts its normals by ~15 deg).
-    if (o.hull_face_min_area_m2 > 0) {
-      const Eigen::Matrix3Xd pts = obj.mesh_W.V.transpose();
-      try {
-        const TriangleMesh hull = convex_hull_surface(pts);
-        const Eigen::Vector3d c_hull = hull.V.colwise().mean().transpose();
-        const Eigen::VectorXd area = face_areas(hull);
-        Eigen::MatrixX3d fn = face_normals(hull);
-        for (int f = 0; f < hull.num_faces(); ++f) {
-          Eigen::Vector3d fc = Eigen::Vector3d::Zero();
-          for (int k = 0; k < 3; ++k) fc += hull.V.row(hull.F(f, k)).transpose() / 3.0;
-          if (fn.row(f).dot(fc - c_hull) < 0) fn.row(f) *= -1.0;  // outward
-        }
-        const double cos2 = std::cos(2.0 * M_PI / 180.0);
-        double best_area = 0.0;
-        Eigen::Vector3d best_n = n_face;
-        for (int f = 0; f < hull.num_faces(); ++f) {
-          if (fn.row(f).dot(n_face) <= cos30) continue;
-          double a = 0.0;
-          Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-          for (int g = 0; g < hull.num_faces(); ++g)
-            if (fn.row(g).dot(fn.row(f)) > cos2) a += area[g], sum += area[g] * fn.row(g).transpose();
-          if (a > best_area) best_area = a, best_n = sum.normalized();
-        }
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "EIF contact face: convex hull face of %.1f cm^2, %.1f deg from the region's normal%s",
-                      1e4 * best_area, std::acos(std::clamp(best_n.dot(n_face), -1.0, 1.0)) * 180.0 / M_PI,
-                      best_area >= o.hull_face_min_area_m2 ? "" : " (too small: the region's normal kept)");
-        out.notes.push_back(buf);
-        if (best_area >= o.hull_face_min_area_m2) n_face = best_n;
-      } catch (const InputError&) {
-      }
-    }
-    const Eigen::Vector3d n_now = T_fit.rotation() * n_face;
-    const Eigen::Vector3d c_now = T_fit.transform_point(eif_region.centroid_W);
-    const Eigen::Matrix3d R_fix = minimal_rotation(n_now.normalized(), -eif->normal_W.normalized());
-    const DualQuaternion fix = (DualQuaternion::from_translation(c_now) *
-                                DualQuaternion::from_rotation(Eigen::Quaterniond(R_fix)) *
-                                DualQuaternion::from_translation(-c_now)).normalized();
-    T_fit = (fix * T_fit).normalized();
-    char buf[120];
-    std::snprintf(buf, sizeof buf, "EIF face levelled onto the plane: turned %.1f deg",
-                  Eigen::AngleAxisd(R_fix).angle() * 180.0 / M_PI);
-    out.notes.push_back(buf);
-  }
-  {
-    const Eigen::Vector3d nrm = eif->normal_W;
-    const double d0 = -nrm.dot(eif->point_W);
-    const Eigen::Matrix3Xd demo_pts = pts_of(skill.mesh_W, dst_idx, M_e);
-    const Eigen::Matrix3Xd new_pts = pts_of(obj.mesh_W, src_idx, T_fit);
-    const double h_demo = (nrm.transpose() * demo_pts).minCoeff() + d0;
-    const double h_new = (nrm.transpose() * new_pts).minCoeff() + d0;
-    T_fit = (DualQuaternion::from_translation((h_demo - h_new) * nrm) * T_fit).normalized();
-    char buf[120];
-    std::snprintf(buf, sizeof buf, "EIF plane snap: %.2f mm along the plane normal", 1e3 * (h_demo - h_new));
-    out.notes.push_back(buf);
-  }
-  out.T_end = T_fit;
-  out.icp_rms_m = icp.rms_m;
-  const DualQuaternion X_INIT = obj.X_WO;
-  const DualQuaternion X_END = (T_fit * X_INIT).normalized();
-  out.X_WG_task_goal = end_effector_goal(X_END, X_INIT, out.X_WG_goal);
-
-  const PoseTrajectory approach = moved(concat(skill, 0, close_segment), out.X_WG_goal, skill.X_WG_contact);
+  // The end pose and the rebuilt paths for the grasp out.X_WG_goal; "" or
+  // why it cannot be planned.
+  PoseTrajectory approach, departure, task, retreat;
   const int task_from = close_segment == skill.contact_segment ? skill.contact_index : 0;
-  // The task's departure (the lift after the close) is replayed at the grasp,
-  // as the approach is: the demo's task poses up to the first one at its
-  // greatest height along the EIF plane's normal before the EIF pose (x_e),
-  // x'_i = X_grasp x_contact* x_i; the rest is rebuilt at x_eff^n and blended
-  // in from the lifted pose, in the air. Rebuilt rigidly at x_eff^n, the lift
-  // would rise where the demo object lay, and the blend-in from the grasp ran
-  // along the table at grasp height, dragging the object (D1 blocks_04 seed 2:
-  // slid 4 mm up the pads and turned, then never touched the table: 48 %).
-  const PoseTrajectory task_all = concat(skill, close_segment, open_segment, task_from);
-  size_t lift = 0;
-  if (o.depart_at_grasp && eif->segment >= close_segment && eif->segment < open_segment && !task_all.empty()) {
-    long e = long(eif->pose_index) - long(task_from);
-    for (int k = close_segment; k < eif->segment; ++k) e += long(skill.segments[size_t(k)].poses.size());
-    e = std::clamp(e, 0L, long(task_all.size()) - 1);
-    const Eigen::Vector3d up = eif->normal_W.normalized();
-    const auto height = [&](size_t i) { return up.dot(task_all[i].X_WG.translation()); };
-    double h_max = -std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i <= size_t(e); ++i) h_max = std::max(h_max, height(i));
-    if (h_max - height(0) >= o.depart_min_lift_m)
-      for (size_t i = 1; i <= size_t(e); ++i)
-        if (height(i) >= h_max - 0.001) {
-          lift = i;
-          break;
-        }
-  }
-  const PoseTrajectory departure =
-      lift > 0 ? moved(PoseTrajectory(task_all.begin(), task_all.begin() + long(lift) + 1), out.X_WG_goal, skill.X_WG_contact)
-               : PoseTrajectory{};
-  // The task at x_eff^n. "world" (NOTES.md, the paper's recursion): x'_i = g x_i,
-  // g = x_eff^n x_e*, the whole path moved rigidly in W; a grasp turned or
-  // tilted against the demo's turns the path with it (a grasp tilted 2 deg
-  // tilted the D1 strokes' plane: the block rose 2 mm off the table over them).
-  // "object": x'_i = x_i (x_e* x_eff^n), so the object held at the new grasp
-  // follows the demo object's trajectory: X_O'(i) = X_Od(i) (X_Od(e)* X_END),
-  // with X_Od(i) = x_i G_d* (the demo grasp G_d rigid); the two agree when
-  // the new grasp in O equals the demo's.
   const bool in_tool = o.task_rebuild == "object";
   if (!in_tool && o.task_rebuild != "world")
     throw InputError("task_rebuild '" + o.task_rebuild + "'", "is not world or object");
-  const auto rebuild = [&](const PoseTrajectory& p) {
-    return in_tool ? moved_in_tool(p, out.X_WG_task_goal, x_e) : moved(p, out.X_WG_task_goal, x_e);
+  const auto plan_paths = [&]() -> std::string {
+    // End pose from the EIF alignment (first EIF: the table).
+    const SkillFunction* eif = functions_of_kind(skill, FunctionKind::kEif).front();
+    const DualQuaternion x_e = skill.segments[size_t(eif->segment)].poses[size_t(eif->pose_index)].X_WG;
+    const DualQuaternion M_e = (x_e * skill.X_WG_contact.conjugate()).normalized();  // demo object: init -> end
+    const Eigen::VectorXd& g_eif = transferred_of(eif);
+    out.notes.push_back(region_note("demo EIF region", weighted_region(skill.mesh_W, eif->values, 0.5), skill.X_WO));
+    const WeightedRegion eif_region = weighted_region(obj.mesh_W, g_eif, 0.5);  // on the object, at its scan pose
+    out.notes.push_back(region_note("transferred EIF region", eif_region, obj.X_WO));
+    std::vector<int> src_idx;
+    std::vector<int> pair_src, pair_dst;
+    for (int i = 0; i < obj.mesh_W.num_vertices(); ++i) {
+      if (!(g_eif[i] >= 0.5)) continue;
+      src_idx.push_back(i);
+      const int j = match.dst_to_src[size_t(i)];
+      if (eif->values[j] >= 0.5) pair_src.push_back(i), pair_dst.push_back(j);
+    }
+    std::vector<int> dst_idx;
+    for (int j = 0; j < skill.mesh_W.num_vertices(); ++j)
+      if (eif->values[j] >= 0.5) dst_idx.push_back(j);
+    if (pair_src.size() < 3) return std::string("the transferred EIF and the demo EIF share fewer than 3 point-map pairs");
+    const auto pts_of = [](const TriangleMesh& m, const std::vector<int>& idx, const DualQuaternion& X) {
+      Eigen::Matrix3Xd P(3, idx.size());
+      for (size_t k = 0; k < idx.size(); ++k) P.col(Eigen::Index(k)) = X.transform_point(m.V.row(idx[k]).transpose());
+      return P;
+    };
+    const IcpResult icp = align_regions(pts_of(obj.mesh_W, pair_src, DualQuaternion()), pts_of(skill.mesh_W, pair_dst, M_e),
+                                        pts_of(obj.mesh_W, src_idx, DualQuaternion()), pts_of(skill.mesh_W, dst_idx, M_e), o.icp);
+    // The EIF is a contact with a plane: put the aligned region at the demo's
+    // height above that plane (its lowest point where the demo's was), which
+    // the point-to-point fit of two differently shaped patches leaves loose.
+    DualQuaternion T_fit = icp.T;
+    // A body of revolution with its EIF at an end of its axis (a marker's nib,
+    // a bottle's bottom): the end pose from the axes (axial_symmetry.h).
+    const AxialEndPose axial = o.symmetry_tolerance_m > 0.0
+        ? symmetric_end_pose(skill.mesh_W.V.transpose(), weighted_region(skill.mesh_W, eif->values, 0.5).centroid_W, M_e,
+                             obj.mesh_W.V.transpose(), eif_region.centroid_W, out.X_WG_goal, x_e, o.symmetry_tolerance_m)
+        : AxialEndPose{};
+    out.notes.push_back(axial.note);
+    if (axial.used) T_fit = axial.T;
+    if (!axial.used) {
+      // The contact face lies flat on the plane: turn the aligned region's mean
+      // normal onto the plane's inward normal, about the region's centroid (ICP
+      // between two differently shaped flat patches tilted a block by ~20 deg,
+      // and the arm's wrist into the table).
+      // The face's normal: the region's mean normal, then the mean of the
+      // normals within 30 deg of it (twice), so that the rim of a side face the
+      // region spills onto does not tilt it (blocks_04: 18 deg otherwise).
+      const Eigen::MatrixX3d N = vertex_normals(obj.mesh_W);
+      const double cos30 = std::cos(30.0 * M_PI / 180.0);
+      Eigen::Vector3d n_face = eif_region.normal_W;
+      for (int it = 0; it < 2; ++it) {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (int i = 0; i < obj.mesh_W.num_vertices(); ++i)
+          if (g_eif[i] >= 0.5 && N.row(i).dot(n_face) > cos30) sum += g_eif[i] * N.row(i).transpose();
+        if (sum.norm() > 0) n_face = sum.normalized();
+      }
+      // A contact with a plane touches the object's convex hull: when the hull
+      // has a flat face (coplanar facets within 2 deg, >= hull_face_min_area_m2)
+      // within 30 deg of that normal, the largest one's normal is the contact
+      // face's (a pillowed block's bottom bulges: half of it, all a camera-
+      // scanned demo's EIF carried, blocks_04, tilts its normals by ~15 deg).
+      if (o.hull_face_min_area_m2 > 0) {
+        const Eigen::Matrix3Xd pts = obj.mesh_W.V.transpose();
+        try {
+          const TriangleMesh hull = convex_hull_surface(pts);
+          const Eigen::Vector3d c_hull = hull.V.colwise().mean().transpose();
+          const Eigen::VectorXd area = face_areas(hull);
+          Eigen::MatrixX3d fn = face_normals(hull);
+          for (int f = 0; f < hull.num_faces(); ++f) {
+            Eigen::Vector3d fc = Eigen::Vector3d::Zero();
+            for (int k = 0; k < 3; ++k) fc += hull.V.row(hull.F(f, k)).transpose() / 3.0;
+            if (fn.row(f).dot(fc - c_hull) < 0) fn.row(f) *= -1.0;  // outward
+          }
+          const double cos2 = std::cos(2.0 * M_PI / 180.0);
+          double best_area = 0.0;
+          Eigen::Vector3d best_n = n_face;
+          for (int f = 0; f < hull.num_faces(); ++f) {
+            if (fn.row(f).dot(n_face) <= cos30) continue;
+            double a = 0.0;
+            Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+            for (int g = 0; g < hull.num_faces(); ++g)
+              if (fn.row(g).dot(fn.row(f)) > cos2) a += area[g], sum += area[g] * fn.row(g).transpose();
+            if (a > best_area) best_area = a, best_n = sum.normalized();
+          }
+          char buf[160];
+          std::snprintf(buf, sizeof buf, "EIF contact face: convex hull face of %.1f cm^2, %.1f deg from the region's normal%s",
+                        1e4 * best_area, std::acos(std::clamp(best_n.dot(n_face), -1.0, 1.0)) * 180.0 / M_PI,
+                        best_area >= o.hull_face_min_area_m2 ? "" : " (too small: the region's normal kept)");
+          out.notes.push_back(buf);
+          if (best_area >= o.hull_face_min_area_m2) n_face = best_n;
+        } catch (const InputError&) {
+        }
+      }
+      const Eigen::Vector3d n_now = T_fit.rotation() * n_face;
+      const Eigen::Vector3d c_now = T_fit.transform_point(eif_region.centroid_W);
+      const Eigen::Matrix3d R_fix = minimal_rotation(n_now.normalized(), -eif->normal_W.normalized());
+      const DualQuaternion fix = (DualQuaternion::from_translation(c_now) *
+                                  DualQuaternion::from_rotation(Eigen::Quaterniond(R_fix)) *
+                                  DualQuaternion::from_translation(-c_now)).normalized();
+      T_fit = (fix * T_fit).normalized();
+      char buf[120];
+      std::snprintf(buf, sizeof buf, "EIF face levelled onto the plane: turned %.1f deg",
+                    Eigen::AngleAxisd(R_fix).angle() * 180.0 / M_PI);
+      out.notes.push_back(buf);
+    }
+    {
+      const Eigen::Vector3d nrm = eif->normal_W;
+      const double d0 = -nrm.dot(eif->point_W);
+      const Eigen::Matrix3Xd demo_pts = pts_of(skill.mesh_W, dst_idx, M_e);
+      const Eigen::Matrix3Xd new_pts = pts_of(obj.mesh_W, src_idx, T_fit);
+      const double h_demo = (nrm.transpose() * demo_pts).minCoeff() + d0;
+      const double h_new = (nrm.transpose() * new_pts).minCoeff() + d0;
+      T_fit = (DualQuaternion::from_translation((h_demo - h_new) * nrm) * T_fit).normalized();
+      char buf[120];
+      std::snprintf(buf, sizeof buf, "EIF plane snap: %.2f mm along the plane normal", 1e3 * (h_demo - h_new));
+      out.notes.push_back(buf);
+    }
+    out.T_end = T_fit;
+    out.icp_rms_m = icp.rms_m;
+    const DualQuaternion X_INIT = obj.X_WO;
+    const DualQuaternion X_END = (T_fit * X_INIT).normalized();
+    out.X_WG_task_goal = end_effector_goal(X_END, X_INIT, out.X_WG_goal);
+
+    approach = moved(concat(skill, 0, close_segment), out.X_WG_goal, skill.X_WG_contact);
+    // The task's departure (the lift after the close) is replayed at the grasp,
+    // as the approach is: the demo's task poses up to the first one at its
+    // greatest height along the EIF plane's normal before the EIF pose (x_e),
+    // x'_i = X_grasp x_contact* x_i; the rest is rebuilt at x_eff^n and blended
+    // in from the lifted pose, in the air. Rebuilt rigidly at x_eff^n, the lift
+    // would rise where the demo object lay, and the blend-in from the grasp ran
+    // along the table at grasp height, dragging the object (D1 blocks_04 seed 2:
+    // slid 4 mm up the pads and turned, then never touched the table: 48 %).
+    const PoseTrajectory task_all = concat(skill, close_segment, open_segment, task_from);
+    size_t lift = 0;
+    if (o.depart_at_grasp && eif->segment >= close_segment && eif->segment < open_segment && !task_all.empty()) {
+      long e = long(eif->pose_index) - long(task_from);
+      for (int k = close_segment; k < eif->segment; ++k) e += long(skill.segments[size_t(k)].poses.size());
+      e = std::clamp(e, 0L, long(task_all.size()) - 1);
+      const Eigen::Vector3d up = eif->normal_W.normalized();
+      const auto height = [&](size_t i) { return up.dot(task_all[i].X_WG.translation()); };
+      double h_max = -std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i <= size_t(e); ++i) h_max = std::max(h_max, height(i));
+      if (h_max - height(0) >= o.depart_min_lift_m)
+        for (size_t i = 1; i <= size_t(e); ++i)
+          if (height(i) >= h_max - 0.001) {
+            lift = i;
+            break;
+          }
+    }
+    departure =
+        lift > 0 ? moved(PoseTrajectory(task_all.begin(), task_all.begin() + long(lift) + 1), out.X_WG_goal, skill.X_WG_contact)
+                 : PoseTrajectory{};
+    // The task at x_eff^n. "world" (NOTES.md, the paper's recursion): x'_i = g x_i,
+    // g = x_eff^n x_e*, the whole path moved rigidly in W; a grasp turned or
+    // tilted against the demo's turns the path with it (a grasp tilted 2 deg
+    // tilted the D1 strokes' plane: the block rose 2 mm off the table over them).
+    // "object": x'_i = x_i (x_e* x_eff^n), so the object held at the new grasp
+    // follows the demo object's trajectory: X_O'(i) = X_Od(i) (X_Od(e)* X_END),
+    // with X_Od(i) = x_i G_d* (the demo grasp G_d rigid); the two agree when
+    // the new grasp in O equals the demo's.
+    const auto rebuild = [&](const PoseTrajectory& p) {
+      return in_tool ? moved_in_tool(p, out.X_WG_task_goal, x_e) : moved(p, out.X_WG_task_goal, x_e);
+    };
+    task = rebuild(PoseTrajectory(task_all.begin() + long(lift), task_all.end()));
+    if (lift > 0) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "task departure: %zu of %zu task poses (%.1f s) replayed at the grasp, the rest at x_eff^n",
+                    lift + 1, task_all.size(), task_all[lift].t_s - task_all.front().t_s);
+      out.notes.push_back(buf);
+    }
+    retreat = rebuild(concat(skill, open_segment, int(skill.segments.size())));
+    return std::string();
   };
-  const PoseTrajectory task = rebuild(PoseTrajectory(task_all.begin() + long(lift), task_all.end()));
-  if (lift > 0) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "task departure: %zu of %zu task poses (%.1f s) replayed at the grasp, the rest at x_eff^n",
-                  lift + 1, task_all.size(), task_all[lift].t_s - task_all.front().t_s);
-    out.notes.push_back(buf);
+  // The first candidate whose whole path the arm can run (path_feasibility.h).
+  PathCheckSetup path_check;
+  if (check_paths) {
+    RobotState st0;
+    const Status s0 = robot.read_state(st0);
+    if (!s0.ok()) return fail("plan", s0);
+    path_check.kinematics = o.kinematics.get();
+    path_check.X_WB = o.X_WB;
+    path_check.q_start = st0.joints.q;
+    path_check.table_plane_W = scan.table_plane_W;
+    path_check.obstacles_W = others_W;
+    path_check.target_W = obj.points_W;
+    path_check.options = o.path_check;
+    path_check.options.blend_s = o.blend_s;
+    path_check.options.joint_move_min_m = o.joint_move_min_m;
+    path_check.options.joint_move_min_deg = o.joint_move_min_deg;
+    path_check.options.joint_move_ik = o.ik;
+    if (path_check.options.q_posture.size() == 0) path_check.options.q_posture = st0.joints.q;
+    path_check.max_checked = o.path_check_max_candidates;
+    path_check.preferred_margin_rad = o.path_check_preferred_margin_rad;
+    if (path_check.q_start.size() != o.kinematics->dof()) path_check.kinematics = nullptr;
   }
-  const PoseTrajectory retreat = rebuild(concat(skill, open_segment, int(skill.segments.size())));
+  const std::string not_planned = choose_feasible_grasp(
+      candidates, more_candidates,
+      [&](const GraspCandidateOption& c) {
+        out.X_WG_goal = c.X_WG;
+        out.grasp_width_m = c.opening_m;
+      },
+      plan_paths,
+      [&]() {
+        std::vector<ArmPathPart> parts = {{"approach", approach, true, true}, {"departure", departure}, {"task", task}};
+        if (open_segment < int(skill.segments.size())) parts.push_back({"retreat", retreat});
+        return parts;
+      },
+      check_paths && path_check.kinematics ? &path_check : nullptr, &out.notes);
+  if (!not_planned.empty()) return plan_fail(not_planned);
   out.stage_s.push_back({"plan", since(t0)});
 
   // Execute: approach, grasp, task, release, retreat.

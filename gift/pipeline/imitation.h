@@ -29,6 +29,7 @@
 #include "gift/motion/time_scaling.h"
 #include "gift/pipeline/aligned_map.h"
 #include "gift/pipeline/goal_pose.h"
+#include "gift/pipeline/path_feasibility.h"
 #include "gift/pipeline/scene_objects.h"
 #include "gift/grasp/reachability.h"
 #include "gift/robot/urdf_kinematics.h"
@@ -114,6 +115,17 @@ struct ImitationOptions {
   // (x'_i = x_i x_e* x_eff^n: the object follows the demo object's trajectory)
   // or "world" (x'_i = x_eff^n x_e* x_i, NOTES.md: the path moved rigidly in W).
   std::string task_rebuild = "object";
+  // Grasp skills with kinematics: every candidate grasp (the planner's, on
+  // the RIF and its axial turns) is planned and its whole path (joint move,
+  // approach, departure, task, retreat) tracked by IK inside the joint limits
+  // with the arm clear of the table and the other objects
+  // (path_feasibility.h); the first that passes is executed (the first with a
+  // joint margin >= path_check_preferred_margin_rad, else the largest margin
+  // among at most path_check_max_candidates checked). Off: the best grasp.
+  bool check_path_feasibility = true;
+  PathFeasibilityOptions path_check;     // blend, joint-move and IK fields are set from the ones above
+  int path_check_max_candidates = 30;
+  double path_check_preferred_margin_rad = 0.15;
 };
 
 struct ObjectMatch {

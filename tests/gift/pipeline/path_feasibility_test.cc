@@ -1,0 +1,179 @@
+// Whole-path feasibility of the arm (gift/pipeline/path_feasibility.h) on the
+// iiwa14_pg70 URDF: IK tracking, joint margins, capsules against the table
+// and scanned points, and the choice among grasp candidates.
+#include "gift/pipeline/path_feasibility.h"
+
+#include <gtest/gtest.h>
+
+#include "gift/core/error.h"
+
+namespace gift {
+namespace {
+
+UrdfKinematics arm() {
+  return UrdfKinematics::from_file(std::string(GIFT_SOURCE_DIR) + "/models/iiwa14_pg70.urdf", "iiwa_link0",
+                                   "pg70_tcp");
+}
+
+Eigen::VectorXd home() {
+  Eigen::VectorXd q(7);
+  q << 0.0, 0.3718, 0.0, -1.3124, 0.0, 1.4574, 0.0;
+  return q;
+}
+
+// A straight TCP line from `from` moved by d (m) over T s, orientation kept.
+PoseTrajectory line(const DualQuaternion& from, const Eigen::Vector3d& d, double T = 2.0, int n = 11) {
+  PoseTrajectory p;
+  for (int i = 0; i < n; ++i) {
+    const double u = double(i) / (n - 1);
+    p.push_back({u * T, (DualQuaternion::from_translation(u * d) * from).normalized()});
+  }
+  return p;
+}
+
+const Eigen::Vector4d kTable(0, 0, 1, 0);
+
+TEST(PathFeasibility, AShortLineNearHomeIsFeasibleAndEndsOnItsGoal) {
+  const UrdfKinematics kin = arm();
+  const DualQuaternion X0 = DualQuaternion::from_isometry(kin.forward(home()));
+  const PoseTrajectory p = line(X0, Eigen::Vector3d(0.05, 0.05, -0.05));
+  const PathFeasibility f = check_arm_path(kin, Eigen::Isometry3d::Identity(), home(), {{"line", p}}, kTable,
+                                           Eigen::Matrix3Xd(3, 0), Eigen::Matrix3Xd(3, 0));
+  ASSERT_TRUE(f.feasible) << f.reason;
+  EXPECT_GT(f.min_limit_margin_rad, 0.05);
+  EXPECT_GT(f.min_clearance_m, 0.005);
+  EXPECT_GT(f.tracked_poses, 5);
+  const DualQuaternion X_end = DualQuaternion::from_isometry(kin.forward(f.q_end));
+  EXPECT_LT(translation_distance(X_end, p.back().X_WG), 0.002);
+  EXPECT_LT(rotation_angle_between(X_end, p.back().X_WG), 0.02);
+}
+
+TEST(PathFeasibility, APathOutOfReachIsLost) {
+  const UrdfKinematics kin = arm();
+  const DualQuaternion X0 = DualQuaternion::from_isometry(kin.forward(home()));
+  const PathFeasibility f = check_arm_path(kin, Eigen::Isometry3d::Identity(), home(),
+                                           {{"far", line(X0, Eigen::Vector3d(1.0, 0, 0.3))}}, kTable,
+                                           Eigen::Matrix3Xd(3, 0), Eigen::Matrix3Xd(3, 0));
+  EXPECT_FALSE(f.feasible);
+  EXPECT_NE(f.reason.find("far"), std::string::npos) << f.reason;
+}
+
+TEST(PathFeasibility, ThePlaneRaisedUnderTheArmIsHit) {
+  const UrdfKinematics kin = arm();
+  const DualQuaternion X0 = DualQuaternion::from_isometry(kin.forward(home()));
+  const PoseTrajectory p = line(X0, Eigen::Vector3d(0.0, 0.0, -0.02));
+  // The plane z = z_tcp - 0.05: the wrist's capsules reach below it.
+  const double z = X0.translation().z() - 0.05;
+  const PathFeasibility f = check_arm_path(kin, Eigen::Isometry3d::Identity(), home(), {{"down", p}},
+                                           Eigen::Vector4d(0, 0, 1, -z), Eigen::Matrix3Xd(3, 0), Eigen::Matrix3Xd(3, 0));
+  EXPECT_FALSE(f.feasible);
+  EXPECT_NE(f.reason.find("the table"), std::string::npos) << f.reason;
+}
+
+TEST(PathFeasibility, APointOnTheForearmIsAnObstacleAndATargetOnlyWhileInPlace) {
+  const UrdfKinematics kin = arm();
+  const std::vector<Eigen::Isometry3d> F = kin.joint_frames(home());
+  // The middle of link 4's capsule (joint 4 -> joint 5).
+  Eigen::Matrix3Xd pts(3, 1);
+  pts.col(0) = 0.5 * (F[3].translation() + F[4].translation());
+  EXPECT_LT(arm_clearance_m(kin, Eigen::Isometry3d::Identity(), home(), kTable, pts), -0.05);
+  const DualQuaternion X0 = DualQuaternion::from_isometry(kin.forward(home()));
+  const PoseTrajectory p = line(X0, Eigen::Vector3d(0.0, 0.0, -0.01));
+  const PathFeasibility hit = check_arm_path(kin, Eigen::Isometry3d::Identity(), home(), {{"p", p}}, kTable, pts,
+                                             Eigen::Matrix3Xd(3, 0));
+  EXPECT_FALSE(hit.feasible);
+  EXPECT_NE(hit.reason.find("scanned object"), std::string::npos) << hit.reason;
+  // As the target: an obstacle only for a part with target_in_place.
+  EXPECT_TRUE(check_arm_path(kin, Eigen::Isometry3d::Identity(), home(), {{"p", p, false, false}}, kTable,
+                             Eigen::Matrix3Xd(3, 0), pts).feasible);
+  EXPECT_FALSE(check_arm_path(kin, Eigen::Isometry3d::Identity(), home(), {{"p", p, false, true}}, kTable,
+                              Eigen::Matrix3Xd(3, 0), pts).feasible);
+}
+
+TEST(PathFeasibility, ClearanceIsInvariantUnderMovingTheBaseTableAndPointsTogether) {
+  const UrdfKinematics kin = arm();
+  Eigen::Matrix3Xd pts(3, 3);
+  pts << 0.6, 0.5, 0.3,  //
+      0.1, -0.2, 0.3,    //
+      0.1, 0.2, 0.9;
+  const double c0 = arm_clearance_m(kin, Eigen::Isometry3d::Identity(), home(), kTable, pts);
+  Eigen::Isometry3d M = Eigen::Isometry3d::Identity();
+  M.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.2, 0.3, 1).normalized()).toRotationMatrix();
+  M.translation() = Eigen::Vector3d(0.3, -0.4, 0.2);
+  // The plane n·p + d = 0 moved by M: n' = R n, d' = d - n'·t.
+  Eigen::Vector4d plane;
+  plane.head<3>() = M.linear() * kTable.head<3>();
+  plane[3] = kTable[3] - plane.head<3>().dot(M.translation());
+  const Eigen::Matrix3Xd moved = (M * pts.colwise().homogeneous()).eval();
+  EXPECT_NEAR(arm_clearance_m(kin, M, home(), plane, moved), c0, 1e-9);
+}
+
+TEST(PathFeasibility, AJointMoveReachesAFarStartThenTracks) {
+  const UrdfKinematics kin = arm();
+  // A side grasp approached along +y_W, tilted 15 deg down (scenarios/d3_stir.yaml), far from home's TCP.
+  const DualQuaternion X = DualQuaternion::from_position_quaternion(
+      Eigen::Vector3d(0.55, 0.1, 0.15), Eigen::Quaterniond(-0.4304593, 0.5609855, 0.5609855, 0.4304593));
+  const PoseTrajectory p = line(X, Eigen::Vector3d(0, 0, -0.1));
+  const PathFeasibility with = check_arm_path(kin, Eigen::Isometry3d::Identity(), home(), {{"approach", p, true}},
+                                              kTable, Eigen::Matrix3Xd(3, 0), Eigen::Matrix3Xd(3, 0));
+  ASSERT_TRUE(with.feasible) << with.reason;
+  const DualQuaternion X_end = DualQuaternion::from_isometry(kin.forward(with.q_end));
+  EXPECT_LT(translation_distance(X_end, p.back().X_WG), 0.002);
+  const JointMoveTarget t = joint_move_target(kin, Eigen::Isometry3d::Identity(), home(),
+                                              DualQuaternion::from_isometry(kin.forward(home())), p, 0.02, 10, {});
+  EXPECT_TRUE(t.needed);
+  EXPECT_TRUE(t.start.success);
+}
+
+TEST(PathFeasibility, ChoiceTakesTheFirstFeasibleCandidateAndPlansItLast) {
+  const UrdfKinematics kin = arm();
+  const DualQuaternion X0 = DualQuaternion::from_isometry(kin.forward(home()));
+  std::vector<GraspCandidateOption> cands(3);
+  cands[0].X_WG = (DualQuaternion::from_translation(Eigen::Vector3d(1.5, 0, 0)) * X0).normalized();  // out of reach
+  cands[1].X_WG = (DualQuaternion::from_translation(Eigen::Vector3d(0.03, 0, 0)) * X0).normalized();
+  cands[2].X_WG = (DualQuaternion::from_translation(Eigen::Vector3d(0.0, 0.03, 0)) * X0).normalized();
+  DualQuaternion chosen;
+  PoseTrajectory path;
+  std::vector<int> planned;
+  PathCheckSetup check;
+  check.kinematics = &kin;
+  check.q_start = home();
+  check.preferred_margin_rad = 0.0;
+  std::vector<std::string> notes;
+  const std::string err = choose_feasible_grasp(
+      cands, [] { return false; }, [&](const GraspCandidateOption& c) { chosen = c.X_WG; },
+      [&] {
+        path = line(X0, chosen.translation() - X0.translation());
+        planned.push_back(int(planned.size()));
+        return std::string();
+      },
+      [&] { return std::vector<ArmPathPart>{{"approach", path}}; }, &check, &notes);
+  EXPECT_EQ(err, "");
+  EXPECT_LT(translation_distance(chosen, cands[1].X_WG), 1e-12);
+  EXPECT_EQ(planned.size(), 3u);  // 0, 1, then 1 again
+  ASSERT_EQ(notes.size(), 2u);
+  EXPECT_NE(notes[0].find("candidate 0"), std::string::npos);
+  EXPECT_NE(notes[1].find("candidate 1"), std::string::npos);
+  // Without a check: the first that plans.
+  notes.clear();
+  EXPECT_EQ(choose_feasible_grasp(
+                cands, [] { return false; }, [&](const GraspCandidateOption& c) { chosen = c.X_WG; },
+                [] { return std::string(); }, [] { return std::vector<ArmPathPart>{}; }, nullptr, &notes),
+            "");
+  EXPECT_LT(translation_distance(chosen, cands[0].X_WG), 1e-12);
+}
+
+TEST(PathFeasibility, BadInputsThrow) {
+  const UrdfKinematics kin = arm();
+  EXPECT_THROW(check_arm_path(kin, Eigen::Isometry3d::Identity(), Eigen::VectorXd(3), {}, kTable,
+                              Eigen::Matrix3Xd(3, 0), Eigen::Matrix3Xd(3, 0)),
+               InputError);
+  PathFeasibilityOptions o;
+  o.capsules.radius_m = {0.1};
+  EXPECT_THROW(check_arm_path(kin, Eigen::Isometry3d::Identity(), home(), {}, kTable, Eigen::Matrix3Xd(3, 0),
+                              Eigen::Matrix3Xd(3, 0), o),
+               InputError);
+}
+
+}  // namespace
+}  // namespace gift
