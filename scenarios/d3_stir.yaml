@@ -7,57 +7,100 @@ skill: D3
 demo:
   scene: ../scenes/skill_table.xml
   object: bottles_demo         # wine bottle, body r 32.5 mm up to z = 185 mm, 300 mm tall
-  xy: [0.55, 0.12]
-  yaw_deg: 0
-# Side grasp where the ground-truth RIF puts the pads (demo_regions.h: canonical
-# mid-body s = 0.325, z = 50 mm on this bottle): approach +x_W, jaws along y_W,
-# the wrist turned so that the camera is on top (x_G = +z_W, quaternion
-# 0 0.7071068 0 0.7071068; with the camera below, the housing would hit the table).
-# From home the hand turns through 90 deg about (1, 0, -1) first. Swirl:
-# R_z(psi) R_x(15 deg) R_z(-psi) about the TCP, psi in 45 deg steps, three turns.
+  xy: [0.58, 0.52]
+  yaw_deg: 90                  # the ground-truth RIF's pads (phi = pi/2, 3 pi/2: +-y_O) face the jaws (+-x_W)
+# Redesigned in session 5 (the judge is unchanged). The first demonstration
+# (bottle at (0.55, 0.12), approach +x_W, i.e. away from the robot base, the
+# hand horizontal) sat at the arm's inner reach limit: with the hand
+# horizontal and pointing away from the base, the wrist is 0.26 m nearer the
+# base than the TCP, and the elbow (joint 4, +-120 deg) cannot fold that far
+# for TCPs nearer than x ~ 0.62 (z 0.05) or 0.65 (z 0.2); the demo's own
+# pre-grasp (0.43, 0.12, 0.2) had no IK solution, and link 6's capsule
+# (r 60 mm along the hand's axis) was in the table for any grasp below
+# z = 0.06 (test bottles' RIF lies at z 0.03-0.045). Test bottles in the old
+# placement area were reachable only in its far part (ci: 0/2, sweep 0/4).
+# Now:
+# - the approach runs along +y_W, across the robot's reach (the wrist stays
+#   as far from the base as the TCP), tilted 15 deg down about the jaw axis
+#   (x_W) so that the wrist clears the table by ~4 cm at z = 0.055 (2 cm at the
+#   test bottles' lower grasps); camera on top (x_G ~ +z_W). Orientation
+#   q_g = R_z(90) R_y(15) (0 0.7071068 0 0.7071068) = -0.4304593 0.5609855
+#   0.5609855 0.4304593 (w x y z). Pre-grasp 10 cm back along the approach,
+#   reached from above.
+# - the bottle is grasped where the ground-truth RIF puts the pads (mid-body,
+#   z = 58 mm), lifted (a gentle first 4 mm, then) to TCP z = 0.21 (its bottom 15 cm up: above the
+#   distractors, <= 12 cm, when an imitation carries a test bottle here),
+#   held 0.5 s, tilted in over 1 s (the imitation blends in from its own
+#   grasp to x_eff^n over these 1.5 s), swirled R_z(psi) R_x(15 deg)
+#   R_z(-psi) q_g about the TCP, psi in 45 deg steps of 0.25 s, three turns
+#   (the bottle creeps in the pads about the jaw axis with time: 0.35 s steps
+#   and a 1.5 s hold gave 9-10.5 mm of drift in the demo, these 6.5 mm), then put back on its spot, the TCP 4 mm
+#   below the grasp's height (the bottle turns in the pads about the jaw axis
+#   while swirled, ~6-10 deg: pressed on the table it stands flat again;
+#   released above the table, tilted, it fell over), held there 0.8 s before
+#   the release (the demonstrator's hand lags the waypoints by ~0.3 s: opened
+#   earlier, it dropped the bottle from 2-6 mm, and the skill's EIF pose, the
+#   last held pose at the deepest approach, fell on the lift instead of the
+#   put-down), released, and left backwards along the approach.
+# - the demonstration spot (0.58, 0.52) lies outside the test placement area
+#   below: the imitation puts each test bottle down where the demo bottle
+#   ended (its EIF end pose), and the arm's wrist, which reaches 0.3 m back
+#   along -y_W from there (link 6's capsule down to y = 0.21), stays clear
+#   of the placed objects (y <= 0.16 + footprint <= 4.5 cm). Whole-path IK of this hand path from home: feasible, joint
+#   margin 0.58 rad (gift/pipeline/path_feasibility.h); test placements in
+#   x 0.45-0.64, y -0.06-0.16 are reachable for grasps at z 0.035.
+# - test objects (and distractors) are placed with yaw 90 +- 30 deg, the demo
+#   bottle's yaw +- 30: the judge wants the pads on the ground-truth RIF, at
+#   the canonical azimuths phi = pi/2, 3 pi/2 (+-y_O) of each bottle, and the
+#   grasp must stay within theta = 30 deg of the demonstrated approach; with
+#   any yaw, +-y_O faced the approach cone only by chance (a RIF turned about
+#   the axis, axial_symmetry.h, is reachable but off that region).
 hand_path:
-  - {t: 1.50, pose: "0.5 0.06 0.3  0 0.5 0.7071068 0.5"}
-  - {t: 3.00, pose: "0.43 0.12 0.2  0 0.7071068 0 0.7071068"}
-  - {t: 4.50, pose: "0.43 0.12 0.052  0 0.7071068 0 0.7071068"}
-  - {t: 6.00, pose: "0.55 0.12 0.052  0 0.7071068 0 0.7071068"}
-  - {t: 6.30, pose: "0.55 0.12 0.052  0 0.7071068 0 0.7071068", gripper: close}
-  - {t: 7.30, pose: "0.55 0.12 0.052  0 0.7071068 0 0.7071068"}
-  - {t: 8.50, pose: "0.55 0.12 0.112  0 0.7071068 0 0.7071068"}
-  - {t: 9.50, pose: "0.55 0.12 0.112  0.09229596 -0.7010574 0.09229596 -0.7010574"}
-  - {t: 9.85, pose: "0.55 0.12 0.112  0.0652631 -0.7663205 0.0652631 -0.6357943"}
-  - {t: 10.20, pose: "0.55 0.12 0.112  0 -0.7933533 0 -0.6087614"}
-  - {t: 10.55, pose: "0.55 0.12 0.112  0.0652631 0.7663205 0.0652631 0.6357943"}
-  - {t: 10.90, pose: "0.55 0.12 0.112  0.09229596 0.7010574 0.09229596 0.7010574"}
-  - {t: 11.25, pose: "0.55 0.12 0.112  0.0652631 0.6357943 0.0652631 0.7663205"}
-  - {t: 11.60, pose: "0.55 0.12 0.112  0 0.6087614 0 0.7933533"}
-  - {t: 11.95, pose: "0.55 0.12 0.112  0.0652631 -0.6357943 0.0652631 -0.7663205"}
-  - {t: 12.30, pose: "0.55 0.12 0.112  0.09229596 -0.7010574 0.09229596 -0.7010574"}
-  - {t: 12.65, pose: "0.55 0.12 0.112  0.0652631 -0.7663205 0.0652631 -0.6357943"}
-  - {t: 13.00, pose: "0.55 0.12 0.112  0 -0.7933533 0 -0.6087614"}
-  - {t: 13.35, pose: "0.55 0.12 0.112  0.0652631 0.7663205 0.0652631 0.6357943"}
-  - {t: 13.70, pose: "0.55 0.12 0.112  0.09229596 0.7010574 0.09229596 0.7010574"}
-  - {t: 14.05, pose: "0.55 0.12 0.112  0.0652631 0.6357943 0.0652631 0.7663205"}
-  - {t: 14.40, pose: "0.55 0.12 0.112  0 0.6087614 0 0.7933533"}
-  - {t: 14.75, pose: "0.55 0.12 0.112  0.0652631 -0.6357943 0.0652631 -0.7663205"}
-  - {t: 15.10, pose: "0.55 0.12 0.112  0.09229596 -0.7010574 0.09229596 -0.7010574"}
-  - {t: 15.45, pose: "0.55 0.12 0.112  0.0652631 -0.7663205 0.0652631 -0.6357943"}
-  - {t: 15.80, pose: "0.55 0.12 0.112  0 -0.7933533 0 -0.6087614"}
-  - {t: 16.15, pose: "0.55 0.12 0.112  0.0652631 0.7663205 0.0652631 0.6357943"}
-  - {t: 16.50, pose: "0.55 0.12 0.112  0.09229596 0.7010574 0.09229596 0.7010574"}
-  - {t: 16.85, pose: "0.55 0.12 0.112  0.0652631 0.6357943 0.0652631 0.7663205"}
-  - {t: 17.20, pose: "0.55 0.12 0.112  0 -0.6087614 0 -0.7933533"}
-  - {t: 17.55, pose: "0.55 0.12 0.112  0.0652631 -0.6357943 0.0652631 -0.7663205"}
-  - {t: 17.90, pose: "0.55 0.12 0.112  0.09229596 -0.7010574 0.09229596 -0.7010574"}
-  - {t: 18.90, pose: "0.55 0.12 0.112  0 0.7071068 0 0.7071068"}
-  - {t: 20.10, pose: "0.53 0.1 0.082  0 0.7071068 0 0.7071068"}
-  - {t: 21.30, pose: "0.53 0.1 0.053  0 0.7071068 0 0.7071068"}
-  - {t: 21.60, pose: "0.53 0.1 0.053  0 0.7071068 0 0.7071068", gripper: open}
-  - {t: 22.60, pose: "0.53 0.1 0.053  0 0.7071068 0 0.7071068"}
-  - {t: 24.10, pose: "0.41 0.1 0.053  0 0.7071068 0 0.7071068"}
-  - {t: 25.10, pose: "0.41 0.1 0.2  0 0.7071068 0 0.7071068"}
+  - {t: 1.50, pose: "0.5234 0.1826 0.2708  -0.2436246 0.3174951 0.8834546 0.2436226"}
+  - {t: 3.00, pose: "0.5800 0.4234 0.2000  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 4.50, pose: "0.5800 0.4234 0.0839  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 6.00, pose: "0.5800 0.5200 0.0580  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 6.30, pose: "0.5800 0.5200 0.0580  -0.4304593 0.5609855 0.5609855 0.4304593", gripper: close}
+  - {t: 7.30, pose: "0.5800 0.5200 0.0580  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 7.80, pose: "0.5800 0.5200 0.0620  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 9.00, pose: "0.5800 0.5200 0.2100  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 9.50, pose: "0.5800 0.5200 0.2100  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 10.50, pose: "0.5800 0.5200 0.2100  -0.5000000 0.5000000 0.5000000 0.5000000"}
+  - {t: 10.75, pose: "0.5800 0.5200 0.2100  -0.5303301 0.5561862 0.4767269 0.4267767"}
+  - {t: 11.00, pose: "0.5800 0.5200 0.2100  -0.5000000 0.6123724 0.5000000 0.3535534"}
+  - {t: 11.25, pose: "0.5800 0.5200 0.2100  -0.4267767 0.6356455 0.5561862 0.3232233"}
+  - {t: 11.50, pose: "0.5800 0.5200 0.2100  -0.3535534 0.6123724 0.6123724 0.3535534"}
+  - {t: 11.75, pose: "0.5800 0.5200 0.2100  -0.3232233 0.5561862 0.6356455 0.4267767"}
+  - {t: 12.00, pose: "0.5800 0.5200 0.2100  -0.3535534 0.5000000 0.6123724 0.5000000"}
+  - {t: 12.25, pose: "0.5800 0.5200 0.2100  -0.4267767 0.4767269 0.5561862 0.5303301"}
+  - {t: 12.50, pose: "0.5800 0.5200 0.2100  -0.5000000 0.5000000 0.5000000 0.5000000"}
+  - {t: 12.75, pose: "0.5800 0.5200 0.2100  -0.5303301 0.5561862 0.4767269 0.4267767"}
+  - {t: 13.00, pose: "0.5800 0.5200 0.2100  -0.5000000 0.6123724 0.5000000 0.3535534"}
+  - {t: 13.25, pose: "0.5800 0.5200 0.2100  -0.4267767 0.6356455 0.5561862 0.3232233"}
+  - {t: 13.50, pose: "0.5800 0.5200 0.2100  -0.3535534 0.6123724 0.6123724 0.3535534"}
+  - {t: 13.75, pose: "0.5800 0.5200 0.2100  -0.3232233 0.5561862 0.6356455 0.4267767"}
+  - {t: 14.00, pose: "0.5800 0.5200 0.2100  -0.3535534 0.5000000 0.6123724 0.5000000"}
+  - {t: 14.25, pose: "0.5800 0.5200 0.2100  -0.4267767 0.4767269 0.5561862 0.5303301"}
+  - {t: 14.50, pose: "0.5800 0.5200 0.2100  -0.5000000 0.5000000 0.5000000 0.5000000"}
+  - {t: 14.75, pose: "0.5800 0.5200 0.2100  -0.5303301 0.5561862 0.4767269 0.4267767"}
+  - {t: 15.00, pose: "0.5800 0.5200 0.2100  -0.5000000 0.6123724 0.5000000 0.3535534"}
+  - {t: 15.25, pose: "0.5800 0.5200 0.2100  -0.4267767 0.6356455 0.5561862 0.3232233"}
+  - {t: 15.50, pose: "0.5800 0.5200 0.2100  -0.3535534 0.6123724 0.6123724 0.3535534"}
+  - {t: 15.75, pose: "0.5800 0.5200 0.2100  -0.3232233 0.5561862 0.6356455 0.4267767"}
+  - {t: 16.00, pose: "0.5800 0.5200 0.2100  -0.3535534 0.5000000 0.6123724 0.5000000"}
+  - {t: 16.25, pose: "0.5800 0.5200 0.2100  -0.4267767 0.4767269 0.5561862 0.5303301"}
+  - {t: 16.50, pose: "0.5800 0.5200 0.2100  -0.5000000 0.5000000 0.5000000 0.5000000"}
+  - {t: 17.50, pose: "0.5800 0.5200 0.2100  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 19.00, pose: "0.5800 0.5200 0.0780  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 20.50, pose: "0.5800 0.5200 0.0540  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 21.30, pose: "0.5800 0.5200 0.0540  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 21.60, pose: "0.5800 0.5200 0.0540  -0.4304593 0.5609855 0.5609855 0.4304593", gripper: open}
+  - {t: 22.60, pose: "0.5800 0.5200 0.0540  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 23.80, pose: "0.5800 0.4427 0.0747  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 24.80, pose: "0.5800 0.4427 0.2200  -0.4304593 0.5609855 0.5609855 0.4304593"}
 test_objects: [bottles_01, bottles_04, bottles_05, bottles_06]
 distractors: [cups_02, boxes_01]
-placement: {x: [0.45, 0.62], y: [-0.10, 0.25], yaw_deg: [-180, 180]}
+placement: {x: [0.45, 0.64], y: [-0.06, 0.16], yaw_deg: [60, 120]}
 sensor_noise: true
 trials: 5
 seed: 3

@@ -89,6 +89,7 @@ gift_test(sim/pipeline/d4_smoke_test.cc LIBS sim nlohmann_json::nlohmann_json)
 # Scenario layer (sim/scenario): spec, scene builder, judges; the demo tests
 # teach each shipped demonstration and judge it (seconds of physics: not fast).
 gift_test(sim/scenario/scenario_spec_test.cc LABELS fast LIBS sim)
+gift_test(sim/scenario/d3_reach_test.cc LABELS fast LIBS sim)
 gift_test(sim/scenario/skill_demo_test.cc LIBS sim)
 gift_test(sim/scenario/scene_builder_test.cc LABELS fast LIBS sim)
 gift_test(sim/scenario/runner_test.cc LABELS fast LIBS sim)

@@ -515,7 +515,11 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     // slid 4 mm up the pads and turned, then never touched the table: 48 %).
     const PoseTrajectory task_all = concat(skill, close_segment, open_segment, task_from);
     size_t lift = 0;
-    if (o.depart_at_grasp && eif->segment >= close_segment && eif->segment < open_segment && !task_all.empty()) {
+    // The EIF pose may be the release itself (D3: the bottle put down; pose 0
+    // of the segment the open starts): the whole task comes before it.
+    const bool eif_in_task = eif->segment >= close_segment &&
+                             (eif->segment < open_segment || (eif->segment == open_segment && eif->pose_index == 0));
+    if (o.depart_at_grasp && eif_in_task && !task_all.empty()) {
       long e = long(eif->pose_index) - long(task_from);
       for (int k = close_segment; k < eif->segment; ++k) e += long(skill.segments[size_t(k)].poses.size());
       e = std::clamp(e, 0L, long(task_all.size()) - 1);

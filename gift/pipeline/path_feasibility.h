@@ -58,7 +58,11 @@ struct PathFeasibilityOptions {
   double posture_gain_per_s = 1.0;      // null-space pull towards q_posture, as the robot's diff IK
   Eigen::VectorXd q_posture;            // dof, or empty: no posture term
   ArmCapsules capsules;
-  double clearance_m = 0.005;      // capsules must stay this far from the table and the obstacle points
+  // Capsules must stay this far from the table and the obstacle points (the
+  // robot stops at a penetration of 1 mm, sim/backend/mujoco_robot.cc; with
+  // 2 mm here D3 bottles_04 seed 4, which succeeds, had no candidate left:
+  // its paths came 1.8-2.0 mm from the table).
+  double clearance_m = 0.0;
   int collision_every = 2;         // check collisions at every this-many tracked poses (and at the ends)
   // The part's start from a joint-space move (as imitation.cc's follow_from_here):
   // when its start is farther than joint_move_min_m / joint_move_min_deg from

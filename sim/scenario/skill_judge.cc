@@ -384,6 +384,8 @@ class StirJudge : public JudgeBase {
         if (!has_ref_) ref_GO_ = p_GO, has_ref_ = true;
         drift_ = std::max(drift_, (p_GO - ref_GO_).norm());
       }
+      if (std::getenv("GIFT_JUDGE_DEBUG") && ++debug_count_ % 250 == 0)
+        std::fprintf(stderr, "t %.2f D3 p_GO %.4f %.4f %.4f drift so far %.4f\n", s.t, p_GO.x(), p_GO.y(), p_GO.z(), drift_);
       if (gap_start_ >= 0) max_gap_ = std::max(max_gap_, s.t - gap_start_), gap_start_ = -1;
     } else if (first_held_ >= 0 && gap_start_ < 0) {
       gap_start_ = s.t;
@@ -433,6 +435,7 @@ class StirJudge : public JudgeBase {
 
  private:
   double first_held_ = -1, last_held_ = -1, gap_start_ = -1, max_gap_ = 0;
+  long debug_count_ = 0;
   bool has_ref_ = false, has_az_ = false;
   Eigen::Vector3d ref_GO_ = Eigen::Vector3d::Zero();
   double drift_ = 0, winding_ = 0, last_az_ = 0, max_tilt_ = 0;

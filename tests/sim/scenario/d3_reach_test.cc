@@ -1,0 +1,86 @@
+// scenarios/d3_stir.yaml against the arm's kinematics (gift/pipeline/
+// path_feasibility.h): the demonstrated hand path runs from home inside the
+// joint limits with the arm clear of the table, and the test placement area
+// is reachable with the demonstrated grasp; the first design's pre-grasp
+// (hand horizontal, pointing away from the base at x = 0.43) was not.
+#include <gtest/gtest.h>
+
+#include "gift/pipeline/path_feasibility.h"
+#include "sim/scenario/scenario_spec.h"
+
+namespace sim {
+namespace {
+
+gift::UrdfKinematics arm() {
+  return gift::UrdfKinematics::from_file(std::string(GIFT_SOURCE_DIR) + "/models/iiwa14_pg70.urdf", "iiwa_link0",
+                                         "pg70_tcp");
+}
+
+Eigen::VectorXd home() {
+  Eigen::VectorXd q(7);
+  q << 0.0, 0.3718, 0.0, -1.3124, 0.0, 1.4574, 0.0;
+  return q;
+}
+
+const ScenarioSpec& d3() {
+  static const ScenarioSpec s = load_scenario(std::string(GIFT_SOURCE_DIR) + "/scenarios/d3_stir.yaml");
+  return s;
+}
+
+TEST(D3Reach, TheDemonstratedHandPathIsFeasibleFromHome) {
+  const gift::UrdfKinematics kin = arm();
+  const gift::DualQuaternion X_home = gift::DualQuaternion::from_isometry(kin.forward(home()));
+  // Parts split at the gripper events, as the skill's segments.
+  std::vector<gift::ArmPathPart> parts(1);
+  parts[0].name = "approach";
+  parts[0].path.push_back({0.0, X_home});
+  for (const Waypoint& w : d3().hand_path) {
+    if (w.gripper != GripperAction::kNone) parts.push_back({"after event at t = " + std::to_string(w.t_s), {}});
+    parts.back().path.push_back({w.t_s, w.X_WG});
+  }
+  ASSERT_GE(parts.size(), 3u);  // close, open
+  gift::PathFeasibilityOptions o;
+  o.q_posture = home();
+  o.clearance_m = 0.02;  // the demo's grasp: the wrist 2 cm or more above the table
+  const gift::PathFeasibility f = gift::check_arm_path(kin, Eigen::Isometry3d::Identity(), home(), parts,
+                                                       Eigen::Vector4d(0, 0, 1, 0), Eigen::Matrix3Xd(3, 0),
+                                                       Eigen::Matrix3Xd(3, 0), o);
+  EXPECT_TRUE(f.feasible) << f.reason;
+  EXPECT_GT(f.min_limit_margin_rad, 0.3);
+}
+
+TEST(D3Reach, TheDemonstratedGraspIsReachableOverThePlacementArea) {
+  const gift::UrdfKinematics kin = arm();
+  // The demo's grasp orientation (the close event's waypoint).
+  gift::DualQuaternion X_grasp;
+  for (const Waypoint& w : d3().hand_path)
+    if (w.gripper == GripperAction::kClose) X_grasp = w.X_WG;
+  const PlacementRange& p = d3().placement;
+  for (double u : {0.0, 0.5, 1.0})
+    for (double v : {0.0, 0.5, 1.0}) {
+      Eigen::Isometry3d T = X_grasp.isometry();
+      T.translation() << p.xy_min_m.x() + u * (p.xy_max_m.x() - p.xy_min_m.x()),
+          p.xy_min_m.y() + v * (p.xy_max_m.y() - p.xy_min_m.y()), 0.035;  // a small test bottle's RIF height
+      const gift::IkResult r = gift::solve_ik(kin, T, home());
+      ASSERT_TRUE(r.success) << "at " << T.translation().transpose();
+      EXPECT_GT(gift::arm_clearance_m(kin, Eigen::Isometry3d::Identity(), r.q, Eigen::Vector4d(0, 0, 1, 0),
+                                      Eigen::Matrix3Xd(3, 0)),
+                0.005)
+          << "at " << T.translation().transpose();
+    }
+}
+
+TEST(D3Reach, TheFirstDesignsPreGraspHadNoIkSolution) {
+  // Hand horizontal, approach +x_W (away from the base), camera up, TCP at
+  // (0.43, 0.12, 0.2): the wrist is 0.26 m nearer the base than the TCP and
+  // the elbow cannot fold that far.
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(0, 0.7071068, 0, 0.7071068).toRotationMatrix();
+  T.translation() << 0.43, 0.12, 0.2;
+  gift::IkOptions o;
+  o.random_seeds = 20;
+  EXPECT_FALSE(gift::solve_ik(arm(), T, home(), o).success);
+}
+
+}  // namespace
+}  // namespace sim
