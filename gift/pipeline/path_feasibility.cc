@@ -188,10 +188,9 @@ PathFeasibility check_arm_path(const UrdfKinematics& kin, const Eigen::Isometry3
     if (part.joint_move) {
       const JointMoveTarget t = joint_move_target(kin, X_WB, q, X_now, part.path, o.joint_move_min_m,
                                                   o.joint_move_min_deg, o.joint_move_ik);
-      if (t.needed) {
-        if (!t.start.success)
-          return fail(part.name + ": no IK solution at its start for the joint move (" +
-                      std::to_string(1e3 * t.start.position_error_m) + " mm)");
+      // Without an IK solution at the start the robot blends in from where it
+      // is (imitation.cc's follow_from_here): tracked below like any part.
+      if (t.needed && t.start.success) {
         const Eigen::VectorXd q0 = q;
         const double span = (t.start.q - q0).cwiseAbs().maxCoeff();
         const int n = std::max(1, int(std::ceil(span / o.joint_step_rad)));

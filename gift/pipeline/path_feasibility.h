@@ -67,8 +67,9 @@ struct PathFeasibilityOptions {
   // The part's start from a joint-space move (as imitation.cc's follow_from_here):
   // when its start is farther than joint_move_min_m / joint_move_min_deg from
   // the current TCP, IK at its lowest pose from the current joints, then at
-  // its start from that solution; joint_step_rad: spacing of the checked
-  // configurations along the move (linear in joint space).
+  // its start from that solution (none there: no joint move, the part is
+  // blended in from the current pose, as the robot does); joint_step_rad:
+  // spacing of the checked configurations along the move (linear in joint space).
   double joint_move_min_m = 0.02;
   double joint_move_min_deg = 10.0;
   double joint_step_rad = 0.05;
