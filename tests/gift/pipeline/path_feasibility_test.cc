@@ -125,6 +125,28 @@ TEST(PathFeasibility, AJointMoveReachesAFarStartThenTracks) {
   EXPECT_TRUE(t.start.success);
 }
 
+TEST(PathFeasibility, WithoutIkAtItsStartAPartIsBlendedInFromWhereTheArmIs) {
+  const UrdfKinematics kin = arm();
+  const DualQuaternion X0 = DualQuaternion::from_isometry(kin.forward(home()));
+  // Starts out of reach (no joint move target), then comes back to home's TCP:
+  // the robot blends in from home instead, and so does the check; it tracks
+  // the blend and the rest, and loses the path where it leaves the reach.
+  PoseTrajectory p = line((DualQuaternion::from_translation(Eigen::Vector3d(1.2, 0, 0)) * X0).normalized(),
+                          Eigen::Vector3d(-1.2, 0, 0), 6.0, 61);
+  const JointMoveTarget t = joint_move_target(kin, Eigen::Isometry3d::Identity(), home(), X0, p, 0.02, 10, {});
+  ASSERT_TRUE(t.needed);
+  EXPECT_FALSE(t.start.success);
+  const PathFeasibility f = check_arm_path(kin, Eigen::Isometry3d::Identity(), home(), {{"back", p, true}}, kTable,
+                                           Eigen::Matrix3Xd(3, 0), Eigen::Matrix3Xd(3, 0));
+  EXPECT_FALSE(f.feasible);
+  EXPECT_NE(f.reason.find("IK lost the path"), std::string::npos) << f.reason;
+  // The same path from its reachable second half on is feasible with a joint move.
+  const PoseTrajectory half(p.begin() + 40, p.end());
+  EXPECT_TRUE(check_arm_path(kin, Eigen::Isometry3d::Identity(), home(), {{"half", half, true}}, kTable,
+                             Eigen::Matrix3Xd(3, 0), Eigen::Matrix3Xd(3, 0))
+                  .feasible);
+}
+
 TEST(PathFeasibility, ChoiceTakesTheFirstFeasibleCandidateAndPlansItLast) {
   const UrdfKinematics kin = arm();
   const DualQuaternion X0 = DualQuaternion::from_isometry(kin.forward(home()));
