@@ -298,7 +298,9 @@ std::string choose_feasible_grasp(std::vector<GraspCandidateOption>& candidates,
   std::string best_note;
   int checked = 0;
   for (size_t i = 0;; ++i) {
-    while (i >= candidates.size() && (check || first_planned < 0) && more()) {
+    // Further turns only while no candidate is feasible: a turned RIF is a
+    // guess (axial_symmetry.h), not worth a better joint margin.
+    while (i >= candidates.size() && best < 0 && (check || first_planned < 0) && more()) {
     }
     if (i >= candidates.size()) break;
     set(candidates[i]);

@@ -156,7 +156,7 @@ struct PathCheckSetup {
 };
 
 // Takes the candidates in order (calling more() for further ones when the
-// list is used up and a check failed): set(c) makes c the grasp, plan()
+// list is used up and none has passed the check yet): set(c) makes c the grasp, plan()
 // rebuilds the end pose and paths for it ("" or why not), parts() lists the
 // parts as they will run, and check_arm_path decides. The chosen candidate is
 // set and planned again last, so its notes (plan()'s) and paths are the ones
