@@ -31,7 +31,8 @@
 //      region_min at the majority of touches; reported in figures
 //      (region_hit_fraction) and part of success when require_region.
 // Debugging: GIFT_JUDGE_DEBUG=1 in the environment prints the TCP, object
-// pose and contact list every 0.5 s (D2 also the tip) to stderr.
+// pose and contact list every 0.5 s (D2 also the tip; D3 also the object's
+// position in the TCP frame, p_GO, and the drift so far, while held) to stderr.
 #pragma once
 
 #include <memory>
