@@ -7,6 +7,7 @@
 
 #include "gift/core/error.h"
 #include "gift/skill/skill_file.h"
+#include "gift/perception/scene_scan.h"
 #include "sim/pipeline/pipeline_scan.h"
 #include "sim/scenario/scenario_spec.h"
 #include "sim/scenario/scene_builder.h"
@@ -111,7 +112,12 @@ DemoRecordResult record_demo(const DemoRecordRequest& req) {
   {
     const gift::Status s = session->world().robot().start();
     if (!s.ok()) throw std::runtime_error("demo scene: robot start failed: " + s.message());
-    scan = scan_for_pipeline(session->world(), req.perception, req.objects_dir);
+    // The views look at the demonstration spot (the scenario's demo.xy, at the
+    // default look-at height): a demo set up away from the workspace centre
+    // (d3_stir.yaml) is otherwise outside every view.
+    Eigen::Vector3d look_at_W = gift::ViewPlanOptions{}.look_at_W;
+    look_at_W.head<2>() = spec.demo_xy_m;
+    scan = scan_for_pipeline(session->world(), req.perception, req.objects_dir, look_at_W);
   }
   res.stage_s.push_back({"scan", since(t0)});
   res.scan_warnings = scan.warnings;

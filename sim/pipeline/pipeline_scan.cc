@@ -14,7 +14,7 @@ namespace {
 // The wrist-camera scan (gift/perception/scene_scan.h) in the pipeline's
 // terms. The free bodies are held still while the arm moves the camera
 // around, as `gift perceive` does (hold_free_bodies.h), and let go afterwards.
-gift::SceneObjects camera_scan(TrialWorld& world) {
+gift::SceneObjects camera_scan(TrialWorld& world, const std::optional<Eigen::Vector3d>& look_at_W) {
   if (gift::Status h = world.hold_objects(true); !h.ok()) {
     gift::SceneObjects failed;
     failed.warnings.push_back("scan: holding the objects failed: " + h.message());
@@ -22,7 +22,17 @@ gift::SceneObjects camera_scan(TrialWorld& world) {
   }
   gift::SceneScan scan;
   try {
-    scan = gift::scan_scene(world.robot(), gift::ScanOptions{});
+    gift::ScanOptions options;
+    if (look_at_W) {
+      // The views and the workspace crop box move together: the box stays the
+      // table area around what the camera looks at.
+      Eigen::Vector3d shift_W = *look_at_W - options.views.look_at_W;
+      shift_W.z() = 0.0;
+      options.views.look_at_W = *look_at_W;
+      options.perception.workspace_min_W += shift_W;
+      options.perception.workspace_max_W += shift_W;
+    }
+    scan = gift::scan_scene(world.robot(), options);
   } catch (...) {
     world.hold_objects(false);
     throw;
@@ -69,9 +79,10 @@ gift::SceneObjects truth_scan_from_poses(const std::vector<PlacedPose>& placed, 
 }
 
 gift::SceneObjects scan_for_pipeline(TrialWorld& world, const std::string& perception,
-                                     const std::string& objects_dir) {
+                                     const std::string& objects_dir,
+                                     const std::optional<Eigen::Vector3d>& look_at_W) {
   if (perception == "oracle") return truth_scan_from_poses(world.placed(), objects_dir);
-  if (perception == "camera") return camera_scan(world);
+  if (perception == "camera") return camera_scan(world, look_at_W);
   throw gift::InputError("perception '" + perception + "'", "is not camera or oracle");
 }
 

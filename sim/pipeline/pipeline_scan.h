@@ -2,7 +2,10 @@
 // gift/perception/scene_scan.h) or, as an ablation, the simulator's truth.
 #pragma once
 
+#include <optional>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "gift/pipeline/scene_objects.h"
 #include "sim/backend/mujoco_robot.h"
@@ -15,8 +18,13 @@ namespace sim {
 // bodies through world.hold_objects during the scan, "oracle" builds the
 // truth from world.placed() and the generated meshes under objects_dir (the
 // client's copy: the same files the server placed).
+// look_at_W (camera only): the point the views look at, default the workspace
+// centre of gift::ViewPlanOptions; a demonstration spot away from it passes its
+// own (demo_record: the scenario's demo.xy). The workspace crop box moves with
+// it in x, y.
 gift::SceneObjects scan_for_pipeline(TrialWorld& world, const std::string& perception,
-                                     const std::string& objects_dir);
+                                     const std::string& objects_dir,
+                                     const std::optional<Eigen::Vector3d>& look_at_W = std::nullopt);
 
 // The oracle scan from true poses: every placed object's generated mesh at
 // its pose (PlacedPose: from mjData in process, from sim.placed remotely).
