@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <unordered_set>
 
 #include <Eigen/Geometry>
 
@@ -78,27 +80,51 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
   }
   using Clock = std::chrono::steady_clock;
   auto t = Clock::now();
-  auto took = [&t]() {
+  auto took = [&t, &out](const char* stage) {
     const double s = std::chrono::duration<double>(Clock::now() - t).count();
     t = Clock::now();
+    out.stage_s.emplace_back(stage, s);
     char buf[32];
     std::snprintf(buf, sizeof buf, " (%.3f s)", s);
     return std::string(buf);
   };
   try {
-    TriangleMesh raw = poisson_surface(P, N, options.poisson);
+    // Thinned Poisson input (deterministic: first point per voxel).
+    Eigen::Matrix3Xd P_in = P, N_in = N;
+    if (options.poisson_voxel_m > 0) {
+      std::unordered_set<std::uint64_t> taken;
+      std::vector<Eigen::Index> keep;
+      for (Eigen::Index i = 0; i < P.cols(); ++i) {
+        const Eigen::Vector3d c = (P.col(i) / options.poisson_voxel_m).array().floor();
+        // 21 bits per axis: unique within +-2^20 voxels (+-3 km at 3 mm).
+        const std::uint64_t key = (std::uint64_t(std::int64_t(c.x()) & 0x1FFFFF) << 42) |
+                                  (std::uint64_t(std::int64_t(c.y()) & 0x1FFFFF) << 21) |
+                                  std::uint64_t(std::int64_t(c.z()) & 0x1FFFFF);
+        if (taken.insert(key).second) keep.push_back(i);
+      }
+      P_in.resize(3, Eigen::Index(keep.size()));
+      N_in.resize(3, Eigen::Index(keep.size()));
+      for (size_t k = 0; k < keep.size(); ++k) {
+        P_in.col(Eigen::Index(k)) = P.col(keep[k]);
+        N_in.col(Eigen::Index(k)) = N.col(keep[k]);
+      }
+    }
+    double wait_s = 0.0;
+    TriangleMesh raw = poisson_surface(P_in, N_in, options.poisson, &wait_s);
+    out.stage_s.emplace_back("poisson_wait", wait_s);
     if (raw.num_faces() == 0) {
       out.notes.push_back("failed: Poisson produced no surface");
       return out;
     }
-    out.notes.push_back("Poisson: " + std::to_string(P.cols()) + " points -> " + std::to_string(raw.num_vertices()) +
-                        " vertices" + took());
+    out.notes.push_back("Poisson: " + std::to_string(P_in.cols()) + " of " + std::to_string(P.cols()) + " points -> " + std::to_string(raw.num_vertices()) +
+                        " vertices" + took("poisson"));
+    out.stage_s.back().second -= wait_s;  // the reconstruction itself
     RepairOptions repair;
     repair.keep_largest_component = true;
     repair.fill_holes_max_edges = 200;
     RepairResult repaired = repair_mesh(raw, repair);
     TriangleMesh mesh = std::move(repaired.mesh);
-    out.notes.push_back("repaired" + took());
+    out.notes.push_back("repaired" + took("repair"));
     if (options.trim_distance_m > 0) {
       // Where the data do not support the surface (Poisson closing an open
       // cloud far from any point), cut it and let the hole filling close it.
@@ -122,7 +148,7 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
         out.used_convex_hull = true;
         out.notes.push_back("Poisson surface rejected (" + std::to_string(n_far) + " of " +
                             std::to_string(tree.size() > 0 ? int(far.size()) : 0) +
-                            " vertices far from the data): convex hull of the points instead" + took());
+                            " vertices far from the data): convex hull of the points instead" + took("trim"));
       } else if (n_far > 0) {
         TriangleMesh trimmed;
         trimmed.name = mesh.name;
@@ -150,7 +176,7 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
         out.notes.push_back(std::string(used ? "trimmed " : "trimming failed, kept untrimmed: ") +
                             std::to_string(n_far) + " vertices farther than " +
                             std::to_string(int(std::lround(1000 * options.trim_distance_m))) +
-                            " mm from the data" + took());
+                            " mm from the data" + took("trim"));
       }
     }
     if (options.target_vertices > 0) {
@@ -173,7 +199,7 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
         }
         out.notes.push_back(std::string(used ? "" : "warning: ") + std::to_string(crossing) +
                             " pairs of self-intersecting faces: " +
-                            (used ? "cut and refilled" : "cutting and refilling failed, kept them") + took());
+                            (used ? "cut and refilled" : "cutting and refilling failed, kept them") + took("unfold"));
       }
       RemeshOptions remesh;
       remesh.target_vertices = options.target_vertices;
@@ -181,7 +207,9 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
       remesh.max_attempts = 3;      // (each run costs ~0.2 s per object)
       RemeshResult r = remesh_to_vertex_count(mesh, remesh);
       mesh = std::move(r.mesh);
-      out.notes.push_back("remeshed to " + std::to_string(mesh.num_vertices()) + " vertices" + took());
+      std::string how;
+      for (const std::string& n : r.notes) how += (how.empty() ? "" : "; ") + n;
+      out.notes.push_back("remesh: " + how + took("remesh"));
     }
     const MeshReport report = validate_mesh(mesh);
     if (!report.is_valid_for_spectral() || !report.is_closed()) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,10 +16,15 @@ namespace gift {
 
 struct ClusterMeshOptions {
   bool close_bottom = true;
-  double footprint_band_m = 0.012;  // points this low above the clearance give the footprint
+  double footprint_band_m = 1.0;    // points this low above the clearance give the footprint (scene_scan.h)
   double table_clearance_m = 0.004;
   double bottom_spacing_m = 0.002;  // grid pitch of the added bottom points
   PoissonOptions poisson;
+  // Poisson's input is thinned to one point per voxel of this edge (the
+  // first in cloud order, with its normal; 0 = every point). Poisson's cost
+  // grows with the points (6500 -> 2000: 0.42 -> 0.09 s CPU); the trimming
+  // still measures the surface against every point.
+  double poisson_voxel_m = 0.0;
   // Trimming: Poisson faces with a corner farther than this from every input
   // point (bottom points included) are cut away, the holes filled (CGAL
   // fairing) and the result kept if it is closed; 0 = no trimming.
@@ -32,6 +38,10 @@ struct ClusterMesh {
   std::vector<std::string> notes;   // what was done; failures start "failed:"
   int bottom_points = 0;            // points added under the footprint
   bool used_convex_hull = false;    // Poisson was rejected for the convex hull of the points
+  // Wall seconds of each step, in order: "poisson_wait" (for the Poisson
+  // lock: one reconstruction at a time), "poisson", "repair", "trim",
+  // "unfold", "remesh" (the steps that ran).
+  std::vector<std::pair<std::string, double>> stage_s;
   bool ok() const { return mesh.num_faces() > 0; }
 };
 

@@ -3,6 +3,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <mutex>
@@ -49,7 +51,7 @@ class QuietStdout {
 }  // namespace
 
 TriangleMesh poisson_surface(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
-                             const PoissonOptions& options) {
+                             const PoissonOptions& options, double* lock_wait_s) {
   if (points.cols() < 10 || normals.cols() != points.cols()) {
     throw InputError("Poisson input", "needs >= 10 oriented points (got " +
                                           std::to_string(points.cols()) + " points, " +
@@ -69,9 +71,12 @@ TriangleMesh poisson_surface(const Eigen::Matrix3Xd& points, const Eigen::Matrix
   // PCL's Poisson (Kazhdan's v2 code) keeps static allocator state: one
   // reconstruction at a time per process (threads mesh the other steps).
   static std::mutex poisson_mutex;
+  const auto t_wait = std::chrono::steady_clock::now();
   const std::lock_guard<std::mutex> lock(poisson_mutex);
+  if (lock_wait_s) *lock_wait_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wait).count();
   pcl::Poisson<pcl::PointNormal> poisson;
   poisson.setDepth(options.depth);
+  poisson.setMinDepth(std::min(options.min_depth, options.depth));
   poisson.setPointWeight(float(options.point_weight));
   poisson.setSamplesPerNode(float(options.samples_per_node));
   poisson.setScale(float(options.scale));

@@ -13,6 +13,12 @@ struct PoissonOptions {
   double point_weight = 4.0;      // screening: weight of the interpolation term (0 = plain Poisson)
   double samples_per_node = 2.0;  // minimum points per octree node (higher = smoother)
   double scale = 1.1;             // reconstruction cube / bounding cube of the points
+  // Depth down to which the octree is complete (PCL's default 5). Below it
+  // the tree refines only near the points. 5 builds 32^3 cells whatever the
+  // cloud: ~0.2 s CPU of fixed cost per object (a 700-point cloud: 0.27 s at
+  // 5, 0.055 s at 2); 3 keeps the far field coarse, which screened Poisson
+  // does not need.
+  int min_depth = 3;
 };
 
 // points, normals: 3 x n (normals unit, outward). The raw output: may have
@@ -22,8 +28,9 @@ struct PoissonOptions {
 // serialised (PCL's Poisson has static state). Single-threaded: PCL's
 // OpenMP solver sums in a varying order, and two runs with 2 threads gave
 // different meshes of the same cloud (the sweep determinism bug, issue 8).
+// lock_wait_s (if not null): seconds spent waiting for that serialisation.
 TriangleMesh poisson_surface(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
-                             const PoissonOptions& options = {});
+                             const PoissonOptions& options = {}, double* lock_wait_s = nullptr);
 
 
 

@@ -16,6 +16,7 @@
 #include "gift/perception/dbscan.h"
 #include "gift/perception/object_frame.h"
 #include "gift/perception/view_fusion.h"
+#include "gift/grasp/reachability.h"
 #include "gift/robot/move_to.h"
 
 namespace gift {
@@ -60,6 +61,10 @@ void check_options(const PerceptionOptions& o) {
     throw InputError("perception option target_vertices", "must be 0 (keep) or >= 12");
   if (o.poisson_depth < 4 || o.poisson_depth > 12)
     throw InputError("perception option poisson_depth", "must be in [4, 12]");
+  if (o.poisson_min_depth < 1 || o.poisson_min_depth > o.poisson_depth)
+    throw InputError("perception option poisson_min_depth", "must be in [1, poisson_depth]");
+  if (!(o.poisson_voxel_m >= 0) || !std::isfinite(o.poisson_voxel_m))
+    throw InputError("perception option poisson_voxel_m", "must be >= 0 and finite (0 = every point)");
   if (!(o.table_normal_hint_W.norm() > 0)) throw InputError("perception option table_normal_hint_W", "must be non-zero");
 }
 
@@ -254,6 +259,8 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   mo.table_clearance_m = o.table_clearance_m;
   mo.bottom_spacing_m = o.voxel_m;
   mo.poisson.depth = o.poisson_depth;
+  mo.poisson.min_depth = o.poisson_min_depth;
+  mo.poisson_voxel_m = o.poisson_voxel_m;
   mo.poisson.point_weight = o.poisson_point_weight;
   mo.poisson.samples_per_node = o.poisson_samples_per_node;
   mo.target_vertices = o.target_vertices;
@@ -272,6 +279,16 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   worker();
   for (auto& th : pool) th.join();
   step("mesh");
+  {
+    std::vector<std::pair<std::string, double>> parts;  // first-seen order
+    for (const ClusterMesh& m : meshes)
+      for (const auto& [name, sec] : m.stage_s) {
+        auto it = std::find_if(parts.begin(), parts.end(), [&](const auto& p) { return p.first == "mesh." + name; });
+        if (it == parts.end()) parts.emplace_back("mesh." + name, sec);
+        else it->second += sec;
+      }
+    scan.step_s.insert(scan.step_s.end(), parts.begin(), parts.end());
+  }
 
   const Eigen::Vector3d up = plane.found ? Eigen::Vector3d(plane.plane_W.head<3>()) : o.table_normal_hint_W.normalized();
   for (size_t i = 0; i < kept.size(); ++i) {
@@ -356,37 +373,81 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   const DualQuaternion X_GC = (start.X_WG.conjugate() * first.X_WC).normalized();
   const DualQuaternion X_CG = X_GC.conjugate();
   if (options.views.include_start_view) images.push_back(first);
+  if (options.kinematics && options.kinematics->dof() != int(start.joints.q.size()))
+    throw InputError("scan kinematics", "has " + std::to_string(options.kinematics->dof()) + " joints, the robot " +
+                                            std::to_string(start.joints.q.size()), "give the arm's chain to the TCP");
+  if (options.roll_steps < 1) throw InputError("scan roll_steps", "must be >= 1");
+  const Eigen::Isometry3d X_BW = options.X_WB.inverse();
+  Eigen::VectorXd q_now = start.joints.q;  // joints at the last reached view (IK seed)
   for (size_t k = 0; k < targets.size(); ++k) {
-    // Any roll about the optical axis sees the same: take the one whose TCP
-    // orientation is closest to the start (keeps the wrist joints mid-range).
-    DualQuaternion X_WG_goal;
-    double best_angle = 1e9;
-    for (int r = 0; r < 36; ++r) {
-      const DualQuaternion roll = DualQuaternion::from_rotation(
-          Eigen::Quaterniond(Eigen::AngleAxisd(r * M_PI / 18.0, Eigen::Vector3d::UnitZ())));
-      const DualQuaternion candidate = (targets[k] * roll * X_CG).normalized();
-      const double angle = rotation_angle_between(candidate, start.X_WG);
-      if (angle < best_angle) {
-        best_angle = angle;
-        X_WG_goal = candidate;
-      }
-    }
+    Status s_move;
     TrackingReport report;
-    s = move_to_pose(robot, X_WG_goal, options.views.move_duration_s, &report);
-    const bool close_enough =
-        s.code == StatusCode::kTimeout && report.final_position_error_m <= options.views.accept_position_m &&
-        report.final_rotation_error_rad <= options.views.accept_rotation_deg * M_PI / 180.0;
-    if (!s.ok() && !close_enough) {
-      warnings.push_back("view " + std::to_string(k) + " skipped: " + s.message());
-      // Back to the start joints (a joint-space move cannot get stuck at a
-      // task-space singularity or limit) before the next view.
-      RobotState now;
-      if (robot.read_state(now).ok() && now.joints.q.size() == start.joints.q.size()) {
-        const Status back = robot.follow_joint_trajectory(
-            {{0.0, now.joints.q}, {options.views.move_duration_s, start.joints.q}});
-        if (!back.ok()) warnings.push_back("could not return to the start joints: " + back.message());
+    if (options.kinematics) {
+      // Rolls by IK: the reachable one nearest the current joints.
+      IkOptions ik;
+      ik.random_seeds = 2;
+      ik.position_tolerance_m = 0.002;
+      ik.rotation_tolerance_rad = 0.01;
+      double best_cost = 1e9;
+      Eigen::VectorXd q_goal;
+      for (int r = 0; r < options.roll_steps; ++r) {
+        const DualQuaternion roll = DualQuaternion::from_rotation(Eigen::Quaterniond(
+            Eigen::AngleAxisd(2.0 * M_PI * r / options.roll_steps, Eigen::Vector3d::UnitZ())));
+        const Eigen::Isometry3d X_BG = X_BW * (targets[k] * roll * X_CG).normalized().isometry();
+        const IkResult sol = solve_ik(*options.kinematics, X_BG, q_now, ik);
+        if (!sol.success) continue;
+        const double cost = (sol.q - q_now).cwiseAbs().maxCoeff();
+        if (cost < best_cost) {
+          best_cost = cost;
+          q_goal = sol.q;
+        }
       }
-      continue;
+      if (q_goal.size() == 0) {
+        warnings.push_back("view " + std::to_string(k) + " skipped: no camera roll (of " +
+                           std::to_string(options.roll_steps) + ") is reachable inside the joint limits");
+        continue;
+      }
+      // Joint-space move, slower for a long swing (<= 1 rad per move_duration_s).
+      const double duration = options.views.move_duration_s * std::max(1.0, best_cost);
+      RobotState now;
+      s_move = robot.read_state(now);
+      if (s_move.ok()) s_move = robot.follow_joint_trajectory({{0.0, now.joints.q}, {duration, q_goal}});
+      if (!s_move.ok()) {
+        warnings.push_back("view " + std::to_string(k) + " skipped: " + s_move.message());
+        continue;
+      }
+      q_now = q_goal;
+    } else {
+      // Any roll about the optical axis sees the same: take the one whose TCP
+      // orientation is closest to the start (keeps the wrist joints mid-range).
+      DualQuaternion X_WG_goal;
+      double best_angle = 1e9;
+      for (int r = 0; r < 36; ++r) {
+        const DualQuaternion roll = DualQuaternion::from_rotation(
+            Eigen::Quaterniond(Eigen::AngleAxisd(r * M_PI / 18.0, Eigen::Vector3d::UnitZ())));
+        const DualQuaternion candidate = (targets[k] * roll * X_CG).normalized();
+        const double angle = rotation_angle_between(candidate, start.X_WG);
+        if (angle < best_angle) {
+          best_angle = angle;
+          X_WG_goal = candidate;
+        }
+      }
+      s_move = move_to_pose(robot, X_WG_goal, options.views.move_duration_s, &report);
+      const bool close_enough =
+          s_move.code == StatusCode::kTimeout && report.final_position_error_m <= options.views.accept_position_m &&
+          report.final_rotation_error_rad <= options.views.accept_rotation_deg * M_PI / 180.0;
+      if (!s_move.ok() && !close_enough) {
+        warnings.push_back("view " + std::to_string(k) + " skipped: " + s_move.message());
+        // Back to the start joints (a joint-space move cannot get stuck at a
+        // task-space singularity or limit) before the next view.
+        RobotState now;
+        if (robot.read_state(now).ok() && now.joints.q.size() == start.joints.q.size()) {
+          const Status back = robot.follow_joint_trajectory(
+              {{0.0, now.joints.q}, {options.views.move_duration_s, start.joints.q}});
+          if (!back.ok()) warnings.push_back("could not return to the start joints: " + back.message());
+        }
+        continue;
+      }
     }
     if (options.views.settle_s > 0) robot.wait(options.views.settle_s);
     DepthImage image;

@@ -33,16 +33,19 @@
 // frame (depth_image.h), O an object's pose frame (below). Units: metres.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "gift/core/dual_quaternion.h"
 #include "gift/mesh/triangle_mesh.h"
 #include "gift/robot/depth_image.h"
 #include "gift/robot/robot_interface.h"
+#include "gift/robot/urdf_kinematics.h"
 
 namespace gift {
 
@@ -76,8 +79,11 @@ struct SceneScan {
   double render_s = 0.0;  // wall time capturing the views (scan_scene: incl. moving to them)
   double process_s = 0.0; // wall time of process_views
   double process_cpu_s = 0.0;  // CPU time of process_views, all threads (load-independent-ish)
-  // Wall time of each step of process_views ("fuse", "outliers", "plane",
-  // "normals", "cluster", "mesh"), in order, for benchmarks.
+  // Wall time of each step of process_views ("fuse", "plane", "outliers",
+  // "normals", "cluster", "mesh"), in order, for benchmarks; then the mesh
+  // step's parts summed over the objects ("mesh.poisson_wait", "mesh.poisson",
+  // "mesh.repair", "mesh.trim", "mesh.unfold", "mesh.remesh": seconds on the
+  // meshing threads, so they add up to about threads x "mesh").
   std::vector<std::pair<std::string, double>> step_s;
 };
 
@@ -122,8 +128,25 @@ struct PerceptionOptions {
 
   // 6. Meshing.
   bool close_bottom = true;            // add table points under the footprint
-  double footprint_band_m = 0.012;     // points this low above the table give the footprint
-  int poisson_depth = 7;               // octree depth of the Poisson solve
+  // Points lower than table_clearance_m + this above the table give the
+  // footprint (its 2-D convex hull). 1 m = every point: the object's shadow
+  // on the table. The far side of an object is never seen from the robot's
+  // side (far-side views are out of the arm's reach: no camera roll has an
+  // IK solution), but its top is, so the shadow closes the bottom under the
+  // unseen side too and Poisson joins top and bottom there (clutter: chamfer
+  // p95 8.0 -> 3.8 mm; a 12 mm band closed only the seen half). Overhangs
+  // (a cup wider at its rim) get a bottom as wide as their shadow.
+  double footprint_band_m = 1.0;
+  // Octree depth of the Poisson solve: cells of 1.1 x the object's largest
+  // extent / 2^depth (~2.6 mm for a 15 cm bottle). 6 against 7: 40 % less
+  // CPU (Poisson and remeshing a 4x smaller surface), the same chamfer on
+  // the clutter scene (0.81 against 0.85 mm on the bottle).
+  int poisson_depth = 6;
+  int poisson_min_depth = 3;           // octree complete down to here (poisson_mesher.h)
+  // Poisson input thinned to one point per voxel (0 = all; cluster_mesher.h).
+  // 3 mm on clutter: process CPU 3.1 -> 2.2 s, but chamfer p95 3.2 -> 4.1 mm
+  // (cans_01 4.3 -> 6.4 mm): off by default, quality first.
+  double poisson_voxel_m = 0.0;
   double poisson_point_weight = 4.0;   // screening weight (0 = unscreened Poisson)
   double poisson_samples_per_node = 2.0;
   double trim_distance_m = 0.004;      // cut Poisson surface this far from the data, refill (0 = off)
@@ -166,6 +189,17 @@ struct ScanOptions {
   ViewPlanOptions views;
   PerceptionOptions perception;
   bool return_to_start = true;          // move back to the start pose after the scan
+  // Arm kinematics, chain base B -> TCP G (e.g. iiwa_link0 -> pg70_tcp; null
+  // = off). When given, each view's roll about the optical axis (any roll
+  // sees the same) is chosen by inverse kinematics inside the joint limits:
+  // of the roll_steps rolls, the reachable one nearest the current joints
+  // (max |dq|); the arm goes there by a joint-space move, and a view no roll
+  // reaches is skipped with a warning before any motion. Without: the roll
+  // whose TCP orientation is closest to the start, by a TCP screw motion
+  // (far-side views then often fail on a wrist joint limit).
+  std::shared_ptr<const UrdfKinematics> kinematics;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  // the chain's base in W
+  int roll_steps = 24;                  // rolls tried per view, 360 / roll_steps deg apart
 };
 
 // Camera poses X_WC of the planned views (optical frame: z towards the

@@ -1,5 +1,6 @@
 #include "sim/perception/scene_loader.h"
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -49,6 +50,15 @@ ModelPtr load_scene(const std::string& path, const std::string& objects_dir) {
     }
     throw;
   }
+}
+
+std::shared_ptr<const gift::UrdfKinematics> bench_arm_kinematics(const std::string& scene_path) {
+  const std::filesystem::path urdf =
+      std::filesystem::path(scene_path).parent_path() / ".." / "models" / "iiwa14_pg70.urdf";
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(urdf, ec)) return nullptr;
+  return std::make_shared<const gift::UrdfKinematics>(
+      gift::UrdfKinematics::from_file(urdf.string(), "iiwa_link0", "pg70_tcp"));
 }
 
 }  // namespace sim

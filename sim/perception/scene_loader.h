@@ -10,7 +10,10 @@
 // the main file).
 #pragma once
 
+#include <memory>
 #include <string>
+
+#include "gift/robot/urdf_kinematics.h"
 
 #include "sim/world/mjcf_model.h"
 
@@ -31,5 +34,12 @@ std::string substitute_objects_dir(const std::string& xml, const std::string& ob
 // Throws gift::InputError (with MuJoCo's text) when the scene or a mesh is
 // missing; when objects_dir lacks a mesh the hint says how to generate it.
 ModelPtr load_scene(const std::string& path, const std::string& objects_dir);
+
+// The bench arm's kinematics for planning without MuJoCo (scan_scene's view
+// rolls by IK): models/iiwa14_pg70.urdf beside the scene's directory
+// (<scene dir>/../models, as for imitation), chain iiwa_link0 -> pg70_tcp,
+// whose base is the world origin in every bench scene. Null when that file
+// does not exist (a scene elsewhere: the caller goes without IK).
+std::shared_ptr<const gift::UrdfKinematics> bench_arm_kinematics(const std::string& scene_path);
 
 }  // namespace sim

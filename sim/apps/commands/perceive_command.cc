@@ -50,10 +50,14 @@ struct PerceiveArgs {
   std::vector<double> azimuths_deg, elevations_deg;
   int vertices = 2200;
   double voxel_m = 0.002;
-  int poisson_depth = 7;
+  int poisson_depth = gift::PerceptionOptions{}.poisson_depth;
+  int poisson_min_depth = gift::PerceptionOptions{}.poisson_min_depth;
+  double poisson_voxel_m = gift::PerceptionOptions{}.poisson_voxel_m;
+  double footprint_band_m = gift::PerceptionOptions{}.footprint_band_m;
   int threads = 2;
   double settle_s = 0.0;
   bool hold_objects = true;
+  std::string view_ik = "on";
   bool views_given = false;
   bool noise_given = false, seed_given = false;
   sim::BackendArgs backend;
@@ -110,8 +114,18 @@ void run_perceive(const PerceiveArgs& args) {
   scan_options.perception.target_vertices = args.vertices;
   scan_options.perception.voxel_m = args.voxel_m;
   scan_options.perception.poisson_depth = args.poisson_depth;
+  scan_options.perception.poisson_min_depth = args.poisson_min_depth;
+  scan_options.perception.poisson_voxel_m = args.poisson_voxel_m;
+  scan_options.perception.footprint_band_m = args.footprint_band_m;
   scan_options.perception.threads = args.threads;
   gift::plan_views(scan_options.views);  // checks the view options before any work
+  if (args.view_ik != "on" && args.view_ik != "off")
+    throw gift::InputError("--view-ik '" + args.view_ik + "'", "must be on or off");
+  if (args.view_ik == "on") {
+    scan_options.kinematics = sim::bench_arm_kinematics(args.scene);
+    if (!scan_options.kinematics)
+      note("perceive: no models/iiwa14_pg70.urdf beside the scene: view rolls without IK (--view-ik off)");
+  }
 
   const auto t_total = std::chrono::steady_clock::now();
   note("perceive: loading " + args.scene);
@@ -361,10 +375,21 @@ void add_perceive_command(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--voxel", args->voxel_m, "fusion voxel edge (m)")->capture_default_str();
   cmd->add_option("--poisson-depth", args->poisson_depth, "Poisson octree depth")->capture_default_str();
+  cmd->add_option("--poisson-min-depth", args->poisson_min_depth, "depth the Poisson octree is complete to")
+      ->capture_default_str();
+  cmd->add_option("--poisson-voxel", args->poisson_voxel_m, "Poisson input thinned to one point per voxel (m; 0 = all)")
+      ->capture_default_str();
+  cmd->add_option("--footprint-band", args->footprint_band_m,
+                  "points this high above the table clearance (m) give the footprint the bottom is closed under")
+      ->capture_default_str();
   cmd->add_option("--settle", args->settle_s, "robot time (s) the scene settles before the scan")
       ->capture_default_str();
   cmd->add_option("--hold-objects", args->hold_objects,
                   "hold the free objects still during the scan (true|false)")
+      ->capture_default_str();
+  cmd->add_option("--view-ik", args->view_ik,
+                  "choose each view's camera roll by the arm's IK (models/iiwa14_pg70.urdf beside the scene) "
+                  "and move there in joint space (on|off; off: the roll nearest the start, TCP motion)")
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "objects meshed in parallel")->capture_default_str();
   sim::add_backend_options(cmd, args->backend);
