@@ -11,6 +11,7 @@
 #include "sim/perception/object_reconstruction.h"
 #include "sim/perception/oracle_scan.h"
 #include "sim/perception/scan_evaluation.h"
+#include "sim/perception/scene_loader.h"
 #include "sim/world/mjcf_model.h"
 
 namespace {
@@ -61,6 +62,46 @@ TEST(ScanScene, UnreachableViewsAreSkippedWithAWarning) {
 }
 
 
+
+// Rolls by IK: a far-side view (azimuth 0, beyond the objects: the wrist
+// would have to reach ~0.87 m from the shoulder) is skipped before any motion
+// with a clear reason; views on the robot's side are reached by joint moves
+// and give the block as well as the TCP-motion scan does.
+TEST(ScanScene, IkRollsSkipFarSideViewsBeforeMovingAndReachTheOthers) {
+  const sim::ModelPtr model = sim::load_mjcf_file(source("scenes/table.xml"));
+  sim::MujocoRobotOptions options;
+  options.camera_options.width = 320;
+  options.camera_options.height = 240;
+  sim::MujocoRobot robot(model, options);
+  ASSERT_TRUE(robot.start().ok());
+  gift::ScanOptions scan_options;
+  scan_options.kinematics = sim::bench_arm_kinematics(source("scenes/table.xml"));
+  ASSERT_TRUE(scan_options.kinematics);
+  scan_options.views.azimuths_deg = {0, 90, 135, 270};
+  scan_options.views.look_at_W = {0.5, 0.08, 0.05};
+  gift::RobotState before;
+  ASSERT_TRUE(robot.read_state(before).ok());
+  const gift::SceneScan scan = gift::scan_scene(robot, scan_options);
+  int no_roll = 0, skipped = 0;
+  for (const std::string& w : scan.warnings) {
+    skipped += w.find("skipped") != std::string::npos;
+    no_roll += w.find("view 0 skipped: no camera roll") != std::string::npos;
+  }
+  EXPECT_EQ(no_roll, 1);
+  EXPECT_EQ(skipped, 1);
+  EXPECT_EQ(scan.views_used, 4);  // start + 3 reached
+  ASSERT_EQ(scan.objects.size(), 1u) << (scan.warnings.empty() ? "" : scan.warnings.front());
+  mj_forward(model.get(), robot.data());
+  const sim::ScanEvaluation ev = sim::evaluate_scan(scan, sim::oracle_scan(model.get(), robot.data()));
+  EXPECT_EQ(ev.objects_matched, 1);
+  EXPECT_LT(ev.chamfer_mean_m, 0.002);
+  EXPECT_LT(ev.chamfer_p95_m, 0.005);
+  gift::RobotState after;
+  ASSERT_TRUE(robot.read_state(after).ok());
+  EXPECT_LT((after.X_WG.translation() - before.X_WG.translation()).norm(), 0.003);  // back at the start
+  // A scene away from the bench's models/ directory: no kinematics (the caller scans without IK).
+  EXPECT_FALSE(sim::bench_arm_kinematics("/nonexistent/scenes/x.xml"));
+}
 
 TEST(ReconstructFromRenders, ACategoryObjectComesBackInItsOwnFrame) {
   // The cube box of the distractors (60 mm), alone on the table, turned 0.4 rad.
