@@ -109,35 +109,49 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
         N_in.col(Eigen::Index(k)) = N.col(keep[k]);
       }
     }
-    double wait_s = 0.0;
-    TriangleMesh raw = poisson_surface(P_in, N_in, options.poisson, &wait_s);
-    out.stage_s.emplace_back("poisson_wait", wait_s);
-    if (raw.num_faces() == 0) {
-      out.notes.push_back("failed: Poisson produced no surface");
-      return out;
-    }
-    out.notes.push_back("Poisson: " + std::to_string(P_in.cols()) + " of " + std::to_string(P.cols()) + " points -> " + std::to_string(raw.num_vertices()) +
-                        " vertices" + took("poisson"));
-    out.stage_s.back().second -= wait_s;  // the reconstruction itself
     RepairOptions repair;
     repair.keep_largest_component = true;
     repair.fill_holes_max_edges = 200;
-    RepairResult repaired = repair_mesh(raw, repair);
-    TriangleMesh mesh = std::move(repaired.mesh);
-    out.notes.push_back("repaired" + took("repair"));
-    if (options.trim_distance_m > 0) {
-      // Where the data do not support the surface (Poisson closing an open
-      // cloud far from any point), cut it and let the hole filling close it.
-      const PointTree tree(P);
-      std::vector<char> far(size_t(mesh.num_vertices()), 0);
+    const PointTree tree(P);
+    TriangleMesh mesh;
+    std::vector<char> far;
+    int n_far = 0;
+    // Poisson, repaired, and its vertices farther than trim_distance_m from
+    // every point; a surface mostly that far (a thin object the octree does
+    // not resolve) is redone one depth finer, up to poisson_max_depth.
+    for (PoissonOptions po = options.poisson;; ++po.depth) {
+      double wait_s = 0.0;
+      TriangleMesh raw = poisson_surface(P_in, N_in, po, &wait_s);
+      out.stage_s.emplace_back("poisson_wait", wait_s);
+      if (raw.num_faces() == 0) {
+        out.notes.push_back("failed: Poisson produced no surface");
+        return out;
+      }
+      out.notes.push_back("Poisson (depth " + std::to_string(po.depth) + "): " + std::to_string(P_in.cols()) + " of " +
+                          std::to_string(P.cols()) + " points -> " + std::to_string(raw.num_vertices()) + " vertices" +
+                          took("poisson"));
+      out.stage_s.back().second -= wait_s;  // the reconstruction itself
+      RepairResult repaired = repair_mesh(raw, repair);
+      mesh = std::move(repaired.mesh);
+      out.notes.push_back("repaired" + took("repair"));
+      if (!(options.trim_distance_m > 0)) break;
+      far.assign(size_t(mesh.num_vertices()), 0);
+      n_far = 0;
       std::vector<int> idx;
       std::vector<double> d2;
-      int n_far = 0;
       for (int v = 0; v < mesh.num_vertices(); ++v) {
         tree.nearest(mesh.V.row(v).transpose(), 1, idx, d2);
         far[size_t(v)] = d2.empty() || d2[0] > options.trim_distance_m * options.trim_distance_m;
         n_far += far[size_t(v)];
       }
+      const bool rejected = n_far > 0 && n_far > options.trim_max_fraction * mesh.num_vertices();
+      if (!rejected || po.depth >= options.poisson_max_depth ||
+          n_far <= options.retry_far_fraction * mesh.num_vertices())
+        break;
+      out.notes.push_back(std::to_string(n_far) + " of " + std::to_string(mesh.num_vertices()) +
+                          " vertices far from the data: one depth finer");
+    }
+    if (options.trim_distance_m > 0) {
       // Only a modest cut is refilled (hole filling over most of a surface
       // gives meshes the remesher cannot handle); otherwise keep Poisson's.
       if (n_far > 0 && n_far > options.trim_max_fraction * mesh.num_vertices()) {

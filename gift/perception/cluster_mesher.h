@@ -30,6 +30,15 @@ struct ClusterMeshOptions {
   // fairing) and the result kept if it is closed; 0 = no trimming.
   double trim_distance_m = 0.004;
   double trim_max_fraction = 0.3;   // trim only if at most this fraction of vertices is cut
+  // A Poisson surface with more than retry_far_fraction of its vertices far
+  // from the data (Poisson missed the object: a lying 10 mm marker is 4
+  // cells across at depth 6, and all 111 vertices of what came out were
+  // far) is redone one octree depth finer, up to poisson_max_depth, before
+  // the convex hull is taken instead (<= poisson.depth = no retry). A
+  // surface only partly far (47 % on the half-seen standing marker of
+  // clutter.xml: its unseen half) is not retried: finer depths gave the same.
+  int poisson_max_depth = 8;
+  double retry_far_fraction = 0.6;
   int target_vertices = 2200;       // 0 = keep the repaired Poisson mesh
 };
 

@@ -61,6 +61,7 @@ void check_options(const PerceptionOptions& o) {
     throw InputError("perception option target_vertices", "must be 0 (keep) or >= 12");
   if (o.poisson_depth < 4 || o.poisson_depth > 12)
     throw InputError("perception option poisson_depth", "must be in [4, 12]");
+  if (o.poisson_max_depth > 12) throw InputError("perception option poisson_max_depth", "must be <= 12");
   if (o.poisson_min_depth < 1 || o.poisson_min_depth > o.poisson_depth)
     throw InputError("perception option poisson_min_depth", "must be in [1, poisson_depth]");
   if (!(o.poisson_voxel_m >= 0) || !std::isfinite(o.poisson_voxel_m))
@@ -260,6 +261,7 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   mo.bottom_spacing_m = o.voxel_m;
   mo.poisson.depth = o.poisson_depth;
   mo.poisson.min_depth = o.poisson_min_depth;
+  mo.poisson_max_depth = o.poisson_max_depth;
   mo.poisson_voxel_m = o.poisson_voxel_m;
   mo.poisson.point_weight = o.poisson_point_weight;
   mo.poisson.samples_per_node = o.poisson_samples_per_node;

@@ -143,6 +143,7 @@ struct PerceptionOptions {
   // the clutter scene (0.81 against 0.85 mm on the bottle).
   int poisson_depth = 6;
   int poisson_min_depth = 3;           // octree complete down to here (poisson_mesher.h)
+  int poisson_max_depth = 8;           // finer retries of a surface far from the data (cluster_mesher.h)
   // Poisson input thinned to one point per voxel (0 = all; cluster_mesher.h).
   // 3 mm on clutter: process CPU 3.1 -> 2.2 s, but chamfer p95 3.2 -> 4.1 mm
   // (cans_01 4.3 -> 6.4 mm): off by default, quality first.

@@ -52,6 +52,7 @@ struct PerceiveArgs {
   double voxel_m = 0.002;
   int poisson_depth = gift::PerceptionOptions{}.poisson_depth;
   int poisson_min_depth = gift::PerceptionOptions{}.poisson_min_depth;
+  int poisson_max_depth = gift::PerceptionOptions{}.poisson_max_depth;
   double poisson_voxel_m = gift::PerceptionOptions{}.poisson_voxel_m;
   double footprint_band_m = gift::PerceptionOptions{}.footprint_band_m;
   int threads = 2;
@@ -115,6 +116,7 @@ void run_perceive(const PerceiveArgs& args) {
   scan_options.perception.voxel_m = args.voxel_m;
   scan_options.perception.poisson_depth = args.poisson_depth;
   scan_options.perception.poisson_min_depth = args.poisson_min_depth;
+  scan_options.perception.poisson_max_depth = args.poisson_max_depth;
   scan_options.perception.poisson_voxel_m = args.poisson_voxel_m;
   scan_options.perception.footprint_band_m = args.footprint_band_m;
   scan_options.perception.threads = args.threads;
@@ -376,6 +378,9 @@ void add_perceive_command(CLI::App& root) {
   cmd->add_option("--voxel", args->voxel_m, "fusion voxel edge (m)")->capture_default_str();
   cmd->add_option("--poisson-depth", args->poisson_depth, "Poisson octree depth")->capture_default_str();
   cmd->add_option("--poisson-min-depth", args->poisson_min_depth, "depth the Poisson octree is complete to")
+      ->capture_default_str();
+  cmd->add_option("--poisson-max-depth", args->poisson_max_depth,
+                  "a Poisson surface mostly far from the data is redone one depth finer, up to this (then: convex hull)")
       ->capture_default_str();
   cmd->add_option("--poisson-voxel", args->poisson_voxel_m, "Poisson input thinned to one point per voxel (m; 0 = all)")
       ->capture_default_str();
