@@ -326,6 +326,8 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
         views_cut += n_border >= 3;
       }
     }
+    obj.views_seeing = views_seeing;
+    obj.views_cut = views_cut;
     if (views_seeing > 0 && views_cut == views_seeing) {
       obj.cut_by_border = true;
       obj.warnings.push_back("cut by the image border in every view that sees it (" +
@@ -381,6 +383,8 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   if (options.roll_steps < 1) throw InputError("scan roll_steps", "must be >= 1");
   const Eigen::Isometry3d X_BW = options.X_WB.inverse();
   Eigen::VectorXd q_now = start.joints.q;  // joints at the last reached view (IK seed)
+  // Moves to each target and captures; skipped views say why (named "<what> k").
+  auto visit = [&](const std::vector<DualQuaternion>& targets, const std::string& what) {
   for (size_t k = 0; k < targets.size(); ++k) {
     Status s_move;
     TrackingReport report;
@@ -405,7 +409,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
         }
       }
       if (q_goal.size() == 0) {
-        warnings.push_back("view " + std::to_string(k) + " skipped: no camera roll (of " +
+        warnings.push_back(what + " " + std::to_string(k) + " skipped: no camera roll (of " +
                            std::to_string(options.roll_steps) + ") is reachable inside the joint limits");
         continue;
       }
@@ -415,7 +419,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
       s_move = robot.read_state(now);
       if (s_move.ok()) s_move = robot.follow_joint_trajectory({{0.0, now.joints.q}, {duration, q_goal}});
       if (!s_move.ok()) {
-        warnings.push_back("view " + std::to_string(k) + " skipped: " + s_move.message());
+        warnings.push_back(what + " " + std::to_string(k) + " skipped: " + s_move.message());
         continue;
       }
       q_now = q_goal;
@@ -439,7 +443,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
           s_move.code == StatusCode::kTimeout && report.final_position_error_m <= options.views.accept_position_m &&
           report.final_rotation_error_rad <= options.views.accept_rotation_deg * M_PI / 180.0;
       if (!s_move.ok() && !close_enough) {
-        warnings.push_back("view " + std::to_string(k) + " skipped: " + s_move.message());
+        warnings.push_back(what + " " + std::to_string(k) + " skipped: " + s_move.message());
         // Back to the start joints (a joint-space move cannot get stuck at a
         // task-space singularity or limit) before the next view.
         RobotState now;
@@ -455,11 +459,13 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
     DepthImage image;
     s = robot.capture_depth(image);
     if (!s.ok()) {
-      warnings.push_back("view " + std::to_string(k) + " capture failed: " + s.message());
+      warnings.push_back(what + " " + std::to_string(k) + " capture failed: " + s.message());
       continue;
     }
     images.push_back(std::move(image));
   }
+  };
+  visit(targets, "view");
   if (options.return_to_start) {
     RobotState now;
     s = robot.read_state(now);
@@ -467,8 +473,58 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
       s = robot.follow_joint_trajectory({{0.0, now.joints.q}, {options.views.move_duration_s, start.joints.q}});
     if (!s.ok()) warnings.push_back("could not return to the start pose: " + s.message());
   }
-  const double render_s = seconds_since(t0);
+  double render_s = seconds_since(t0);
   SceneScan scan = process_views(images, options.perception);
+  // Objects cut by the image border (a tall bottle): look again at each
+  // from farther away, aimed at its middle, so all of it fits in the image
+  // (its bounding sphere inside the narrower field of view), then process
+  // every view together.
+  std::vector<DualQuaternion> more;
+  std::string rescanned;
+  int cut_seen = 0;
+  for (const PerceivedObject& o : scan.objects) {
+    const bool mostly_cut = o.views_cut >= 2 && 2 * o.views_cut >= o.views_seeing;
+    if (!mostly_cut || cut_seen >= options.rescan_cut_objects) continue;
+    ++cut_seen;
+    const Eigen::Vector3d lo = o.points_W.rowwise().minCoeff(), hi = o.points_W.rowwise().maxCoeff();
+    const double table_z = scan.table_plane_W.head<3>().norm() > 0.5 ? -scan.table_plane_W[3] : lo.z();
+    const Eigen::Vector3d centre(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.5 * (table_z + hi.z()));
+    const double sphere_m = 0.5 * (hi - Eigen::Vector3d(lo.x(), lo.y(), table_z)).norm() + options.rescan_margin_m;
+    const CameraIntrinsics& in = first.intrinsics;
+    const double half_fov = std::min(std::atan(0.5 * in.height / in.fy), std::atan(0.5 * in.width / in.fx));
+    ViewPlanOptions again = options.views;
+    again.look_at_W = centre;
+    again.radius_m = std::max(options.views.radius_m, sphere_m / std::sin(half_fov));
+    const std::vector<DualQuaternion> t = plan_views(again);
+    more.insert(more.end(), t.begin(), t.end());
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s%s (%.0f mm tall; %zu views at %.2f m)", rescanned.empty() ? "" : ", ",
+                  o.label.c_str(), 1000 * (hi.z() - table_z), t.size(), again.radius_m);
+    rescanned += buf;
+  }
+  if (!more.empty()) {
+    const double first_process_s = scan.process_s, first_cpu_s = scan.process_cpu_s;
+    const size_t before = images.size();
+    const auto t1 = Clock::now();
+    RobotState now;
+    if (robot.read_state(now).ok()) q_now = now.joints.q;
+    visit(more, "rescan view");
+    if (options.return_to_start) {
+      RobotState at;
+      s = robot.read_state(at);
+      if (s.ok() && at.joints.q.size() == start.joints.q.size())
+        s = robot.follow_joint_trajectory({{0.0, at.joints.q}, {options.views.move_duration_s, start.joints.q}});
+      if (!s.ok()) warnings.push_back("could not return to the start pose: " + s.message());
+    }
+    render_s += seconds_since(t1);
+    warnings.push_back("cut by the image border in most views, looked at again: " + rescanned + "; " +
+                       std::to_string(images.size() - before) + " views captured");
+    if (images.size() > before) {
+      scan = process_views(images, options.perception);
+      scan.process_s += first_process_s;  // both passes are the pipeline's time
+      scan.process_cpu_s += first_cpu_s;
+    }
+  }
   scan.render_s = render_s;
   scan.warnings.insert(scan.warnings.begin(), warnings.begin(), warnings.end());
   return scan;

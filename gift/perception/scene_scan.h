@@ -65,6 +65,8 @@ struct PerceivedObject {
   // in every view that sees it: its far side is a guess"). Empty when fine.
   std::vector<std::string> warnings;
   bool cut_by_border = false;        // touches the image border in every view that sees it
+  int views_seeing = 0;              // views with >= 2 % of its points (and >= 10)
+  int views_cut = 0;                 // ... of which its points touch the image border (>= 3 points)
   std::vector<std::string> notes;    // how the mesh was made (steps, sizes, seconds)
 };
 
@@ -201,6 +203,15 @@ struct ScanOptions {
   std::shared_ptr<const UrdfKinematics> kinematics;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  // the chain's base in W
   int roll_steps = 24;                  // rolls tried per view, 360 / roll_steps deg apart
+  // Objects cut by the image border in at least half of the views that see
+  // them, and in two or more (a wine bottle taller than the image at radius_m:
+  // only the view from above sees all of it) are looked at again: the same azimuths and
+  // elevations, aimed at the object's middle, from the distance at which its
+  // bounding sphere (+ rescan_margin_m) fits the narrower field of view;
+  // then all views are processed together (process_s counts both passes).
+  // At most this many objects (0 = off).
+  int rescan_cut_objects = 2;
+  double rescan_margin_m = 0.02;
 };
 
 // Camera poses X_WC of the planned views (optical frame: z towards the

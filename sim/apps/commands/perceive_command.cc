@@ -287,6 +287,8 @@ void run_perceive(const PerceiveArgs& args) {
                           {"X_WO", {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}},
                           {"size_m", {o.size_m.x(), o.size_m.y(), o.size_m.z()}},
                           {"cut_by_border", o.cut_by_border},
+                          {"views_seeing", o.views_seeing},
+                          {"views_cut", o.views_cut},
                           {"warnings", o.warnings}};
       for (const sim::MatchedObject& m : ev.matches) {
         if (m.detected != int(i)) continue;

@@ -122,4 +122,40 @@ TEST(ReconstructFromRenders, ACategoryObjectComesBackInItsOwnFrame) {
   EXPECT_LT(d.mean(), 0.003);
 }
 
+// The wine bottle (30 cm) is taller than the image at the views' 0.4 m: cut
+// by the border in most views, it is looked at again from farther away and
+// comes back at its full height, close to its clean mesh.
+TEST(ReconstructFromRenders, ATallBottleCutByTheImageIsLookedAtAgainWhole) {
+  const std::vector<gift::GeneratedObject> bottles = gift::generate_category(gift::ObjectCategory::kBottles);
+  const gift::GeneratedObject* wine = nullptr;
+  for (const auto& o : bottles)
+    if (o.name == "bottles_demo") wine = &o;
+  ASSERT_NE(wine, nullptr);
+  const double true_height = wine->mesh.V.col(2).maxCoeff() - wine->mesh.V.col(2).minCoeff();
+  ASSERT_GT(true_height, 0.25);
+  sim::ObjectReconstructionOptions options;
+  options.robot.camera_options.width = 320;
+  options.robot.camera_options.height = 240;
+  sim::ObjectReconstruction once;
+  {
+    sim::ObjectReconstructionOptions no_rescan = options;
+    no_rescan.scan.rescan_cut_objects = 0;
+    once = sim::reconstruct_from_renders(*wine, no_rescan);
+  }
+  const sim::ObjectReconstruction r = sim::reconstruct_from_renders(*wine, options);
+  ASSERT_TRUE(r.ok()) << (r.scan.warnings.empty() ? "" : r.scan.warnings.back());
+  int looked_again = 0;
+  for (const std::string& w : r.scan.warnings) looked_again += w.find("looked at again") != std::string::npos;
+  EXPECT_EQ(looked_again, 1);
+  EXPECT_GT(r.scan.views_used, once.scan.views_used);
+  const double height = r.mesh_O.V.col(2).maxCoeff() - r.mesh_O.V.col(2).minCoeff();
+  EXPECT_NEAR(height, true_height, 0.01);
+  const Eigen::VectorXd d = gift::symmetric_surface_distances(r.mesh_O, wine->mesh, 3000);
+  EXPECT_LT(d.mean(), 0.002);
+  if (once.ok()) {  // the single pass lost the top
+    const double height_once = once.mesh_O.V.col(2).maxCoeff() - once.mesh_O.V.col(2).minCoeff();
+    EXPECT_LT(height_once, height - 0.01);
+  }
+}
+
 }  // namespace
