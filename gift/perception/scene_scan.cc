@@ -527,6 +527,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   }
   scan.render_s = render_s;
   scan.warnings.insert(scan.warnings.begin(), warnings.begin(), warnings.end());
+  if (options.keep_views) scan.views = std::move(images);
   return scan;
 }
 

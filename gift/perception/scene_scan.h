@@ -87,6 +87,9 @@ struct SceneScan {
   // "mesh.repair", "mesh.trim", "mesh.unfold", "mesh.remesh": seconds on the
   // meshing threads, so they add up to about threads x "mesh").
   std::vector<std::pair<std::string, double>> step_s;
+  // The captured views (scan_scene with ScanOptions::keep_views only; else
+  // empty): to re-run process_views on the same frames (benchmarks).
+  std::vector<DepthImage> views;
 };
 
 struct PerceptionOptions {
@@ -212,6 +215,7 @@ struct ScanOptions {
   // At most this many objects (0 = off).
   int rescan_cut_objects = 2;
   double rescan_margin_m = 0.02;
+  bool keep_views = false;              // return the captured images in SceneScan::views
 };
 
 // Camera poses X_WC of the planned views (optical frame: z towards the

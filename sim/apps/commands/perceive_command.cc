@@ -3,6 +3,7 @@
 // Renders wrist-camera views in the MuJoCo world, runs the perception
 // pipeline (gift/perception/scene_scan.h), writes one mesh per detected
 // object and scores them against the model's true geometry.
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cmath>
@@ -59,6 +60,7 @@ struct PerceiveArgs {
   double settle_s = 0.0;
   bool hold_objects = true;
   std::string view_ik = "on";
+  int repeat = 1;
   bool views_given = false;
   bool noise_given = false, seed_given = false;
   sim::BackendArgs backend;
@@ -211,9 +213,37 @@ void run_perceive(const PerceiveArgs& args) {
   } else {
     note("perceive: scanning with " + std::to_string(args.views) + " views" +
          (args.no_start_view ? "" : " + the start view") + ", noise " + args.noise);
+    if (args.repeat < 1) throw gift::InputError("--repeat " + std::to_string(args.repeat), "must be >= 1");
+    scan_options.keep_views = args.repeat > 1;
     scan = gift::scan_scene(robot, scan_options);
   }
   const double total_s = seconds_since(t_total);
+  // --repeat N: process_views N - 1 more times on the same frames; medians
+  // of the pipeline's own time per step (a benchmark, printed, never judged).
+  if (args.repeat > 1 && !scan.views.empty()) {
+    std::vector<gift::SceneScan> runs;
+    for (int r = 1; r < args.repeat; ++r) runs.push_back(gift::process_views(scan.views, scan_options.perception));
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+    };
+    std::vector<double> wall{scan.process_s}, cpu{scan.process_cpu_s};
+    for (const auto& r : runs) wall.push_back(r.process_s), cpu.push_back(r.process_cpu_s);
+    std::string steps;
+    char buf[96];
+    for (const auto& [name, unused] : runs.front().step_s) {
+      std::vector<double> v;
+      for (const auto& r : runs)
+        for (const auto& [n, sec] : r.step_s)
+          if (n == name) v.push_back(sec);
+      std::snprintf(buf, sizeof buf, " %s %.3f", name.c_str(), median(v));
+      steps += buf;
+    }
+    std::snprintf(buf, sizeof buf, "perceive: --repeat %d: process_s median %.3f, process_cpu_s median %.3f;",
+                  args.repeat, median(wall), median(cpu));
+    note(buf + std::string(" steps (median of the repeats, s):") + steps);
+    scan.views.clear();
+  }
   for (const std::string& w : scan.warnings) note("perceive: warning: " + w);
   {
     std::string steps = "perceive: process steps (s):";
@@ -397,6 +427,9 @@ void add_perceive_command(CLI::App& root) {
   cmd->add_option("--view-ik", args->view_ik,
                   "choose each view's camera roll by the arm's IK (models/iiwa14_pg70.urdf beside the scene) "
                   "and move there in joint space (on|off; off: the roll nearest the start, TCP motion)")
+      ->capture_default_str();
+  cmd->add_option("--repeat", args->repeat,
+                  "benchmark: run the processing N times on the captured frames, print medians (stderr)")
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "objects meshed in parallel")->capture_default_str();
   sim::add_backend_options(cmd, args->backend);
