@@ -61,6 +61,7 @@ struct PerceiveArgs {
   bool hold_objects = true;
   std::string view_ik = "on";
   int repeat = 1;
+  int rescan_cut = gift::ScanOptions{}.rescan_cut_objects;
   bool views_given = false;
   bool noise_given = false, seed_given = false;
   sim::BackendArgs backend;
@@ -123,6 +124,8 @@ void run_perceive(const PerceiveArgs& args) {
   scan_options.perception.footprint_band_m = args.footprint_band_m;
   scan_options.perception.threads = args.threads;
   gift::plan_views(scan_options.views);  // checks the view options before any work
+  if (args.rescan_cut < 0) throw gift::InputError("--rescan-cut " + std::to_string(args.rescan_cut), "must be >= 0");
+  scan_options.rescan_cut_objects = args.rescan_cut;
   if (args.view_ik != "on" && args.view_ik != "off")
     throw gift::InputError("--view-ik '" + args.view_ik + "'", "must be on or off");
   if (args.view_ik == "on") {
@@ -427,6 +430,9 @@ void add_perceive_command(CLI::App& root) {
   cmd->add_option("--view-ik", args->view_ik,
                   "choose each view's camera roll by the arm's IK (models/iiwa14_pg70.urdf beside the scene) "
                   "and move there in joint space (on|off; off: the roll nearest the start, TCP motion)")
+      ->capture_default_str();
+  cmd->add_option("--rescan-cut", args->rescan_cut,
+                  "objects cut by the image border in most views looked at again from farther away (at most N; 0 = off)")
       ->capture_default_str();
   cmd->add_option("--repeat", args->repeat,
                   "benchmark: run the processing N times on the captured frames, print medians (stderr)")
