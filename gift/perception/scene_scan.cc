@@ -15,6 +15,8 @@
 #include "gift/perception/cluster_mesher.h"
 #include "gift/perception/dbscan.h"
 #include "gift/perception/object_frame.h"
+#include "gift/perception/point_tree.h"
+#include "gift/mesh/mesh_geometry.h"
 #include "gift/perception/view_fusion.h"
 #include "gift/grasp/reachability.h"
 #include "gift/robot/move_to.h"
@@ -66,6 +68,8 @@ void check_options(const PerceptionOptions& o) {
     throw InputError("perception option poisson_min_depth", "must be in [1, poisson_depth]");
   if (!(o.poisson_voxel_m >= 0) || !std::isfinite(o.poisson_voxel_m))
     throw InputError("perception option poisson_voxel_m", "must be >= 0 and finite (0 = every point)");
+  if (!(o.complete_min_distance_m > 0) || !std::isfinite(o.complete_min_distance_m))
+    throw InputError("perception option complete_min_distance_m", "must be positive and finite");
   if (!(o.table_normal_hint_W.norm() > 0)) throw InputError("perception option table_normal_hint_W", "must be non-zero");
 }
 
@@ -308,6 +312,30 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
     obj.notes = meshes[i].notes;
     obj.points_W = select(object_points, c.index);
     obj.normals_W = select(object_normals, c.index);
+    obj.measured_points = int(obj.points_W.cols());
+    if (o.complete_cloud) {
+      // Mesh vertices away from every measured point: the unseen surface.
+      const PointTree tree(obj.points_W);
+      const Eigen::MatrixX3d vn = vertex_normals(obj.mesh_W);  // nV x 3
+      std::vector<int> add, idx;
+      std::vector<double> d2;
+      for (int v = 0; v < obj.mesh_W.num_vertices(); ++v) {
+        tree.nearest(obj.mesh_W.V.row(v).transpose(), 1, idx, d2);
+        if (vn.row(v).squaredNorm() > 0.5 &&
+            (d2.empty() || d2[0] > o.complete_min_distance_m * o.complete_min_distance_m))
+          add.push_back(v);
+      }
+      const Eigen::Index n0 = obj.points_W.cols(), n = n0 + Eigen::Index(add.size());
+      obj.points_W.conservativeResize(3, n);
+      obj.normals_W.conservativeResize(3, n);
+      for (size_t k = 0; k < add.size(); ++k) {
+        obj.points_W.col(n0 + Eigen::Index(k)) = obj.mesh_W.V.row(add[k]).transpose();
+        obj.normals_W.col(n0 + Eigen::Index(k)) = vn.row(add[k]).transpose().normalized();
+      }
+      obj.notes.push_back("cloud completed with " + std::to_string(add.size()) + " mesh vertices farther than " +
+                          fmt("%.1f", 1000 * o.complete_min_distance_m) + " mm from the " + std::to_string(n0) +
+                          " measured points");
+    }
     const ObjectFrame frame = object_frame(obj.mesh_W, up);
     obj.X_WO = frame.X_WO;
     obj.size_m = frame.size_m;

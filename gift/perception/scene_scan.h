@@ -53,8 +53,15 @@ namespace gift {
 struct PerceivedObject {
   std::string label;                 // "object_<i>" (perception) or the body name (oracle)
   TriangleMesh mesh_W;               // world frame, watertight, manifold, 1 component
-  Eigen::Matrix3Xd points_W;         // 3 x n, the fused cloud of this object (no table points)
-  Eigen::Matrix3Xd normals_W;        // 3 x n, unit, pointing out of the object (to the cameras)
+  // 3 x n: the fused cloud of this object (no table points), then, with
+  // PerceptionOptions::complete_cloud (default), the mesh vertices farther
+  // than complete_min_distance_m from it: the surface the views never saw
+  // (far side, bottom), as the mesh guesses it, so that a grasp planner
+  // sampling the cloud finds the opposite faces (a block seen from the
+  // robot's side has no measured far face: 0 antipodal pairs).
+  Eigen::Matrix3Xd points_W;
+  Eigen::Matrix3Xd normals_W;        // 3 x n, unit, pointing out of the object
+  int measured_points = 0;           // the first measured_points columns are measured, the rest from the mesh
   // Pose frame O (gift/perception/object_frame.h): origin at the centroid of
   // the enclosed volume of mesh_W; z the table normal (up); x along the
   // longer side of the minimum-area rectangle around the footprint (the
@@ -157,6 +164,10 @@ struct PerceptionOptions {
   double poisson_samples_per_node = 2.0;
   double trim_distance_m = 0.004;      // cut Poisson surface this far from the data, refill (0 = off)
   int target_vertices = 2200;          // remeshed vertex count (0 = keep the Poisson mesh)
+
+  // 7. Cloud completion (PerceivedObject::points_W).
+  bool complete_cloud = true;
+  double complete_min_distance_m = 0.003;
   int threads = 2;                     // objects meshed in parallel
 };
 

@@ -160,6 +160,7 @@ gift::SceneScan oracle_scan(const mjModel* m, const mjData* d, const OracleScanO
         options.seed + std::uint64_t(b));
     object.points_W = samples.points;
     object.normals_W = samples.normals;
+    object.measured_points = int(object.points_W.cols());  // the true surface: all "measured"
     const gift::ObjectFrame frame = gift::object_frame(object.mesh_W, n_W);
     object.X_WO = frame.X_WO;
     object.size_m = frame.size_m;

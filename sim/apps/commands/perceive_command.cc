@@ -317,6 +317,7 @@ void run_perceive(const PerceiveArgs& args) {
                           {"file", args.out_dir.empty() ? "" : "object_" + std::to_string(i) + ".ply"},
                           {"vertices", o.mesh_W.num_vertices()},
                           {"points", o.points_W.cols()},
+                          {"measured_points", o.measured_points},
                           {"X_WO", {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}},
                           {"size_m", {o.size_m.x(), o.size_m.y(), o.size_m.z()}},
                           {"cut_by_border", o.cut_by_border},

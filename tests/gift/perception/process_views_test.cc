@@ -78,6 +78,42 @@ TEST(ProcessViews, BoxOnTableGivesAWatertightMeshNearTheTrueSurface) {
   EXPECT_EQ(s.views_used, 5);
 }
 
+// The cloud handed on is the measured one plus the mesh vertices the views
+// never came near (here the bottom on the table): each added point is a mesh
+// vertex farther than complete_min_distance_m from every measured point,
+// with a unit outward normal; switched off, the cloud is the measured one.
+TEST(ProcessViews, CloudIsCompletedWithTheUnseenMeshSurfaceOnly) {
+  World w = table_world();
+  w.boxes.push_back(test_views::box_on_table(w, 0.0, 0.0, 0.3, {0.03, 0.02, 0.05}));
+  const std::vector<gift::DepthImage> views = scan(w, {0.55, 0, 0.04});
+  gift::PerceptionOptions o = quick();
+  const gift::SceneScan s = gift::process_views(views, o);
+  ASSERT_EQ(s.objects.size(), 1u);
+  const gift::PerceivedObject& obj = s.objects[0];
+  const Eigen::Index m = obj.measured_points, n = obj.points_W.cols();
+  ASSERT_GT(m, 100);
+  ASSERT_GT(n, m);
+  ASSERT_EQ(obj.normals_W.cols(), n);
+  int bottom = 0;
+  for (Eigen::Index i = m; i < n; ++i) {
+    const Eigen::Vector3d p = obj.points_W.col(i);
+    double nearest_vertex = 1e9, nearest_measured = 1e9;
+    for (int v = 0; v < obj.mesh_W.num_vertices(); ++v)
+      nearest_vertex = std::min(nearest_vertex, (obj.mesh_W.V.row(v).transpose() - p).norm());
+    for (Eigen::Index j = 0; j < m; ++j) nearest_measured = std::min(nearest_measured, (obj.points_W.col(j) - p).norm());
+    EXPECT_LT(nearest_vertex, 1e-12);
+    EXPECT_GT(nearest_measured, o.complete_min_distance_m);
+    EXPECT_NEAR(obj.normals_W.col(i).norm(), 1.0, 1e-9);
+    bottom += p.z() < 0.004 && obj.normals_W(2, i) < -0.9;
+  }
+  EXPECT_GT(bottom, 20);  // the unseen bottom face is in
+  o.complete_cloud = false;
+  const gift::SceneScan plain = gift::process_views(views, o);
+  ASSERT_EQ(plain.objects.size(), 1u);
+  EXPECT_EQ(plain.objects[0].points_W.cols(), plain.objects[0].measured_points);
+  EXPECT_EQ(plain.objects[0].measured_points, m);
+}
+
 TEST(ProcessViews, MovingTheSceneMovesThePoseBySameMotion) {
   World a = table_world();
   a.boxes.push_back(test_views::box_on_table(a, 0.0, 0.0, 0.0, {0.035, 0.02, 0.04}));
