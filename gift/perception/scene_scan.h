@@ -16,9 +16,11 @@
 //   5. DBSCAN (eps, min points; nanoflann radius search); clusters that
 //      split into several large parts at eps / 2 are split there (objects
 //      touching each other are kept apart where a narrow gap allows);
-//   6. per cluster: points on the table plane under its footprint are
+//   6. per cluster: points on the table plane under its footprint (its
+//      whole shadow on the table by default, footprint_band_m) are
 //      added (normal pointing down: the data never see the bottom; this
-//      closes the surface the way the paper's Dirichlet boundary does),
+//      closes the surface the way the paper's Dirichlet boundary does, and
+//      under the far side the arm cannot see from),
 //      screened Poisson (PCL), repair (largest component, closed, outward),
 //      trimming of the surface farther than trim_distance_m from every point
 //      (holes refilled by CGAL fairing; when most of the surface is that far
@@ -26,7 +28,11 @@
 //      instead, with a warning) and isotropic remeshing to target_vertices
 //      (gift/mesh), so each
 //      mesh is one watertight manifold component ready for a Laplace-
-//      Beltrami basis; pose frame and size from the mesh.
+//      Beltrami basis; pose frame and size from the mesh (a surface that
+//      misses a thin object is first redone one octree depth finer);
+//   7. each object's cloud completed with the mesh vertices no view came
+//      near (complete_cloud), for planners that sample the cloud.
+// scan_scene adds a second look at objects cut by the image border.
 // Nothing here knows MuJoCo: the same code runs on a real camera's frames.
 //
 // Frames: W world (z up, the table roughly horizontal), C a camera's optical
