@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <unordered_set>
 
 #include <Eigen/Geometry>
 
@@ -78,40 +80,78 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
   }
   using Clock = std::chrono::steady_clock;
   auto t = Clock::now();
-  auto took = [&t]() {
+  auto took = [&t, &out](const char* stage) {
     const double s = std::chrono::duration<double>(Clock::now() - t).count();
     t = Clock::now();
+    out.stage_s.emplace_back(stage, s);
     char buf[32];
     std::snprintf(buf, sizeof buf, " (%.3f s)", s);
     return std::string(buf);
   };
   try {
-    TriangleMesh raw = poisson_surface(P, N, options.poisson);
-    if (raw.num_faces() == 0) {
-      out.notes.push_back("failed: Poisson produced no surface");
-      return out;
+    // Thinned Poisson input (deterministic: first point per voxel).
+    Eigen::Matrix3Xd P_in = P, N_in = N;
+    if (options.poisson_voxel_m > 0) {
+      std::unordered_set<std::uint64_t> taken;
+      std::vector<Eigen::Index> keep;
+      for (Eigen::Index i = 0; i < P.cols(); ++i) {
+        const Eigen::Vector3d c = (P.col(i) / options.poisson_voxel_m).array().floor();
+        // 21 bits per axis: unique within +-2^20 voxels (+-3 km at 3 mm).
+        const std::uint64_t key = (std::uint64_t(std::int64_t(c.x()) & 0x1FFFFF) << 42) |
+                                  (std::uint64_t(std::int64_t(c.y()) & 0x1FFFFF) << 21) |
+                                  std::uint64_t(std::int64_t(c.z()) & 0x1FFFFF);
+        if (taken.insert(key).second) keep.push_back(i);
+      }
+      P_in.resize(3, Eigen::Index(keep.size()));
+      N_in.resize(3, Eigen::Index(keep.size()));
+      for (size_t k = 0; k < keep.size(); ++k) {
+        P_in.col(Eigen::Index(k)) = P.col(keep[k]);
+        N_in.col(Eigen::Index(k)) = N.col(keep[k]);
+      }
     }
-    out.notes.push_back("Poisson: " + std::to_string(P.cols()) + " points -> " + std::to_string(raw.num_vertices()) +
-                        " vertices" + took());
     RepairOptions repair;
     repair.keep_largest_component = true;
     repair.fill_holes_max_edges = 200;
-    RepairResult repaired = repair_mesh(raw, repair);
-    TriangleMesh mesh = std::move(repaired.mesh);
-    out.notes.push_back("repaired" + took());
-    if (options.trim_distance_m > 0) {
-      // Where the data do not support the surface (Poisson closing an open
-      // cloud far from any point), cut it and let the hole filling close it.
-      const PointTree tree(P);
-      std::vector<char> far(size_t(mesh.num_vertices()), 0);
+    const PointTree tree(P);
+    TriangleMesh mesh;
+    std::vector<char> far;
+    int n_far = 0;
+    // Poisson, repaired, and its vertices farther than trim_distance_m from
+    // every point; a surface mostly that far (a thin object the octree does
+    // not resolve) is redone one depth finer, up to poisson_max_depth.
+    for (PoissonOptions po = options.poisson;; ++po.depth) {
+      double wait_s = 0.0;
+      TriangleMesh raw = poisson_surface(P_in, N_in, po, &wait_s);
+      out.stage_s.emplace_back("poisson_wait", wait_s);
+      if (raw.num_faces() == 0) {
+        out.notes.push_back("failed: Poisson produced no surface");
+        return out;
+      }
+      out.notes.push_back("Poisson (depth " + std::to_string(po.depth) + "): " + std::to_string(P_in.cols()) + " of " +
+                          std::to_string(P.cols()) + " points -> " + std::to_string(raw.num_vertices()) + " vertices" +
+                          took("poisson"));
+      out.stage_s.back().second -= wait_s;  // the reconstruction itself
+      RepairResult repaired = repair_mesh(raw, repair);
+      mesh = std::move(repaired.mesh);
+      out.notes.push_back("repaired" + took("repair"));
+      if (!(options.trim_distance_m > 0)) break;
+      far.assign(size_t(mesh.num_vertices()), 0);
+      n_far = 0;
       std::vector<int> idx;
       std::vector<double> d2;
-      int n_far = 0;
       for (int v = 0; v < mesh.num_vertices(); ++v) {
         tree.nearest(mesh.V.row(v).transpose(), 1, idx, d2);
         far[size_t(v)] = d2.empty() || d2[0] > options.trim_distance_m * options.trim_distance_m;
         n_far += far[size_t(v)];
       }
+      const bool rejected = n_far > 0 && n_far > options.trim_max_fraction * mesh.num_vertices();
+      if (!rejected || po.depth >= options.poisson_max_depth ||
+          n_far <= options.retry_far_fraction * mesh.num_vertices())
+        break;
+      out.notes.push_back(std::to_string(n_far) + " of " + std::to_string(mesh.num_vertices()) +
+                          " vertices far from the data: one depth finer");
+    }
+    if (options.trim_distance_m > 0) {
       // Only a modest cut is refilled (hole filling over most of a surface
       // gives meshes the remesher cannot handle); otherwise keep Poisson's.
       if (n_far > 0 && n_far > options.trim_max_fraction * mesh.num_vertices()) {
@@ -122,7 +162,7 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
         out.used_convex_hull = true;
         out.notes.push_back("Poisson surface rejected (" + std::to_string(n_far) + " of " +
                             std::to_string(tree.size() > 0 ? int(far.size()) : 0) +
-                            " vertices far from the data): convex hull of the points instead" + took());
+                            " vertices far from the data): convex hull of the points instead" + took("trim"));
       } else if (n_far > 0) {
         TriangleMesh trimmed;
         trimmed.name = mesh.name;
@@ -150,7 +190,7 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
         out.notes.push_back(std::string(used ? "trimmed " : "trimming failed, kept untrimmed: ") +
                             std::to_string(n_far) + " vertices farther than " +
                             std::to_string(int(std::lround(1000 * options.trim_distance_m))) +
-                            " mm from the data" + took());
+                            " mm from the data" + took("trim"));
       }
     }
     if (options.target_vertices > 0) {
@@ -173,7 +213,7 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
         }
         out.notes.push_back(std::string(used ? "" : "warning: ") + std::to_string(crossing) +
                             " pairs of self-intersecting faces: " +
-                            (used ? "cut and refilled" : "cutting and refilling failed, kept them") + took());
+                            (used ? "cut and refilled" : "cutting and refilling failed, kept them") + took("unfold"));
       }
       RemeshOptions remesh;
       remesh.target_vertices = options.target_vertices;
@@ -181,7 +221,9 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
       remesh.max_attempts = 3;      // (each run costs ~0.2 s per object)
       RemeshResult r = remesh_to_vertex_count(mesh, remesh);
       mesh = std::move(r.mesh);
-      out.notes.push_back("remeshed to " + std::to_string(mesh.num_vertices()) + " vertices" + took());
+      std::string how;
+      for (const std::string& n : r.notes) how += (how.empty() ? "" : "; ") + n;
+      out.notes.push_back("remesh: " + how + took("remesh"));
     }
     const MeshReport report = validate_mesh(mesh);
     if (!report.is_valid_for_spectral() || !report.is_closed()) {

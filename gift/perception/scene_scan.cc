@@ -15,7 +15,10 @@
 #include "gift/perception/cluster_mesher.h"
 #include "gift/perception/dbscan.h"
 #include "gift/perception/object_frame.h"
+#include "gift/perception/point_tree.h"
+#include "gift/mesh/mesh_geometry.h"
 #include "gift/perception/view_fusion.h"
+#include "gift/grasp/reachability.h"
 #include "gift/robot/move_to.h"
 
 namespace gift {
@@ -60,6 +63,13 @@ void check_options(const PerceptionOptions& o) {
     throw InputError("perception option target_vertices", "must be 0 (keep) or >= 12");
   if (o.poisson_depth < 4 || o.poisson_depth > 12)
     throw InputError("perception option poisson_depth", "must be in [4, 12]");
+  if (o.poisson_max_depth > 12) throw InputError("perception option poisson_max_depth", "must be <= 12");
+  if (o.poisson_min_depth < 1 || o.poisson_min_depth > o.poisson_depth)
+    throw InputError("perception option poisson_min_depth", "must be in [1, poisson_depth]");
+  if (!(o.poisson_voxel_m >= 0) || !std::isfinite(o.poisson_voxel_m))
+    throw InputError("perception option poisson_voxel_m", "must be >= 0 and finite (0 = every point)");
+  if (!(o.complete_min_distance_m > 0) || !std::isfinite(o.complete_min_distance_m))
+    throw InputError("perception option complete_min_distance_m", "must be positive and finite");
   if (!(o.table_normal_hint_W.norm() > 0)) throw InputError("perception option table_normal_hint_W", "must be non-zero");
 }
 
@@ -254,6 +264,9 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   mo.table_clearance_m = o.table_clearance_m;
   mo.bottom_spacing_m = o.voxel_m;
   mo.poisson.depth = o.poisson_depth;
+  mo.poisson.min_depth = o.poisson_min_depth;
+  mo.poisson_max_depth = o.poisson_max_depth;
+  mo.poisson_voxel_m = o.poisson_voxel_m;
   mo.poisson.point_weight = o.poisson_point_weight;
   mo.poisson.samples_per_node = o.poisson_samples_per_node;
   mo.target_vertices = o.target_vertices;
@@ -272,6 +285,16 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   worker();
   for (auto& th : pool) th.join();
   step("mesh");
+  {
+    std::vector<std::pair<std::string, double>> parts;  // first-seen order
+    for (const ClusterMesh& m : meshes)
+      for (const auto& [name, sec] : m.stage_s) {
+        auto it = std::find_if(parts.begin(), parts.end(), [&](const auto& p) { return p.first == "mesh." + name; });
+        if (it == parts.end()) parts.emplace_back("mesh." + name, sec);
+        else it->second += sec;
+      }
+    scan.step_s.insert(scan.step_s.end(), parts.begin(), parts.end());
+  }
 
   const Eigen::Vector3d up = plane.found ? Eigen::Vector3d(plane.plane_W.head<3>()) : o.table_normal_hint_W.normalized();
   for (size_t i = 0; i < kept.size(); ++i) {
@@ -289,6 +312,30 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
     obj.notes = meshes[i].notes;
     obj.points_W = select(object_points, c.index);
     obj.normals_W = select(object_normals, c.index);
+    obj.measured_points = int(obj.points_W.cols());
+    if (o.complete_cloud) {
+      // Mesh vertices away from every measured point: the unseen surface.
+      const PointTree tree(obj.points_W);
+      const Eigen::MatrixX3d vn = vertex_normals(obj.mesh_W);  // nV x 3
+      std::vector<int> add, idx;
+      std::vector<double> d2;
+      for (int v = 0; v < obj.mesh_W.num_vertices(); ++v) {
+        tree.nearest(obj.mesh_W.V.row(v).transpose(), 1, idx, d2);
+        if (vn.row(v).squaredNorm() > 0.5 &&
+            (d2.empty() || d2[0] > o.complete_min_distance_m * o.complete_min_distance_m))
+          add.push_back(v);
+      }
+      const Eigen::Index n0 = obj.points_W.cols(), n = n0 + Eigen::Index(add.size());
+      obj.points_W.conservativeResize(3, n);
+      obj.normals_W.conservativeResize(3, n);
+      for (size_t k = 0; k < add.size(); ++k) {
+        obj.points_W.col(n0 + Eigen::Index(k)) = obj.mesh_W.V.row(add[k]).transpose();
+        obj.normals_W.col(n0 + Eigen::Index(k)) = vn.row(add[k]).transpose().normalized();
+      }
+      obj.notes.push_back("cloud completed with " + std::to_string(add.size()) + " mesh vertices farther than " +
+                          fmt("%.1f", 1000 * o.complete_min_distance_m) + " mm from the " + std::to_string(n0) +
+                          " measured points");
+    }
     const ObjectFrame frame = object_frame(obj.mesh_W, up);
     obj.X_WO = frame.X_WO;
     obj.size_m = frame.size_m;
@@ -307,6 +354,8 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
         views_cut += n_border >= 3;
       }
     }
+    obj.views_seeing = views_seeing;
+    obj.views_cut = views_cut;
     if (views_seeing > 0 && views_cut == views_seeing) {
       obj.cut_by_border = true;
       obj.warnings.push_back("cut by the image border in every view that sees it (" +
@@ -356,47 +405,95 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   const DualQuaternion X_GC = (start.X_WG.conjugate() * first.X_WC).normalized();
   const DualQuaternion X_CG = X_GC.conjugate();
   if (options.views.include_start_view) images.push_back(first);
+  if (options.kinematics && options.kinematics->dof() != int(start.joints.q.size()))
+    throw InputError("scan kinematics", "has " + std::to_string(options.kinematics->dof()) + " joints, the robot " +
+                                            std::to_string(start.joints.q.size()), "give the arm's chain to the TCP");
+  if (options.roll_steps < 1) throw InputError("scan roll_steps", "must be >= 1");
+  const Eigen::Isometry3d X_BW = options.X_WB.inverse();
+  Eigen::VectorXd q_now = start.joints.q;  // joints at the last reached view (IK seed)
+  // Moves to each target and captures; skipped views say why (named "<what> k").
+  auto visit = [&](const std::vector<DualQuaternion>& targets, const std::string& what) {
   for (size_t k = 0; k < targets.size(); ++k) {
-    // Any roll about the optical axis sees the same: take the one whose TCP
-    // orientation is closest to the start (keeps the wrist joints mid-range).
-    DualQuaternion X_WG_goal;
-    double best_angle = 1e9;
-    for (int r = 0; r < 36; ++r) {
-      const DualQuaternion roll = DualQuaternion::from_rotation(
-          Eigen::Quaterniond(Eigen::AngleAxisd(r * M_PI / 18.0, Eigen::Vector3d::UnitZ())));
-      const DualQuaternion candidate = (targets[k] * roll * X_CG).normalized();
-      const double angle = rotation_angle_between(candidate, start.X_WG);
-      if (angle < best_angle) {
-        best_angle = angle;
-        X_WG_goal = candidate;
-      }
-    }
+    Status s_move;
     TrackingReport report;
-    s = move_to_pose(robot, X_WG_goal, options.views.move_duration_s, &report);
-    const bool close_enough =
-        s.code == StatusCode::kTimeout && report.final_position_error_m <= options.views.accept_position_m &&
-        report.final_rotation_error_rad <= options.views.accept_rotation_deg * M_PI / 180.0;
-    if (!s.ok() && !close_enough) {
-      warnings.push_back("view " + std::to_string(k) + " skipped: " + s.message());
-      // Back to the start joints (a joint-space move cannot get stuck at a
-      // task-space singularity or limit) before the next view.
-      RobotState now;
-      if (robot.read_state(now).ok() && now.joints.q.size() == start.joints.q.size()) {
-        const Status back = robot.follow_joint_trajectory(
-            {{0.0, now.joints.q}, {options.views.move_duration_s, start.joints.q}});
-        if (!back.ok()) warnings.push_back("could not return to the start joints: " + back.message());
+    if (options.kinematics) {
+      // Rolls by IK: the reachable one nearest the current joints.
+      IkOptions ik;
+      ik.random_seeds = 2;
+      ik.position_tolerance_m = 0.002;
+      ik.rotation_tolerance_rad = 0.01;
+      double best_cost = 1e9;
+      Eigen::VectorXd q_goal;
+      for (int r = 0; r < options.roll_steps; ++r) {
+        const DualQuaternion roll = DualQuaternion::from_rotation(Eigen::Quaterniond(
+            Eigen::AngleAxisd(2.0 * M_PI * r / options.roll_steps, Eigen::Vector3d::UnitZ())));
+        const Eigen::Isometry3d X_BG = X_BW * (targets[k] * roll * X_CG).normalized().isometry();
+        const IkResult sol = solve_ik(*options.kinematics, X_BG, q_now, ik);
+        if (!sol.success) continue;
+        const double cost = (sol.q - q_now).cwiseAbs().maxCoeff();
+        if (cost < best_cost) {
+          best_cost = cost;
+          q_goal = sol.q;
+        }
       }
-      continue;
+      if (q_goal.size() == 0) {
+        warnings.push_back(what + " " + std::to_string(k) + " skipped: no camera roll (of " +
+                           std::to_string(options.roll_steps) + ") is reachable inside the joint limits");
+        continue;
+      }
+      // Joint-space move, slower for a long swing (<= 1 rad per move_duration_s).
+      const double duration = options.views.move_duration_s * std::max(1.0, best_cost);
+      RobotState now;
+      s_move = robot.read_state(now);
+      if (s_move.ok()) s_move = robot.follow_joint_trajectory({{0.0, now.joints.q}, {duration, q_goal}});
+      if (!s_move.ok()) {
+        warnings.push_back(what + " " + std::to_string(k) + " skipped: " + s_move.message());
+        continue;
+      }
+      q_now = q_goal;
+    } else {
+      // Any roll about the optical axis sees the same: take the one whose TCP
+      // orientation is closest to the start (keeps the wrist joints mid-range).
+      DualQuaternion X_WG_goal;
+      double best_angle = 1e9;
+      for (int r = 0; r < 36; ++r) {
+        const DualQuaternion roll = DualQuaternion::from_rotation(
+            Eigen::Quaterniond(Eigen::AngleAxisd(r * M_PI / 18.0, Eigen::Vector3d::UnitZ())));
+        const DualQuaternion candidate = (targets[k] * roll * X_CG).normalized();
+        const double angle = rotation_angle_between(candidate, start.X_WG);
+        if (angle < best_angle) {
+          best_angle = angle;
+          X_WG_goal = candidate;
+        }
+      }
+      s_move = move_to_pose(robot, X_WG_goal, options.views.move_duration_s, &report);
+      const bool close_enough =
+          s_move.code == StatusCode::kTimeout && report.final_position_error_m <= options.views.accept_position_m &&
+          report.final_rotation_error_rad <= options.views.accept_rotation_deg * M_PI / 180.0;
+      if (!s_move.ok() && !close_enough) {
+        warnings.push_back(what + " " + std::to_string(k) + " skipped: " + s_move.message());
+        // Back to the start joints (a joint-space move cannot get stuck at a
+        // task-space singularity or limit) before the next view.
+        RobotState now;
+        if (robot.read_state(now).ok() && now.joints.q.size() == start.joints.q.size()) {
+          const Status back = robot.follow_joint_trajectory(
+              {{0.0, now.joints.q}, {options.views.move_duration_s, start.joints.q}});
+          if (!back.ok()) warnings.push_back("could not return to the start joints: " + back.message());
+        }
+        continue;
+      }
     }
     if (options.views.settle_s > 0) robot.wait(options.views.settle_s);
     DepthImage image;
     s = robot.capture_depth(image);
     if (!s.ok()) {
-      warnings.push_back("view " + std::to_string(k) + " capture failed: " + s.message());
+      warnings.push_back(what + " " + std::to_string(k) + " capture failed: " + s.message());
       continue;
     }
     images.push_back(std::move(image));
   }
+  };
+  visit(targets, "view");
   if (options.return_to_start) {
     RobotState now;
     s = robot.read_state(now);
@@ -404,10 +501,61 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
       s = robot.follow_joint_trajectory({{0.0, now.joints.q}, {options.views.move_duration_s, start.joints.q}});
     if (!s.ok()) warnings.push_back("could not return to the start pose: " + s.message());
   }
-  const double render_s = seconds_since(t0);
+  double render_s = seconds_since(t0);
   SceneScan scan = process_views(images, options.perception);
+  // Objects cut by the image border (a tall bottle): look again at each
+  // from farther away, aimed at its middle, so all of it fits in the image
+  // (its bounding sphere inside the narrower field of view), then process
+  // every view together.
+  std::vector<DualQuaternion> more;
+  std::string rescanned;
+  int cut_seen = 0;
+  for (const PerceivedObject& o : scan.objects) {
+    const bool mostly_cut = o.views_cut >= 2 && 2 * o.views_cut >= o.views_seeing;
+    if (!mostly_cut || cut_seen >= options.rescan_cut_objects) continue;
+    ++cut_seen;
+    const Eigen::Vector3d lo = o.points_W.rowwise().minCoeff(), hi = o.points_W.rowwise().maxCoeff();
+    const double table_z = scan.table_plane_W.head<3>().norm() > 0.5 ? -scan.table_plane_W[3] : lo.z();
+    const Eigen::Vector3d centre(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.5 * (table_z + hi.z()));
+    const double sphere_m = 0.5 * (hi - Eigen::Vector3d(lo.x(), lo.y(), table_z)).norm() + options.rescan_margin_m;
+    const CameraIntrinsics& in = first.intrinsics;
+    const double half_fov = std::min(std::atan(0.5 * in.height / in.fy), std::atan(0.5 * in.width / in.fx));
+    ViewPlanOptions again = options.views;
+    again.look_at_W = centre;
+    again.radius_m = std::max(options.views.radius_m, sphere_m / std::sin(half_fov));
+    const std::vector<DualQuaternion> t = plan_views(again);
+    more.insert(more.end(), t.begin(), t.end());
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s%s (%.0f mm tall; %zu views at %.2f m)", rescanned.empty() ? "" : ", ",
+                  o.label.c_str(), 1000 * (hi.z() - table_z), t.size(), again.radius_m);
+    rescanned += buf;
+  }
+  if (!more.empty()) {
+    const double first_process_s = scan.process_s, first_cpu_s = scan.process_cpu_s;
+    const size_t before = images.size();
+    const auto t1 = Clock::now();
+    RobotState now;
+    if (robot.read_state(now).ok()) q_now = now.joints.q;
+    visit(more, "rescan view");
+    if (options.return_to_start) {
+      RobotState at;
+      s = robot.read_state(at);
+      if (s.ok() && at.joints.q.size() == start.joints.q.size())
+        s = robot.follow_joint_trajectory({{0.0, at.joints.q}, {options.views.move_duration_s, start.joints.q}});
+      if (!s.ok()) warnings.push_back("could not return to the start pose: " + s.message());
+    }
+    render_s += seconds_since(t1);
+    warnings.push_back("cut by the image border in most views, looked at again: " + rescanned + "; " +
+                       std::to_string(images.size() - before) + " views captured");
+    if (images.size() > before) {
+      scan = process_views(images, options.perception);
+      scan.process_s += first_process_s;  // both passes are the pipeline's time
+      scan.process_cpu_s += first_cpu_s;
+    }
+  }
   scan.render_s = render_s;
   scan.warnings.insert(scan.warnings.begin(), warnings.begin(), warnings.end());
+  if (options.keep_views) scan.views = std::move(images);
   return scan;
 }
 

@@ -16,9 +16,11 @@
 //   5. DBSCAN (eps, min points; nanoflann radius search); clusters that
 //      split into several large parts at eps / 2 are split there (objects
 //      touching each other are kept apart where a narrow gap allows);
-//   6. per cluster: points on the table plane under its footprint are
+//   6. per cluster: points on the table plane under its footprint (its
+//      whole shadow on the table by default, footprint_band_m) are
 //      added (normal pointing down: the data never see the bottom; this
-//      closes the surface the way the paper's Dirichlet boundary does),
+//      closes the surface the way the paper's Dirichlet boundary does, and
+//      under the far side the arm cannot see from),
 //      screened Poisson (PCL), repair (largest component, closed, outward),
 //      trimming of the surface farther than trim_distance_m from every point
 //      (holes refilled by CGAL fairing; when most of the surface is that far
@@ -26,23 +28,30 @@
 //      instead, with a warning) and isotropic remeshing to target_vertices
 //      (gift/mesh), so each
 //      mesh is one watertight manifold component ready for a Laplace-
-//      Beltrami basis; pose frame and size from the mesh.
+//      Beltrami basis; pose frame and size from the mesh (a surface that
+//      misses a thin object is first redone one octree depth finer);
+//   7. each object's cloud completed with the mesh vertices no view came
+//      near (complete_cloud), for planners that sample the cloud.
+// scan_scene adds a second look at objects cut by the image border.
 // Nothing here knows MuJoCo: the same code runs on a real camera's frames.
 //
 // Frames: W world (z up, the table roughly horizontal), C a camera's optical
 // frame (depth_image.h), O an object's pose frame (below). Units: metres.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "gift/core/dual_quaternion.h"
 #include "gift/mesh/triangle_mesh.h"
 #include "gift/robot/depth_image.h"
 #include "gift/robot/robot_interface.h"
+#include "gift/robot/urdf_kinematics.h"
 
 namespace gift {
 
@@ -50,8 +59,15 @@ namespace gift {
 struct PerceivedObject {
   std::string label;                 // "object_<i>" (perception) or the body name (oracle)
   TriangleMesh mesh_W;               // world frame, watertight, manifold, 1 component
-  Eigen::Matrix3Xd points_W;         // 3 x n, the fused cloud of this object (no table points)
-  Eigen::Matrix3Xd normals_W;        // 3 x n, unit, pointing out of the object (to the cameras)
+  // 3 x n: the fused cloud of this object (no table points), then, with
+  // PerceptionOptions::complete_cloud (default), the mesh vertices farther
+  // than complete_min_distance_m from it: the surface the views never saw
+  // (far side, bottom), as the mesh guesses it, so that a grasp planner
+  // sampling the cloud finds the opposite faces (a block seen from the
+  // robot's side has no measured far face: 0 antipodal pairs).
+  Eigen::Matrix3Xd points_W;
+  Eigen::Matrix3Xd normals_W;        // 3 x n, unit, pointing out of the object
+  int measured_points = 0;           // the first measured_points columns are measured, the rest from the mesh
   // Pose frame O (gift/perception/object_frame.h): origin at the centroid of
   // the enclosed volume of mesh_W; z the table normal (up); x along the
   // longer side of the minimum-area rectangle around the footprint (the
@@ -62,6 +78,8 @@ struct PerceivedObject {
   // in every view that sees it: its far side is a guess"). Empty when fine.
   std::vector<std::string> warnings;
   bool cut_by_border = false;        // touches the image border in every view that sees it
+  int views_seeing = 0;              // views with >= 2 % of its points (and >= 10)
+  int views_cut = 0;                 // ... of which its points touch the image border (>= 3 points)
   std::vector<std::string> notes;    // how the mesh was made (steps, sizes, seconds)
 };
 
@@ -76,9 +94,15 @@ struct SceneScan {
   double render_s = 0.0;  // wall time capturing the views (scan_scene: incl. moving to them)
   double process_s = 0.0; // wall time of process_views
   double process_cpu_s = 0.0;  // CPU time of process_views, all threads (load-independent-ish)
-  // Wall time of each step of process_views ("fuse", "outliers", "plane",
-  // "normals", "cluster", "mesh"), in order, for benchmarks.
+  // Wall time of each step of process_views ("fuse", "plane", "outliers",
+  // "normals", "cluster", "mesh"), in order, for benchmarks; then the mesh
+  // step's parts summed over the objects ("mesh.poisson_wait", "mesh.poisson",
+  // "mesh.repair", "mesh.trim", "mesh.unfold", "mesh.remesh": seconds on the
+  // meshing threads, so they add up to about threads x "mesh").
   std::vector<std::pair<std::string, double>> step_s;
+  // The captured views (scan_scene with ScanOptions::keep_views only; else
+  // empty): to re-run process_views on the same frames (benchmarks).
+  std::vector<DepthImage> views;
 };
 
 struct PerceptionOptions {
@@ -122,12 +146,34 @@ struct PerceptionOptions {
 
   // 6. Meshing.
   bool close_bottom = true;            // add table points under the footprint
-  double footprint_band_m = 0.012;     // points this low above the table give the footprint
-  int poisson_depth = 7;               // octree depth of the Poisson solve
+  // Points lower than table_clearance_m + this above the table give the
+  // footprint (its 2-D convex hull). 1 m = every point: the object's shadow
+  // on the table. The far side of an object is never seen from the robot's
+  // side (far-side views are out of the arm's reach: no camera roll has an
+  // IK solution), but its top is, so the shadow closes the bottom under the
+  // unseen side too and Poisson joins top and bottom there (clutter: chamfer
+  // p95 8.0 -> 3.8 mm; a 12 mm band closed only the seen half). Overhangs
+  // (a cup wider at its rim) get a bottom as wide as their shadow.
+  double footprint_band_m = 1.0;
+  // Octree depth of the Poisson solve: cells of 1.1 x the object's largest
+  // extent / 2^depth (~2.6 mm for a 15 cm bottle). 6 against 7: 40 % less
+  // CPU (Poisson and remeshing a 4x smaller surface), the same chamfer on
+  // the clutter scene (0.81 against 0.85 mm on the bottle).
+  int poisson_depth = 6;
+  int poisson_min_depth = 3;           // octree complete down to here (poisson_mesher.h)
+  int poisson_max_depth = 8;           // finer retries of a surface far from the data (cluster_mesher.h)
+  // Poisson input thinned to one point per voxel (0 = all; cluster_mesher.h).
+  // 3 mm on clutter: process CPU 3.1 -> 2.2 s, but chamfer p95 3.2 -> 4.1 mm
+  // (cans_01 4.3 -> 6.4 mm): off by default, quality first.
+  double poisson_voxel_m = 0.0;
   double poisson_point_weight = 4.0;   // screening weight (0 = unscreened Poisson)
   double poisson_samples_per_node = 2.0;
   double trim_distance_m = 0.004;      // cut Poisson surface this far from the data, refill (0 = off)
   int target_vertices = 2200;          // remeshed vertex count (0 = keep the Poisson mesh)
+
+  // 7. Cloud completion (PerceivedObject::points_W).
+  bool complete_cloud = true;
+  double complete_min_distance_m = 0.003;
   int threads = 2;                     // objects meshed in parallel
 };
 
@@ -166,6 +212,27 @@ struct ScanOptions {
   ViewPlanOptions views;
   PerceptionOptions perception;
   bool return_to_start = true;          // move back to the start pose after the scan
+  // Arm kinematics, chain base B -> TCP G (e.g. iiwa_link0 -> pg70_tcp; null
+  // = off). When given, each view's roll about the optical axis (any roll
+  // sees the same) is chosen by inverse kinematics inside the joint limits:
+  // of the roll_steps rolls, the reachable one nearest the current joints
+  // (max |dq|); the arm goes there by a joint-space move, and a view no roll
+  // reaches is skipped with a warning before any motion. Without: the roll
+  // whose TCP orientation is closest to the start, by a TCP screw motion
+  // (far-side views then often fail on a wrist joint limit).
+  std::shared_ptr<const UrdfKinematics> kinematics;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  // the chain's base in W
+  int roll_steps = 24;                  // rolls tried per view, 360 / roll_steps deg apart
+  // Objects cut by the image border in at least half of the views that see
+  // them, and in two or more (a wine bottle taller than the image at radius_m:
+  // only the view from above sees all of it) are looked at again: the same azimuths and
+  // elevations, aimed at the object's middle, from the distance at which its
+  // bounding sphere (+ rescan_margin_m) fits the narrower field of view;
+  // then all views are processed together (process_s counts both passes).
+  // At most this many objects (0 = off).
+  int rescan_cut_objects = 2;
+  double rescan_margin_m = 0.02;
+  bool keep_views = false;              // return the captured images in SceneScan::views
 };
 
 // Camera poses X_WC of the planned views (optical frame: z towards the

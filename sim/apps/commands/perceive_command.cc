@@ -3,6 +3,7 @@
 // Renders wrist-camera views in the MuJoCo world, runs the perception
 // pipeline (gift/perception/scene_scan.h), writes one mesh per detected
 // object and scores them against the model's true geometry.
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cmath>
@@ -50,10 +51,17 @@ struct PerceiveArgs {
   std::vector<double> azimuths_deg, elevations_deg;
   int vertices = 2200;
   double voxel_m = 0.002;
-  int poisson_depth = 7;
+  int poisson_depth = gift::PerceptionOptions{}.poisson_depth;
+  int poisson_min_depth = gift::PerceptionOptions{}.poisson_min_depth;
+  int poisson_max_depth = gift::PerceptionOptions{}.poisson_max_depth;
+  double poisson_voxel_m = gift::PerceptionOptions{}.poisson_voxel_m;
+  double footprint_band_m = gift::PerceptionOptions{}.footprint_band_m;
   int threads = 2;
   double settle_s = 0.0;
   bool hold_objects = true;
+  std::string view_ik = "on";
+  int repeat = 1;
+  int rescan_cut = gift::ScanOptions{}.rescan_cut_objects;
   bool views_given = false;
   bool noise_given = false, seed_given = false;
   sim::BackendArgs backend;
@@ -110,8 +118,21 @@ void run_perceive(const PerceiveArgs& args) {
   scan_options.perception.target_vertices = args.vertices;
   scan_options.perception.voxel_m = args.voxel_m;
   scan_options.perception.poisson_depth = args.poisson_depth;
+  scan_options.perception.poisson_min_depth = args.poisson_min_depth;
+  scan_options.perception.poisson_max_depth = args.poisson_max_depth;
+  scan_options.perception.poisson_voxel_m = args.poisson_voxel_m;
+  scan_options.perception.footprint_band_m = args.footprint_band_m;
   scan_options.perception.threads = args.threads;
   gift::plan_views(scan_options.views);  // checks the view options before any work
+  if (args.rescan_cut < 0) throw gift::InputError("--rescan-cut " + std::to_string(args.rescan_cut), "must be >= 0");
+  scan_options.rescan_cut_objects = args.rescan_cut;
+  if (args.view_ik != "on" && args.view_ik != "off")
+    throw gift::InputError("--view-ik '" + args.view_ik + "'", "must be on or off");
+  if (args.view_ik == "on") {
+    scan_options.kinematics = sim::bench_arm_kinematics(args.scene);
+    if (!scan_options.kinematics)
+      note("perceive: no models/iiwa14_pg70.urdf beside the scene: view rolls without IK (--view-ik off)");
+  }
 
   const auto t_total = std::chrono::steady_clock::now();
   note("perceive: loading " + args.scene);
@@ -195,9 +216,37 @@ void run_perceive(const PerceiveArgs& args) {
   } else {
     note("perceive: scanning with " + std::to_string(args.views) + " views" +
          (args.no_start_view ? "" : " + the start view") + ", noise " + args.noise);
+    if (args.repeat < 1) throw gift::InputError("--repeat " + std::to_string(args.repeat), "must be >= 1");
+    scan_options.keep_views = args.repeat > 1;
     scan = gift::scan_scene(robot, scan_options);
   }
   const double total_s = seconds_since(t_total);
+  // --repeat N: process_views N - 1 more times on the same frames; medians
+  // of the pipeline's own time per step (a benchmark, printed, never judged).
+  if (args.repeat > 1 && !scan.views.empty()) {
+    std::vector<gift::SceneScan> runs;
+    for (int r = 1; r < args.repeat; ++r) runs.push_back(gift::process_views(scan.views, scan_options.perception));
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+    };
+    std::vector<double> wall{scan.process_s}, cpu{scan.process_cpu_s};
+    for (const auto& r : runs) wall.push_back(r.process_s), cpu.push_back(r.process_cpu_s);
+    std::string steps;
+    char buf[96];
+    for (const auto& [name, unused] : runs.front().step_s) {
+      std::vector<double> v;
+      for (const auto& r : runs)
+        for (const auto& [n, sec] : r.step_s)
+          if (n == name) v.push_back(sec);
+      std::snprintf(buf, sizeof buf, " %s %.3f", name.c_str(), median(v));
+      steps += buf;
+    }
+    std::snprintf(buf, sizeof buf, "perceive: --repeat %d: process_s median %.3f, process_cpu_s median %.3f;",
+                  args.repeat, median(wall), median(cpu));
+    note(buf + std::string(" steps (median of the repeats, s):") + steps);
+    scan.views.clear();
+  }
   for (const std::string& w : scan.warnings) note("perceive: warning: " + w);
   {
     std::string steps = "perceive: process steps (s):";
@@ -268,9 +317,12 @@ void run_perceive(const PerceiveArgs& args) {
                           {"file", args.out_dir.empty() ? "" : "object_" + std::to_string(i) + ".ply"},
                           {"vertices", o.mesh_W.num_vertices()},
                           {"points", o.points_W.cols()},
+                          {"measured_points", o.measured_points},
                           {"X_WO", {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}},
                           {"size_m", {o.size_m.x(), o.size_m.y(), o.size_m.z()}},
                           {"cut_by_border", o.cut_by_border},
+                          {"views_seeing", o.views_seeing},
+                          {"views_cut", o.views_cut},
                           {"warnings", o.warnings}};
       for (const sim::MatchedObject& m : ev.matches) {
         if (m.detected != int(i)) continue;
@@ -361,10 +413,30 @@ void add_perceive_command(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--voxel", args->voxel_m, "fusion voxel edge (m)")->capture_default_str();
   cmd->add_option("--poisson-depth", args->poisson_depth, "Poisson octree depth")->capture_default_str();
+  cmd->add_option("--poisson-min-depth", args->poisson_min_depth, "depth the Poisson octree is complete to")
+      ->capture_default_str();
+  cmd->add_option("--poisson-max-depth", args->poisson_max_depth,
+                  "a Poisson surface mostly far from the data is redone one depth finer, up to this (then: convex hull)")
+      ->capture_default_str();
+  cmd->add_option("--poisson-voxel", args->poisson_voxel_m, "Poisson input thinned to one point per voxel (m; 0 = all)")
+      ->capture_default_str();
+  cmd->add_option("--footprint-band", args->footprint_band_m,
+                  "points this high above the table clearance (m) give the footprint the bottom is closed under")
+      ->capture_default_str();
   cmd->add_option("--settle", args->settle_s, "robot time (s) the scene settles before the scan")
       ->capture_default_str();
   cmd->add_option("--hold-objects", args->hold_objects,
                   "hold the free objects still during the scan (true|false)")
+      ->capture_default_str();
+  cmd->add_option("--view-ik", args->view_ik,
+                  "choose each view's camera roll by the arm's IK (models/iiwa14_pg70.urdf beside the scene) "
+                  "and move there in joint space (on|off; off: the roll nearest the start, TCP motion)")
+      ->capture_default_str();
+  cmd->add_option("--rescan-cut", args->rescan_cut,
+                  "objects cut by the image border in most views looked at again from farther away (at most N; 0 = off)")
+      ->capture_default_str();
+  cmd->add_option("--repeat", args->repeat,
+                  "benchmark: run the processing N times on the captured frames, print medians (stderr)")
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "objects meshed in parallel")->capture_default_str();
   sim::add_backend_options(cmd, args->backend);
