@@ -55,7 +55,8 @@ PoseTrajectory moved_in_tool(const PoseTrajectory& path, const DualQuaternion& g
 // joint_move: the part may start with a joint-space move (ImitationOptions::
 // kinematics); never while holding the object (it would be dragged along).
 Status follow_from_here(RobotInterface& robot, PoseTrajectory path, const ImitationOptions& o,
-                        double* robot_s, std::vector<std::string>* notes, bool joint_move) {
+                        double* robot_s, std::vector<std::string>* notes, bool joint_move,
+                        bool in_contact_ok = false) {
   RobotState st;
   Status s = robot.read_state(st);
   if (!s.ok()) return s;
@@ -94,6 +95,14 @@ Status follow_from_here(RobotInterface& robot, PoseTrajectory path, const Imitat
   TrackingReport rep;
   s = robot.follow_pose_trajectory(path, &rep);
   *robot_s += rep.duration_s;
+  if (s.code == StatusCode::kTimeout && in_contact_ok && rep.final_position_error_m <= o.contact_residual_max_m &&
+      rep.final_rotation_error_rad <= o.contact_residual_max_deg * M_PI / 180.0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "part ended %.1f mm / %.2f deg short of its goal, pushing on a contact (accepted)",
+                  1e3 * rep.final_position_error_m, rep.final_rotation_error_rad * 180.0 / M_PI);
+    notes->push_back(buf);
+    return Status::Ok();
+  }
   return s;
 }
 
@@ -614,8 +623,8 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     out.stage_s.push_back({"execute", since(t0)});
     return fail("grasp", s);
   }
-  if (s.ok() && !departure.empty()) s = follow_from_here(robot, departure, o, &out.execute_robot_s, &out.notes, false);
-  if (s.ok() && !task.empty()) s = follow_from_here(robot, task, o, &out.execute_robot_s, &out.notes, false);
+  if (s.ok() && !departure.empty()) s = follow_from_here(robot, departure, o, &out.execute_robot_s, &out.notes, false, true);
+  if (s.ok() && !task.empty()) s = follow_from_here(robot, task, o, &out.execute_robot_s, &out.notes, false, true);
   if (s.ok() && open_segment < int(skill.segments.size())) {
     s = robot.move_gripper(skill.parameters.open_width_m);
     if (s.ok()) s = robot.wait(o.gripper_settle_s);

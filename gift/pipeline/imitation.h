@@ -103,6 +103,13 @@ struct ImitationOptions {
   double joint_move_min_deg = 10.0;
   double joint_speed_rad_s = 0.6;        // the joint move's largest joint speed (rad/s)
   double gripper_settle_s = 0.2;   // s of hold after each gripper event
+  // A part run while holding the object (departure, task) that ends pushing on
+  // something (a put-down pressed into the table, a press) cannot settle on its
+  // goal: a timeout that leaves the TCP within these of it counts as the part
+  // done, with a note, and the skill goes on (release, retreat). Joint limits,
+  // collisions and unreachable goals still stop the trial.
+  double contact_residual_max_m = 0.005;
+  double contact_residual_max_deg = 3.0;
   // Grasp skills: replay the task's departure (the lift after the close, up to
   // the demo's highest pose before the EIF pose) at the grasp, the rest at
   // x_eff^n (imitation.cc); only when the demo lifts by at least depart_min_lift_m.

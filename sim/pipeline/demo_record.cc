@@ -8,6 +8,7 @@
 #include "gift/core/error.h"
 #include "gift/skill/skill_file.h"
 #include "gift/perception/scene_scan.h"
+#include "sim/perception/scene_loader.h"
 #include "sim/pipeline/pipeline_scan.h"
 #include "sim/scenario/scenario_spec.h"
 #include "sim/scenario/scene_builder.h"
@@ -115,9 +116,11 @@ DemoRecordResult record_demo(const DemoRecordRequest& req) {
     // The views look at the demonstration spot (the scenario's demo.xy, at the
     // default look-at height): a demo set up away from the workspace centre
     // (d3_stir.yaml) is otherwise outside every view.
-    Eigen::Vector3d look_at_W = gift::ViewPlanOptions{}.look_at_W;
-    look_at_W.head<2>() = spec.demo_xy_m;
-    scan = scan_for_pipeline(session->world(), req.perception, req.objects_dir, look_at_W);
+    PipelineScanOptions camera;
+    camera.look_at_W = gift::ViewPlanOptions{}.look_at_W;
+    camera.look_at_W->head<2>() = spec.demo_xy_m;
+    camera.kinematics = bench_arm_kinematics(spec.demo_scene);
+    scan = scan_for_pipeline(session->world(), req.perception, req.objects_dir, camera);
   }
   res.stage_s.push_back({"scan", since(t0)});
   res.scan_warnings = scan.warnings;

@@ -9,6 +9,7 @@
 #include "gift/pipeline/imitation.h"
 #include "gift/pipeline/planner_grasps.h"
 #include "gift/skill/skill_file.h"
+#include "sim/perception/scene_loader.h"
 #include "sim/pipeline/pipeline_scan.h"
 #include "sim/pipeline/trial_world.h"
 #include "sim/remote/remote_trial_world.h"
@@ -97,7 +98,9 @@ ImitationResult run_imitation_in(TrialWorld& world, const ImitationRequest& req,
 
     t0 = Clock::now();
     const double t_start = world.time_s();
-    const gift::SceneObjects scan = scan_for_pipeline(world, req.perception, req.objects_dir);
+    PipelineScanOptions camera;
+    camera.kinematics = bench_arm_kinematics(req.scenario.demo_scene);
+    const gift::SceneObjects scan = scan_for_pipeline(world, req.perception, req.objects_dir, camera);
     res.stage_s["scan"] = since(t0);
     res.details["scan_objects"] = scan.objects.size();
     res.details["scan_warnings"] = scan.warnings;

@@ -14,7 +14,7 @@ namespace {
 // The wrist-camera scan (gift/perception/scene_scan.h) in the pipeline's
 // terms. The free bodies are held still while the arm moves the camera
 // around, as `gift perceive` does (hold_free_bodies.h), and let go afterwards.
-gift::SceneObjects camera_scan(TrialWorld& world, const std::optional<Eigen::Vector3d>& look_at_W) {
+gift::SceneObjects camera_scan(TrialWorld& world, const PipelineScanOptions& camera) {
   if (gift::Status h = world.hold_objects(true); !h.ok()) {
     gift::SceneObjects failed;
     failed.warnings.push_back("scan: holding the objects failed: " + h.message());
@@ -23,7 +23,8 @@ gift::SceneObjects camera_scan(TrialWorld& world, const std::optional<Eigen::Vec
   gift::SceneScan scan;
   try {
     gift::ScanOptions options;
-    if (look_at_W) {
+    options.kinematics = camera.kinematics;
+    if (const std::optional<Eigen::Vector3d>& look_at_W = camera.look_at_W) {
       // The views and the workspace crop box move together: the box stays the
       // table area around what the camera looks at.
       Eigen::Vector3d shift_W = *look_at_W - options.views.look_at_W;
@@ -80,9 +81,9 @@ gift::SceneObjects truth_scan_from_poses(const std::vector<PlacedPose>& placed, 
 
 gift::SceneObjects scan_for_pipeline(TrialWorld& world, const std::string& perception,
                                      const std::string& objects_dir,
-                                     const std::optional<Eigen::Vector3d>& look_at_W) {
+                                     const PipelineScanOptions& camera) {
   if (perception == "oracle") return truth_scan_from_poses(world.placed(), objects_dir);
-  if (perception == "camera") return camera_scan(world, look_at_W);
+  if (perception == "camera") return camera_scan(world, camera);
   throw gift::InputError("perception '" + perception + "'", "is not camera or oracle");
 }
 

@@ -2,12 +2,14 @@
 // gift/perception/scene_scan.h) or, as an ablation, the simulator's truth.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
 #include <Eigen/Core>
 
 #include "gift/pipeline/scene_objects.h"
+#include "gift/robot/urdf_kinematics.h"
 #include "sim/backend/mujoco_robot.h"
 #include "sim/pipeline/trial_world.h"
 #include "sim/scenario/scene_builder.h"
@@ -18,13 +20,19 @@ namespace sim {
 // bodies through world.hold_objects during the scan, "oracle" builds the
 // truth from world.placed() and the generated meshes under objects_dir (the
 // client's copy: the same files the server placed).
-// look_at_W (camera only): the point the views look at, default the workspace
-// centre of gift::ViewPlanOptions; a demonstration spot away from it passes its
-// own (demo_record: the scenario's demo.xy). The workspace crop box moves with
-// it in x, y.
+// Camera-only choices of the scan.
+struct PipelineScanOptions {
+  // The point the views look at, default the workspace centre of
+  // gift::ViewPlanOptions; a demonstration spot away from it passes its own
+  // (demo_record: the scenario's demo.xy). The workspace crop box moves with it in x, y.
+  std::optional<Eigen::Vector3d> look_at_W;
+  // The arm (bench_arm_kinematics): each view's camera roll is chosen by IK
+  // inside the joint limits and unreachable views are skipped before any
+  // motion (gift::ScanOptions::kinematics); null = fixed rolls.
+  std::shared_ptr<const gift::UrdfKinematics> kinematics;
+};
 gift::SceneObjects scan_for_pipeline(TrialWorld& world, const std::string& perception,
-                                     const std::string& objects_dir,
-                                     const std::optional<Eigen::Vector3d>& look_at_W = std::nullopt);
+                                     const std::string& objects_dir, const PipelineScanOptions& camera = {});
 
 // The oracle scan from true poses: every placed object's generated mesh at
 // its pose (PlacedPose: from mjData in process, from sim.placed remotely).
