@@ -352,26 +352,67 @@ void MujocoRobot::compute_gripper_controls() {
                       (2.0 * options_.finger_width_per_m);
     q_target = std::clamp(q_target, finger_lo_[f], finger_hi_[f]);
     const double scale = m->actuator_gear[6 * a] * m->actuator_gainprm[mjNGAIN * a];
+    // Force mode: a closing reference moves towards closed at
+    // grasp_closing_speed_m_s (a servo gripper's bounded gripping speed);
+    // each finger gets the grasp force or its servo's pull to that
+    // reference, whichever closes less. The reference may run past the
+    // closed stop (a stalled finger is squeezed with the full force once it
+    // leads by grasp_force / kp), never further.
+    const double v_close = options_.grasp_closing_speed_m_s;
+    const bool limited = gripper_mode_ == GripperMode::kForce && v_close > 0.0;
+    const double kp_servo = finger_is_motor_[f] ? options_.finger_kp
+                                                : -m->actuator_biasprm[mjNBIAS * a + 1] * m->actuator_gear[6 * a];
+    if (limited && kp_servo > 0.0) {
+      const double step = v_close * m->opt.timestep, lead = gripper_force_n_ / kp_servo;
+      double& r = grasp_ref_q_[size_t(f)];
+      r = sign > 0 ? std::max(r - step, q - lead) : std::min(r + step, q + lead);
+    }
+    const double q_ref = grasp_ref_q_[size_t(f)];
+    // The closing force asked (N along the joint; closing is -sign).
+    double f_close = -sign * gripper_force_n_;
+    if (limited && kp_servo > 0.0) {
+      const double servo = kp_servo * (q_ref - q);
+      f_close = sign > 0 ? std::max(f_close, servo) : std::min(f_close, servo);
+    }
     if (finger_is_motor_[f]) {
       double force;
       if (gripper_mode_ == GripperMode::kForce) {
-        force = -sign * gripper_force_n_;  // towards closed
+        force = f_close - (limited ? options_.finger_kd * qd : 0.0);
       } else {
         force = options_.finger_kp * (q_target - q) - options_.finger_kd * qd;
         force = std::clamp(force, -options_.finger_max_force_n, options_.finger_max_force_n);
       }
       data_->ctrl[a] = force / scale;
+      data_->qfrc_applied[finger_dof_[f]] = 0.0;
     } else if (gripper_mode_ == GripperMode::kForce) {
-      // Actuator force = gain ctrl + b0 + b1 q + b2 qd (affine bias); ask for -f.
+      // Actuator force = gear (gain ctrl + b0 + b1 q + b2 qd) (affine bias).
+      // Unlimited (the old behaviour): the qd term is cancelled too, a pure
+      // force. Limited: the servo's damping b2 qd stays.
       const mjtNum* b = m->actuator_biasprm + mjNBIAS * a;
-      const double f = -sign * gripper_force_n_ / m->actuator_gear[6 * a];
-      double ctrl = (f - b[0] - b[1] * q - b[2] * qd) / m->actuator_gainprm[mjNGAIN * a];
+      const double gear = m->actuator_gear[6 * a], gain = m->actuator_gainprm[mjNGAIN * a];
+      double ctrl = (f_close / gear - b[0] - b[1] * q - (limited ? 0.0 : b[2] * qd)) / gain;
       if (m->actuator_ctrllimited[a]) {
         ctrl = std::clamp(ctrl, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
       }
       data_->ctrl[a] = ctrl;
+      // The servo's target cannot pass the closed stop (ctrl >= 0), so it
+      // pushes at most kp q: 18 N for a 12 mm marker against the 40 N asked,
+      // and the marker slid 15 mm up the pads when its nib met the board.
+      // With the speed limit, the rest of the asked force is applied on the
+      // joint, within the actuator's force range.
+      double extra = 0.0;
+      if (limited) {
+        const double servo = gear * (gain * ctrl + b[0] + b[1] * q);
+        extra = f_close - servo;
+        if (m->actuator_forcelimited[a]) {
+          const double lo = m->actuator_forcerange[2 * a] * gear, hi = m->actuator_forcerange[2 * a + 1] * gear;
+          extra = std::clamp(servo + extra, std::min(lo, hi), std::max(lo, hi)) - servo;
+        }
+      }
+      data_->qfrc_applied[finger_dof_[f]] = extra;
     } else {
       data_->ctrl[a] = q_target;
+      data_->qfrc_applied[finger_dof_[f]] = 0.0;
     }
   }
 }
@@ -715,6 +756,8 @@ Status MujocoRobot::grasp(double force_n) {
   if (!std::isfinite(force_n) || force_n <= 0.0) {
     return Status::Error(StatusCode::kInvalidArgument, "grasp force must be finite and > 0 N");
   }
+  if (gripper_mode_ != GripperMode::kForce)
+    for (int f = 0; f < 2; ++f) grasp_ref_q_[size_t(f)] = data_->qpos[finger_qpos_[f]];
   gripper_mode_ = GripperMode::kForce;
   gripper_force_n_ = force_n;
   return run_gripper_until_stopped(0.0, true);
@@ -726,6 +769,8 @@ void MujocoRobot::command_gripper_width(double width_m) {
 }
 
 void MujocoRobot::command_gripper_force(double force_n) {
+  if (gripper_mode_ != GripperMode::kForce)
+    for (int f = 0; f < 2; ++f) grasp_ref_q_[size_t(f)] = data_->qpos[finger_qpos_[f]];
   gripper_mode_ = GripperMode::kForce;
   gripper_force_n_ = force_n;
 }

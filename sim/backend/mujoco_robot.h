@@ -88,6 +88,12 @@ struct MujocoRobotOptions {
   double gripper_timeout_s = 1.5;
   double gripper_settle_speed = 0.002;  // m/s: fingers count as stopped below it
   double gripper_width_tolerance_m = 0.001;
+  // Grasping (force mode) closes each finger at most this fast until it
+  // stalls on the object, then squeezes with the grasp force: a servo
+  // gripper limits its gripping speed to keep the impact small. Unlimited,
+  // the constant force slammed the pads shut at 1-2 m/s and knocked light
+  // lying markers (10 g) out of the jaws. m/s per finger; <= 0: unlimited.
+  double grasp_closing_speed_m_s = 0.05;
 };
 
 class MujocoRobot : public gift::RobotInterface {
@@ -195,6 +201,7 @@ class MujocoRobot : public gift::RobotInterface {
   GripperMode gripper_mode_ = GripperMode::kWidth;
   double gripper_target_width_m_ = 0.0;
   double gripper_force_n_ = 0.0;
+  std::array<double, 2> grasp_ref_q_{};  // force mode: the speed-limited closing reference (finger q)
   std::array<int, mjNWARNING> warnings_seen_{};
 
   Eigen::MatrixXd jac_;  // 6 x nv scratch

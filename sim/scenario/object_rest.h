@@ -25,6 +25,31 @@ struct ObjectRest {
 // box category.
 ObjectRest rest_pose_of(const gift::GeneratedObject& object, RestPose rest);
 
+// Collision proxies of a body of revolution lying on the table: a chain of
+// capsules along z_O inscribed in the convex hull of its profile. MuJoCo
+// 2.2.2 collides a mesh as its convex hull with one contact point per geom
+// pair (libccd MPR), so a lying marker rocked between its two resting rings
+// (one table contact at a time: 4-17 mm/s, 0.2 rad/s, never at rest) and,
+// squeezed by the pads, got contact normals up to 90 deg off the jaw axis
+// and was pushed out of the jaws. Capsule-box contacts are analytic (up to
+// two points each). Sphere k is centred on the axis at a_k (spacing_m apart),
+// its radius rho_k the distance from (a_k, 0) to the profile (upper convex
+// hull of (z_O, |xy|), closed down to the axis at both ends); capsule k
+// joins spheres k and k+1 with radius min(rho_k, rho_k+1). The profile is
+// that of the vertices: the mesh's flat facets between them lie up to
+// r (1 - cos(pi / segments)) inside it (0.1 mm for the markers). The first and
+// last sphere are centred where the side is as far as the end face, so they
+// reach the end faces (a pointed end: dropped when thinner than
+// min_radius_m); they come last, as proxies with from == to (spheres).
+// Capsules thinner than min_radius_m are dropped. O frame, m.
+struct CapsuleProxy {
+  Eigen::Vector3d from_O = Eigen::Vector3d::Zero(), to_O = Eigen::Vector3d::Zero();
+  double radius_m = 0.0;
+};
+// Throws gift::InputError when the object is not a body of revolution.
+std::vector<CapsuleProxy> revolution_capsules(const gift::GeneratedObject& object, double spacing_m = 0.004,
+                                              double min_radius_m = 0.0005);
+
 // Centre of mass of the solid enclosed by the mesh (uniform density), O frame.
 Eigen::Vector3d solid_centroid(const gift::GeneratedObject& object);
 

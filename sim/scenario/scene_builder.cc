@@ -127,6 +127,7 @@ struct Candidate {
   Eigen::Quaterniond q_rest;  // rest orientation (before yaw)
   double z_rest = 0.0;        // origin height at rest
   Polygon footprint_O;        // xy hull of the rested mesh around the origin (before yaw)
+  bool lying = false;         // RestPose::kLying: collides as capsules (object_xml)
 };
 
 Candidate make_candidate(const gift::GeneratedObject& o, RestPose rest) {
@@ -135,6 +136,7 @@ Candidate make_candidate(const gift::GeneratedObject& o, RestPose rest) {
   const ObjectRest r = rest_pose_of(o, rest);
   c.q_rest = r.q_rest;
   c.z_rest = r.z_rest_m;
+  c.lying = rest == RestPose::kLying;
   std::vector<Eigen::Vector2d> xy;
   xy.reserve(std::size_t(o.mesh.num_vertices()));
   const Eigen::Matrix3d R = c.q_rest.toRotationMatrix();
@@ -175,7 +177,7 @@ struct ObjectXml {
 };
 
 ObjectXml object_xml(const gift::GeneratedObject& o, const std::string& stl, const DualQuaternion& X_WO,
-                     const JudgeParams& judge) {
+                     const JudgeParams& judge, bool lying) {
   ObjectXml x;
   const gift::ObjectMjcf m = gift::object_mjcf(o, stl, X_WO.translation());
   const Eigen::Quaterniond q = X_WO.rotation();
@@ -190,6 +192,26 @@ ObjectXml object_xml(const gift::GeneratedObject& o, const std::string& stl, con
   const std::string geom_tag = "<geom name=\"" + o.name + "_geom\"";
   body.insert(body.find(geom_tag) + geom_tag.size(), contact);
   x.assets = m.asset;
+  if (lying) {
+    // A lying body of revolution collides as capsules inscribed in its hull
+    // (revolution_capsules: the mesh's one MPR contact rocked it on the table
+    // and squeezed it out of the jaws); the mesh stays visual and carries the
+    // mass.
+    body.insert(body.find(geom_tag) + geom_tag.size(), " contype=\"0\" conaffinity=\"0\" group=\"0\"");
+    const gift::CategoryInfo& info = gift::category_info(o.category);
+    const std::string friction = nums({info.friction_slide, info.friction_torsion, info.friction_roll});
+    std::string caps;
+    int k = 0;
+    for (const CapsuleProxy& c : revolution_capsules(o)) {
+      const bool sphere = c.from_O == c.to_O;
+      caps += "  <geom name=\"" + o.name + "_capsule_" + std::to_string(k++) + "\" type=\"" +
+              (sphere ? "sphere\" pos=\"" + nums({c.from_O.x(), c.from_O.y(), c.from_O.z()})
+                      : "capsule\" fromto=\"" + nums({c.from_O.x(), c.from_O.y(), c.from_O.z(), c.to_O.x(), c.to_O.y(), c.to_O.z()})) +
+              "\" size=\"" + num(c.radius_m) + "\" density=\"0\"" + contact + " friction=\"" + friction +
+              "\" rgba=\"0 0 0 0\" group=\"3\"/>\n";
+    }
+    body.insert(body.rfind("</body>"), caps);
+  }
   if (o.category != gift::ObjectCategory::kButtonBoxes) {
     x.body = body;
     return x;
@@ -261,8 +283,8 @@ struct Placement {
   bool target = false;
 };
 
-BuiltScene compose(const ScenarioSpec& spec, const std::vector<Placement>& placed,
-                   const std::string& objects_dir, unsigned seed) {
+BuiltScene compose_once(const ScenarioSpec& spec, const std::vector<Placement>& placed,
+                        const std::string& objects_dir, unsigned seed) {
   BaseHome home;
   std::string xml = strip_keyframe(inline_includes(read_text(spec.demo_scene),
                                                      fs::path(spec.demo_scene).parent_path()),
@@ -271,7 +293,7 @@ BuiltScene compose(const ScenarioSpec& spec, const std::vector<Placement>& place
   std::vector<ObjectXml> pieces;
   for (const Placement& p : placed) {
     const gift::GeneratedObject& o = p.candidate.object;
-    ObjectXml x = object_xml(o, stl_path(objects_dir, o), p.X_WO, spec.judge);
+    ObjectXml x = object_xml(o, stl_path(objects_dir, o), p.X_WO, spec.judge, p.candidate.lying);
     assets += x.assets + "\n";
     bodies += x.body + "\n";
     const Eigen::Vector3d t = p.X_WO.translation();
@@ -304,6 +326,40 @@ BuiltScene compose(const ScenarioSpec& spec, const std::vector<Placement>& place
     scene.objects.push_back(po);
   }
   return scene;
+}
+
+// Lying objects settle onto their collision proxies (capsules inscribed in
+// the hull, object_xml) a fraction of a mm from the mesh's resting pose, and
+// tilt onto other rings when an end ring is not carried by the proxies
+// (markers_04: the grasp 5 mm off the scanned pose, the nib 4.4 mm short of
+// the board): the scene is stepped (the arm held by gravity compensation)
+// for settle_s and the objects' settled poses become the keyframe, so the
+// scan at t = 0 sees them at rest.
+BuiltScene compose(const ScenarioSpec& spec, std::vector<Placement> placed, const std::string& objects_dir,
+                   unsigned seed) {
+  BuiltScene scene = compose_once(spec, placed, objects_dir, seed);
+  bool any_lying = false;
+  for (const Placement& p : placed) any_lying = any_lying || p.candidate.lying;
+  if (!any_lying) return scene;
+  constexpr double settle_s = 1.0;
+  const mjModel* m = scene.model.get();
+  mjData* d = mj_makeData(m);
+  mj_resetDataKeyframe(m, d, mj_name2id(m, mjOBJ_KEY, "home"));
+  mj_forward(m, d);
+  for (int i = 0; i < int(settle_s / m->opt.timestep); ++i) {
+    for (int j = 0; j < 9 && j < m->nv; ++j) d->qfrc_applied[j] = d->qfrc_bias[j];
+    mj_step(m, d);
+  }
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    if (!placed[i].candidate.lying) continue;
+    const int b = scene.objects[i].body_id;
+    const int j = m->body_jntadr[b];
+    const mjtNum* q = d->qpos + m->jnt_qposadr[j];
+    placed[i].X_WO = DualQuaternion::from_position_quaternion(
+        Eigen::Vector3d(q[0], q[1], q[2]), Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized());
+  }
+  mj_deleteData(d);
+  return compose_once(spec, placed, objects_dir, seed);
 }
 
 gift::GeneratedObject load_object(const std::string& objects_dir, const std::string& name) {

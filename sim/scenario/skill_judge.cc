@@ -124,14 +124,31 @@ class JudgeBase : public SkillJudge {
       }
     }
     s.held = finger[0] && finger[1];
-    if (std::getenv("GIFT_JUDGE_DEBUG") && sample_count_ % 250 == 0) {
-      std::fprintf(stderr, "t %.2f tcp %.4f %.4f %.4f obj %.4f %.4f %.4f\n", d->time, s.X_WG.translation().x(),
-                   s.X_WG.translation().y(), s.X_WG.translation().z(), s.X_WO.translation().x(),
-                   s.X_WO.translation().y(), s.X_WO.translation().z());
-      for (int c = 0; c < d->ncon; ++c)
-        std::fprintf(stderr, "   %s - %s at %.4f %.4f %.4f dist %.4f\n", mj_id2name(m, mjOBJ_GEOM, d->contact[c].geom1),
-                     mj_id2name(m, mjOBJ_GEOM, d->contact[c].geom2), d->contact[c].pos[0], d->contact[c].pos[1],
-                     d->contact[c].pos[2], d->contact[c].dist);
+    // GIFT_JUDGE_DEBUG=N: every N steps (1 or empty: 250), the TCP, the
+    // object's pose and speed, the finger joints and each contact with its
+    // normal force (N, from the last step's solution).
+    if (const char* dbg = std::getenv("GIFT_JUDGE_DEBUG")) {
+      const long period = std::max(1L, std::atol(dbg) > 1 ? std::atol(dbg) : 250L);
+      if (sample_count_ % period == 0) {
+        const int fj[2] = {mj_name2id(m, mjOBJ_JOINT, "pg70_finger_left"), mj_name2id(m, mjOBJ_JOINT, "pg70_finger_right")};
+        const int dof = m->body_dofadr[target_.body_id];
+        const double v_lin = dof >= 0 ? Eigen::Vector3d(d->qvel[dof], d->qvel[dof + 1], d->qvel[dof + 2]).norm() : 0.0;
+        const double v_ang = dof >= 0 ? Eigen::Vector3d(d->qvel[dof + 3], d->qvel[dof + 4], d->qvel[dof + 5]).norm() : 0.0;
+        const Eigen::Quaterniond q = s.X_WO.rotation();
+        std::fprintf(stderr, "t %.3f tcp %.4f %.4f %.4f obj %.4f %.4f %.4f q %.4f %.4f %.4f %.4f v %.4f m/s w %.3f rad/s fingers %.4f %.4f\n",
+                     d->time, s.X_WG.translation().x(), s.X_WG.translation().y(), s.X_WG.translation().z(),
+                     s.X_WO.translation().x(), s.X_WO.translation().y(), s.X_WO.translation().z(), q.w(), q.x(), q.y(),
+                     q.z(), v_lin, v_ang, fj[0] >= 0 ? d->qpos[m->jnt_qposadr[fj[0]]] : -1.0,
+                     fj[1] >= 0 ? d->qpos[m->jnt_qposadr[fj[1]]] : -1.0);
+        for (int c = 0; c < d->ncon; ++c) {
+          mjtNum f[6] = {0, 0, 0, 0, 0, 0};
+          mj_contactForce(m, d, c, f);
+          std::fprintf(stderr, "   %s - %s at %.4f %.4f %.4f dist %.4f normal %.4f %.4f %.4f force %.3f N\n",
+                       mj_id2name(m, mjOBJ_GEOM, d->contact[c].geom1), mj_id2name(m, mjOBJ_GEOM, d->contact[c].geom2),
+                       d->contact[c].pos[0], d->contact[c].pos[1], d->contact[c].pos[2], d->contact[c].dist,
+                       d->contact[c].frame[0], d->contact[c].frame[1], d->contact[c].frame[2], f[0]);
+        }
+      }
     }
     if (tcp_site_ >= 0) min_tcp_z_ = std::min(min_tcp_z_, s.X_WG.translation().z());
     ++sample_count_;
@@ -315,14 +332,26 @@ class DrawJudge : public JudgeBase {
   }
 
  protected:
-  void record(const mjModel*, const mjData*, const Sample& s) override {
+  void record(const mjModel* m, const mjData* d, const Sample& s) override {
     const Eigen::Vector3d tip = s.X_WO.transform_point(tip_O_);
-    min_tip_height_ = std::min(min_tip_height_, tip.z() - j_.surface_z_m);
+    // Over the drawing surface: the tip inside the surface geom's footprint
+    // (a box; its frame's x-y half sizes). A marker lying on the table top
+    // beside the board has its tip as low as the board's surface (markers_01:
+    // 4.1 mm against 5 mm) without touching the board.
+    bool over = true;
+    if (surface_geom_ >= 0 && m->geom_type[surface_geom_] == mjGEOM_BOX) {
+      const mjtNum* x = d->geom_xpos + 3 * surface_geom_;
+      const mjtNum* R = d->geom_xmat + 9 * surface_geom_;  // row-major, columns = geom axes in W
+      const Eigen::Vector3d r(tip.x() - x[0], tip.y() - x[1], tip.z() - x[2]);
+      const double lx = R[0] * r.x() + R[3] * r.y() + R[6] * r.z(), ly = R[1] * r.x() + R[4] * r.y() + R[7] * r.z();
+      over = std::abs(lx) <= m->geom_size[3 * surface_geom_] && std::abs(ly) <= m->geom_size[3 * surface_geom_ + 1];
+    }
+    if (over) min_tip_height_ = std::min(min_tip_height_, tip.z() - j_.surface_z_m);
     if (std::getenv("GIFT_JUDGE_DEBUG") && sample_count_ % 100 == 0)
       std::fprintf(stderr, "t %.2f tip %.4f %.4f %.4f surface contact %d\n", s.t, tip.x(), tip.y(), tip.z(), int(s.on_surface));
     // On the surface: the tip within contact_height of it (MuJoCo's contact
     // between the nib and the board flickers at zero distance).
-    if (!(tip.z() - j_.surface_z_m <= j_.contact_height_m)) return;
+    if (!over || !(tip.z() - j_.surface_z_m <= j_.contact_height_m)) return;
     const Eigen::Vector2d p = tip.head<2>();
     if (!trace_.empty() && (trace_.back() - p).norm() < 0.0005) return;
     trace_.push_back(p);
