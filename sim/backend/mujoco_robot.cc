@@ -359,7 +359,9 @@ void MujocoRobot::compute_gripper_controls() {
     // closed stop (a stalled finger is squeezed with the full force once it
     // leads by grasp_force / kp), never further.
     const double v_close = options_.grasp_closing_speed_m_s;
-    const bool limited = gripper_mode_ == GripperMode::kForce && v_close > 0.0;
+    // Once the reference leads a stalled finger by the full force, the grasp
+    // is the plain constant force (latched until the next grasp).
+    const bool limited = gripper_mode_ == GripperMode::kForce && v_close > 0.0 && !grasp_stalled_[size_t(f)];
     const double kp_servo = finger_is_motor_[f] ? options_.finger_kp
                                                 : -m->actuator_biasprm[mjNBIAS * a + 1] * m->actuator_gear[6 * a];
     if (limited && kp_servo > 0.0) {
@@ -372,6 +374,7 @@ void MujocoRobot::compute_gripper_controls() {
     double f_close = -sign * gripper_force_n_;
     if (limited && kp_servo > 0.0) {
       const double servo = kp_servo * (q_ref - q);
+      if (sign > 0 ? servo <= f_close : servo >= f_close) grasp_stalled_[size_t(f)] = true;
       f_close = sign > 0 ? std::max(f_close, servo) : std::min(f_close, servo);
     }
     if (finger_is_motor_[f]) {
@@ -386,8 +389,8 @@ void MujocoRobot::compute_gripper_controls() {
       data_->qfrc_applied[finger_dof_[f]] = 0.0;
     } else if (gripper_mode_ == GripperMode::kForce) {
       // Actuator force = gear (gain ctrl + b0 + b1 q + b2 qd) (affine bias).
-      // Unlimited (the old behaviour): the qd term is cancelled too, a pure
-      // force. Limited: the servo's damping b2 qd stays.
+      // The constant force cancels the qd term too; while closing at the
+      // limited speed the servo's damping b2 qd stays.
       const mjtNum* b = m->actuator_biasprm + mjNBIAS * a;
       const double gear = m->actuator_gear[6 * a], gain = m->actuator_gainprm[mjNGAIN * a];
       double ctrl = (f_close / gear - b[0] - b[1] * q - (limited ? 0.0 : b[2] * qd)) / gain;
@@ -398,11 +401,11 @@ void MujocoRobot::compute_gripper_controls() {
       // The servo's target cannot pass the closed stop (ctrl >= 0), so it
       // pushes at most kp q: 18 N for a 12 mm marker against the 40 N asked,
       // and the marker slid 15 mm up the pads when its nib met the board.
-      // With the speed limit, the rest of the asked force is applied on the
-      // joint, within the actuator's force range.
+      // The rest of the asked force is applied on the joint, within the
+      // actuator's force range (zero when the servo can deliver it).
       double extra = 0.0;
-      if (limited) {
-        const double servo = gear * (gain * ctrl + b[0] + b[1] * q);
+      if (v_close > 0.0 && options_.grasp_full_force_below_stop) {
+        const double servo = gear * (gain * ctrl + b[0] + b[1] * q + (limited ? 0.0 : b[2] * qd));
         extra = f_close - servo;
         if (m->actuator_forcelimited[a]) {
           const double lo = m->actuator_forcerange[2 * a] * gear, hi = m->actuator_forcerange[2 * a + 1] * gear;
@@ -757,7 +760,7 @@ Status MujocoRobot::grasp(double force_n) {
     return Status::Error(StatusCode::kInvalidArgument, "grasp force must be finite and > 0 N");
   }
   if (gripper_mode_ != GripperMode::kForce)
-    for (int f = 0; f < 2; ++f) grasp_ref_q_[size_t(f)] = data_->qpos[finger_qpos_[f]];
+    for (int f = 0; f < 2; ++f) grasp_ref_q_[size_t(f)] = data_->qpos[finger_qpos_[f]], grasp_stalled_[size_t(f)] = false;
   gripper_mode_ = GripperMode::kForce;
   gripper_force_n_ = force_n;
   return run_gripper_until_stopped(0.0, true);
@@ -770,7 +773,7 @@ void MujocoRobot::command_gripper_width(double width_m) {
 
 void MujocoRobot::command_gripper_force(double force_n) {
   if (gripper_mode_ != GripperMode::kForce)
-    for (int f = 0; f < 2; ++f) grasp_ref_q_[size_t(f)] = data_->qpos[finger_qpos_[f]];
+    for (int f = 0; f < 2; ++f) grasp_ref_q_[size_t(f)] = data_->qpos[finger_qpos_[f]], grasp_stalled_[size_t(f)] = false;
   gripper_mode_ = GripperMode::kForce;
   gripper_force_n_ = force_n;
 }

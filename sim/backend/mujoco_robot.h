@@ -89,11 +89,20 @@ struct MujocoRobotOptions {
   double gripper_settle_speed = 0.002;  // m/s: fingers count as stopped below it
   double gripper_width_tolerance_m = 0.001;
   // Grasping (force mode) closes each finger at most this fast until it
-  // stalls on the object, then squeezes with the grasp force: a servo
-  // gripper limits its gripping speed to keep the impact small. Unlimited,
-  // the constant force slammed the pads shut at 1-2 m/s and knocked light
-  // lying markers (10 g) out of the jaws. m/s per finger; <= 0: unlimited.
-  double grasp_closing_speed_m_s = 0.05;
+  // stalls on the object, then squeezes with the constant grasp force, as a
+  // servo gripper limits its gripping speed to keep the impact small.
+  // Unlimited, the constant force slams the pads shut at 1-2 m/s: a 10 g
+  // lying marker (D2 markers_01) was knocked out of the jaws and thrown off
+  // the table. 0.05 fixes that, but changes D1 (blocks_04 seed 2 then slips
+  // during the wipe), so it is off until the D1 grasp is robust to it.
+  // m/s per finger; <= 0: unlimited (the behaviour of sessions 1-4).
+  double grasp_closing_speed_m_s = 0.0;
+  // With the speed limit: the part of the grasp force a position-like finger
+  // servo cannot give (its target stops at the closed stop, so it pushes at
+  // most kp q: 18 N on a 12 mm marker against the 40 N asked, and the
+  // marker slid 10-15 mm up the pads when its nib met the board) is applied
+  // on the joint.
+  bool grasp_full_force_below_stop = true;
 };
 
 class MujocoRobot : public gift::RobotInterface {
@@ -202,6 +211,7 @@ class MujocoRobot : public gift::RobotInterface {
   double gripper_target_width_m_ = 0.0;
   double gripper_force_n_ = 0.0;
   std::array<double, 2> grasp_ref_q_{};  // force mode: the speed-limited closing reference (finger q)
+  std::array<bool, 2> grasp_stalled_{};  // force mode: the finger stalled, plain constant force since
   std::array<int, mjNWARNING> warnings_seen_{};
 
   Eigen::MatrixXd jac_;  // 6 x nv scratch

@@ -37,7 +37,7 @@ ObjectRest rest_pose_of(const gift::GeneratedObject& object, RestPose rest);
 // hull of (z_O, |xy|), closed down to the axis at both ends); capsule k
 // joins spheres k and k+1 with radius min(rho_k, rho_k+1). The profile is
 // that of the vertices: the mesh's flat facets between them lie up to
-// r (1 - cos(pi / segments)) inside it (0.1 mm for the markers). The first and
+// r (1 - cos(pi / segments)) inside it (below 0.1 mm on the smooth markers, 0.41 mm between the flutes of markers_05). The first and
 // last sphere are centred where the side is as far as the end face, so they
 // reach the end faces (a pointed end: dropped when thinner than
 // min_radius_m); they come last, as proxies with from == to (spheres).

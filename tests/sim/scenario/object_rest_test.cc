@@ -43,10 +43,12 @@ TEST_P(EveryMarker, CapsulesInsideTheHullAndReachTheEnds) {
   double lo = 1e300, hi = -1e300;
   for (const CapsuleProxy& p : caps) {
     EXPECT_GT(p.radius_m, 0.0);
-    // The capsule's farthest extent along each hull normal stays inside
-    // (0.25 mm: the proxies follow the vertices' radii, the hull's facets
-    // between them lie up to ~0.2 mm inside).
-    const double tol = 2.5e-4;
+    // The capsule's farthest extent along each hull normal stays inside, or
+    // by at most r (1 - cos(pi / 8)): the proxies are round at the vertices'
+    // radius, the hull's flat facets between the vertices lie inside it (an
+    // 8-flute screwdriver handle's hull is an octagon: 0.41 mm on
+    // markers_05; the smooth markers' excess is below 0.1 mm).
+    const double tol = 1e-5 + p.radius_m * (1.0 - std::cos(3.14159265358979323846 / 8.0));
     for (const auto& [n, d] : planes)
       for (const Eigen::Vector3d& e : {p.from_O, p.to_O})
         ASSERT_LE(n.dot(e) + p.radius_m, d + tol) << GetParam() << " proxy at z " << e.z() << " r " << p.radius_m;

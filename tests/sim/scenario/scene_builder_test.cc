@@ -55,8 +55,10 @@ TEST_P(EveryScenario, DemoSceneRests) {
   EXPECT_EQ(s.target().name, spec.demo_object);
   EXPECT_TRUE(s.target().is_target);
   EXPECT_GE(s.target().body_id, 0);
-  EXPECT_NEAR(s.target().X_WO.translation().x(), spec.demo_xy_m.x(), 1e-12);
-  EXPECT_NEAR(s.target().X_WO.translation().y(), spec.demo_xy_m.y(), 1e-12);
+  // Lying objects are settled onto their collision proxies (scene_builder.cc: compose).
+  const double tol = spec.rest == RestPose::kLying ? 1e-3 : 1e-12;
+  EXPECT_NEAR(s.target().X_WO.translation().x(), spec.demo_xy_m.x(), tol);
+  EXPECT_NEAR(s.target().X_WO.translation().y(), spec.demo_xy_m.y(), tol);
   EXPECT_LT(settle_motion(s, 0.5), 0.002) << spec.demo_object << " is not at rest";
 }
 
