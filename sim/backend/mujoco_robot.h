@@ -211,7 +211,7 @@ class MujocoRobot : public gift::RobotInterface {
   double gripper_target_width_m_ = 0.0;
   double gripper_force_n_ = 0.0;
   std::array<double, 2> grasp_ref_q_{};  // force mode: the speed-limited closing reference (finger q)
-  std::array<bool, 2> grasp_stalled_{};  // force mode: the finger stalled, plain constant force since
+  std::array<bool, 2> grasp_stalled_{};  // force mode: the finger has stalled (constant force until the next grasp)
   std::array<int, mjNWARNING> warnings_seen_{};
 
   Eigen::MatrixXd jac_;  // 6 x nv scratch

@@ -206,6 +206,34 @@ void pin_block_in_gripper(MujocoRobot& robot, const bool& pinned) {
   });
 }
 
+// With grasp_closing_speed_m_s the fingers close no faster than that until
+// they stall on the block, which is then held (unlimited they reach 1-2 m/s).
+TEST(MujocoRobot, GraspClosingSpeedIsLimited) {
+  for (const double v : {0.0, 0.05}) {
+    MujocoRobotOptions o;
+    o.grasp_closing_speed_m_s = v;
+    MujocoRobot robot(arm_model(true), o);
+    ASSERT_TRUE(robot.start().ok());
+    ASSERT_TRUE(robot.move_gripper(0.06).ok());
+    bool pinned = true;
+    pin_block_in_gripper(robot, pinned);
+    ASSERT_TRUE(robot.wait(0.05).ok());
+    double fastest = 0.0;
+    const mjModel* m = robot.model();
+    const int dof[2] = {m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, "pg70_finger_left")],
+                        m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, "pg70_finger_right")]};
+    robot.set_observer([&](const mjModel*, mjData* d) {
+      for (int k : dof) fastest = std::max(fastest, std::abs(d->qvel[k]));
+    });
+    const gift::Status g = robot.grasp(40.0);
+    ASSERT_TRUE(g.ok()) << g.message();
+    EXPECT_TRUE(robot.object_held());
+    EXPECT_NEAR(robot.gripper_width_m(), 0.04, 0.002);
+    if (v > 0) EXPECT_LT(fastest, 1.2 * v) << "m/s";
+    else EXPECT_GT(fastest, 0.1) << "m/s: the unlimited close is fast";
+  }
+}
+
 TEST(MujocoRobot, GripperClosesOnBlockAndReportsHeld) {
   MujocoRobot robot(arm_model(true));
   ASSERT_TRUE(robot.start().ok());
