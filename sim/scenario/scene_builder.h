@@ -9,6 +9,10 @@
 //
 // Objects: body <name> with freejoint <name>_free and the mesh geom
 // <name>_geom (object_mjcf). MuJoCo collides meshes as their convex hulls.
+// A lying body of revolution (RestPose::kLying) collides as capsules
+// <name>_capsule_<k> inscribed in its hull instead (revolution_capsules,
+// object_rest.h; the mesh stays visual and carries the mass), and the
+// scene is stepped 1 s (arm held) so that the keyframe has it settled.
 // Button boxes get an articulated button instead of the mesh's bump: the
 // mesh geom is visual only (contype = conaffinity = 0, still rendered, so
 // the camera sees the generated shape), collision comes from the convex
