@@ -7,9 +7,7 @@
 #include "gift/core/error.h"
 
 namespace gift {
-namespace {
 
-// 6-vector error (position; rotation vector), base frame.
 Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Isometry3d& X, const Eigen::Isometry3d& target) {
   Eigen::Matrix<double, 6, 1> e;
   e.head<3>() = target.translation() - X.translation();
@@ -17,6 +15,8 @@ Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Isometry3d& X, const Eigen::
   e.tail<3>() = aa.angle() * aa.axis();
   return e;
 }
+
+namespace {
 
 IkResult solve_from(const UrdfKinematics& kin, const Eigen::Isometry3d& target, Eigen::VectorXd q,
                     const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const IkOptions& o) {

@@ -33,6 +33,10 @@ struct IkResult {
   int iterations = 0;
 };
 
+// 6-vector error of X against target (target minus X: position, m; rotation
+// vector of R_target R_X^T, rad), both in the base frame: what the IK drives to 0.
+Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Isometry3d& X, const Eigen::Isometry3d& target);
+
 // Solves X_BT(q) = X_BT_target for the chain of `kinematics` (B its base,
 // T its tip), starting from q_seed (dof; empty = mid-range) then random
 // starts. Throws InputError on a seed of the wrong size.

@@ -14,15 +14,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// 6-vector error (position; rotation vector) of X against target, base frame.
-Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Isometry3d& X, const Eigen::Isometry3d& target) {
-  Eigen::Matrix<double, 6, 1> e;
-  e.head<3>() = target.translation() - X.translation();
-  const Eigen::AngleAxisd aa(target.linear() * X.linear().transpose());
-  e.tail<3>() = aa.angle() * aa.axis();
-  return e;
-}
-
 // Distance from p to the segment [a, b].
 double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
