@@ -5,21 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/bench_arm.h"
 #include "tests/support/errors.h"
 
 namespace gift {
 namespace {
 
-UrdfKinematics arm() {
-  return UrdfKinematics::from_file(std::string(GIFT_SOURCE_DIR) + "/models/iiwa14_pg70.urdf", "iiwa_link0",
-                                   "pg70_tcp");
-}
-
-Eigen::VectorXd home() {
-  Eigen::VectorXd q(7);
-  q << 0.0, 0.3718, 0.0, -1.3124, 0.0, 1.4574, 0.0;
-  return q;
-}
+UrdfKinematics arm() { return gift::testing::bench_arm(); }
+Eigen::VectorXd home() { return gift::testing::bench_home_q(); }
 
 TEST(Reachability, TcpIsTheFlangePlusTheGripperModelOffset) {
   const UrdfKinematics tcp = arm();

@@ -6,20 +6,13 @@
 #include <gtest/gtest.h>
 
 #include "gift/core/error.h"
+#include "tests/support/bench_arm.h"
 
 namespace gift {
 namespace {
 
-UrdfKinematics arm() {
-  return UrdfKinematics::from_file(std::string(GIFT_SOURCE_DIR) + "/models/iiwa14_pg70.urdf", "iiwa_link0",
-                                   "pg70_tcp");
-}
-
-Eigen::VectorXd home() {
-  Eigen::VectorXd q(7);
-  q << 0.0, 0.3718, 0.0, -1.3124, 0.0, 1.4574, 0.0;
-  return q;
-}
+UrdfKinematics arm() { return gift::testing::bench_arm(); }
+Eigen::VectorXd home() { return gift::testing::bench_home_q(); }
 
 // A straight TCP line from `from` moved by d (m) over T s, orientation kept.
 PoseTrajectory line(const DualQuaternion& from, const Eigen::Vector3d& d, double T = 2.0, int n = 11) {

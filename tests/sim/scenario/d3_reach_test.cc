@@ -7,20 +7,13 @@
 
 #include "gift/pipeline/path_feasibility.h"
 #include "sim/scenario/scenario_spec.h"
+#include "tests/support/bench_arm.h"
 
 namespace sim {
 namespace {
 
-gift::UrdfKinematics arm() {
-  return gift::UrdfKinematics::from_file(std::string(GIFT_SOURCE_DIR) + "/models/iiwa14_pg70.urdf", "iiwa_link0",
-                                         "pg70_tcp");
-}
-
-Eigen::VectorXd home() {
-  Eigen::VectorXd q(7);
-  q << 0.0, 0.3718, 0.0, -1.3124, 0.0, 1.4574, 0.0;
-  return q;
-}
+gift::UrdfKinematics arm() { return gift::testing::bench_arm(); }
+Eigen::VectorXd home() { return gift::testing::bench_home_q(); }
 
 const ScenarioSpec& d3() {
   static const ScenarioSpec s = load_scenario(std::string(GIFT_SOURCE_DIR) + "/scenarios/d3_stir.yaml");
