@@ -183,11 +183,22 @@ def write(path, text):
         f.write(text)
 
 
-def mjcf_file(model, bodies, actuators, excludes, keyframe=None):
+# The PG70's jaws are driven by one spindle (both move together, mirrored
+# about the gripper's centre): a joint equality keeps the simulated fingers so,
+# so a held object stays centred between the jaws instead of the pair sliding
+# sideways along the jaw axis under a side load (a swirled bottle drifted
+# 10-18 mm in the pads with independent fingers, session 5).
+PG70_COUPLING = ['<joint joint1="pg70_finger_left" joint2="pg70_finger_right" polycoef="0 1 0 0 0"/>']
+
+
+def mjcf_file(model, bodies, actuators, excludes, keyframe=None, equalities=None):
     key = ""
     if keyframe:
         key = f'\n  <keyframe>\n    <key name="home" qpos="{keyframe}"/>\n  </keyframe>'
     ex = "\n".join("    " + e for e in excludes)
+    eq = ""
+    if equalities:
+        eq = "\n  <equality>\n" + "\n".join("    " + e for e in equalities) + "\n  </equality>"
     return f"""{HEADER}
 <mujoco model="{model}">
   <compiler angle="radian"/>
@@ -196,7 +207,7 @@ def mjcf_file(model, bodies, actuators, excludes, keyframe=None):
   </worldbody>
   <contact>
 {ex}
-  </contact>
+  </contact>{eq}
   <actuator>
 {actuators}
   </actuator>{key}
@@ -214,7 +225,7 @@ def gen_mjcf():
     write("iiwa14_pg70.xml",
           mjcf_file("iiwa14_pg70", combined,
                     mjcf_arm_actuators(4) + "\n" + mjcf_pg70_actuators(4),
-                    ARM_EXCLUDES + GRIPPER_EXCLUDES))
+                    ARM_EXCLUDES + GRIPPER_EXCLUDES, equalities=PG70_COUPLING))
     # Gripper alone, its flange 0.5 m above the origin, approach axis pointing down.
     stand = ('    <body name="pg70_stand" pos="0 0 0.5" quat="0 1 0 0">\n'
              + mjcf_pg70_body(6, 0.0) + "\n    </body>")
@@ -222,7 +233,7 @@ def gen_mjcf():
           mjcf_file("pg70", stand, mjcf_pg70_actuators(4),
                     ['<exclude body1="pg70_finger_left" body2="pg70_finger_right"/>',
                      '<exclude body1="pg70_palm" body2="pg70_finger_left"/>',
-                     '<exclude body1="pg70_palm" body2="pg70_finger_right"/>']))
+                     '<exclude body1="pg70_palm" body2="pg70_finger_right"/>'], equalities=PG70_COUPLING))
 
 
 # --- URDF --------------------------------------------------------------------

@@ -70,6 +70,9 @@
     <exclude body1="iiwa_link6" body2="pg70_palm"/>
     <exclude body1="pg70_finger_left" body2="pg70_finger_right"/>
   </contact>
+  <equality>
+    <joint joint1="pg70_finger_left" joint2="pg70_finger_right" polycoef="0 1 0 0 0"/>
+  </equality>
   <actuator>
     <general name="iiwa_torque1" joint="iiwa_joint1" ctrllimited="true" ctrlrange="-320 320" forcelimited="true" forcerange="-320 320" gaintype="fixed" gainprm="1" biastype="none"/>
     <general name="iiwa_torque2" joint="iiwa_joint2" ctrllimited="true" ctrlrange="-320 320" forcelimited="true" forcerange="-320 320" gaintype="fixed" gainprm="1" biastype="none"/>

@@ -31,6 +31,9 @@
     <exclude body1="pg70_palm" body2="pg70_finger_left"/>
     <exclude body1="pg70_palm" body2="pg70_finger_right"/>
   </contact>
+  <equality>
+    <joint joint1="pg70_finger_left" joint2="pg70_finger_right" polycoef="0 1 0 0 0"/>
+  </equality>
   <actuator>
     <general name="pg70_left" joint="pg70_finger_left" ctrllimited="true" ctrlrange="0 0.035" forcelimited="true" forcerange="-100 100" gaintype="fixed" gainprm="3000" biastype="affine" biasprm="0 -3000 -40"/>
     <general name="pg70_right" joint="pg70_finger_right" ctrllimited="true" ctrlrange="0 0.035" forcelimited="true" forcerange="-100 100" gaintype="fixed" gainprm="3000" biastype="affine" biasprm="0 -3000 -40"/>
