@@ -198,6 +198,16 @@ json run_trial(const TrialPlan& t, const std::string& skill_path, const std::str
     r["stage_s"] = res.stage_s;
     r["imitation_time_sim_s"] = res.imitation_time_sim_s;
     r["figures"] = res.verdict.figures;
+    // The selection's figures per scanned object (no timings: the record stays
+    // deterministic), so a sweep can be studied for selection without re-running.
+    json matches = json::array();
+    for (const json& m : res.details.value("matches", json::array())) {
+      json s = {{"placed", m.value("placed", "")}};
+      for (const char* k : {"score", "aligned_score", "chamfer_m", "error"})
+        if (m.contains(k)) s[k] = m[k];
+      matches.push_back(s);
+    }
+    r["matches"] = matches;
     const double wall = now_s() - t0;
     if (wall > req.scenario.budgets.total_s && res.verdict.success) {
       r["success"] = false;

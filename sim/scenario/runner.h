@@ -13,7 +13,7 @@
 //    "seed": 1, "success": true, "failure_reason": null,
 //    "selected_object": "blocks_01", "selection_correct": true,
 //    "stage_s": {...}, "imitation_time_sim_s": 41.2, "wall_s": 63.0,
-//    "figures": {...}}
+//    "figures": {...}, "matches": [{"placed", "score", "aligned_score", "chamfer_m"}, ...]}
 // --resume DIR reads DIR/trials.jsonl and skips trials whose key is there.
 // Budgets: with --jobs > 1 a trial process running past the scenario's
 // budgets_s.total is killed and recorded as a timeout; in one process a

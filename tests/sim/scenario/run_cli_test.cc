@@ -46,9 +46,17 @@ TEST(RunCli, RecordsAndResumes) {
   const std::vector<json> ra = records_in(base / "a");
   ASSERT_EQ(ra.size(), 1u);
   for (const char* k : {"scenario", "skill", "object", "seed", "success", "failure_reason", "stage_s",
-                        "imitation_time_sim_s", "selected_object"})
+                        "imitation_time_sim_s", "selected_object", "matches"})
     EXPECT_TRUE(ra[0].contains(k)) << k;
   EXPECT_EQ(ra[0]["skill"], "D4");
+  // One selection entry per scanned object, the selected one among them.
+  ASSERT_FALSE(ra[0]["matches"].empty());
+  bool selected_listed = false;
+  for (const json& m : ra[0]["matches"]) {
+    EXPECT_TRUE(m.contains("aligned_score") && m.contains("chamfer_m")) << m.dump();
+    selected_listed = selected_listed || m["placed"] == ra[0]["selected_object"];
+  }
+  EXPECT_TRUE(selected_listed) << ra[0].dump();
   std::ifstream in(base / "a.json");
   const json results = json::parse(in);
   EXPECT_EQ(results["D4"]["trials"], 1);
@@ -78,6 +86,7 @@ TEST(RunCli, SameSeedSameFiguresAcrossSweeps) {
   EXPECT_EQ(rb[0]["success"], ra[0]["success"]);
   EXPECT_EQ(rb[0]["figures"].dump(), ra[0]["figures"].dump());
   EXPECT_EQ(rb[0]["imitation_time_sim_s"], ra[0]["imitation_time_sim_s"]);
+  EXPECT_EQ(rb[0]["matches"].dump(), ra[0]["matches"].dump());
   for (const char* f : {"d4_button.skill.json", "d4_button.skill.mesh.obj", "d4_button.skill.basis"})
     EXPECT_TRUE(same_bytes(base / "a" / "skills" / f, base / "b" / "skills" / f)) << f;
 }
