@@ -50,6 +50,7 @@ add_library(gift STATIC
   pipeline/imitation.cc
   pipeline/planner_grasps.cc
   pipeline/path_feasibility.cc
+  pipeline/grasp_depth.cc
   grasp/point_index.cc
   grasp/gripper_model.cc
   grasp/oriented_cloud.cc

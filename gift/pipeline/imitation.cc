@@ -15,6 +15,7 @@
 #include "gift/motion/path_rebuild.h"
 #include "gift/perception/poisson_mesher.h"
 #include "gift/pipeline/axial_symmetry.h"
+#include "gift/pipeline/grasp_depth.h"
 #include "gift/pipeline/path_feasibility.h"
 #include "gift/spectral/eigenbasis.h"
 
@@ -322,6 +323,16 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
       for (size_t k = 0; k < p.grasps.size(); ++k) {
         GraspCandidateOption g;
         g.X_WG = nearer_turn(p.grasps[k].X_WG, skill.X_WG_contact);
+        if (regions && o.demo_depth_max_shift_m > 0.0) {
+          const GraspDepthShift d = demo_depth_grasp(g.X_WG, G_f, o.demo_depth_max_shift_m);
+          g.X_WG = d.X_WG;
+          if (k == 0) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "grasp depth (turn %.0f deg): planner grasp 0 moved %.1f mm along its approach (demo depth %.1f mm)",
+                          turn_rad * 180 / M_PI, 1e3 * d.shift_m, 1e3 * d.wanted_m);
+            out.notes.push_back(buf);
+          }
+        }
         g.opening_m = p.grasps[k].opening_m;
         g.turn_rad = turn_rad;
         g.planner_rank = int(k);

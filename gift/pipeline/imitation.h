@@ -87,6 +87,10 @@ struct ImitationOptions {
   // turns first (axial_symmetry.h: the map cannot fix the azimuth). 0 = off.
   double symmetric_turn_step_deg = 30.0;
   double symmetry_tolerance_m = 0.0025;  // mean turned-cloud distance under which a turn is a symmetry
+  // Planner grasps are moved back along their approach to the demonstrated
+  // depth of the pads on the object, at most this far (m; 0 = off;
+  // grasp_depth.h: D1's blocks otherwise pressed the finger tips onto the table).
+  double demo_depth_max_shift_m = 0.015;
   IcpOptions icp;
   GraspProposer grasp_proposer;    // empty: grasp from the two per-finger RIF regions
   // Arm kinematics (chain base B -> TCP; null: off). When given, a part whose

@@ -226,14 +226,33 @@ class WipeJudge : public JudgeBase {
 
  protected:
   void record(const mjModel*, const mjData*, const Sample& s) override {
-    // The grasp is held when it never lets go for more than kGap once settled
-    // (kSettle after the first hold: the pads' contacts flicker while the jaws
-    // squeeze); D1 has no release, so a let-go at any later time is a slip.
-    constexpr double kGap = 0.05, kSettle = 0.5;
+    // The grasp holds from the first carry: both fingers touch the object
+    // while it is lifted off the table, so the fingers bear its weight (issue 7's
+    // "grasp held", measured as D3 does). Both pads touching the object on
+    // the table is not yet a grasp: the open jaws of a 70 mm PG70 graze a
+    // 60 mm block whose base is yawed under them (blocks_01 seed 1: both pads
+    // at 0.5 N with the jaws at their open stop, 1.3 s before the squeeze),
+    // and that touch flickered. From the carry on: the fingers never let go
+    // for more than kGap (kSettle after the carry: the pads' contacts flicker
+    // while the block settles in the jaws), D1 has no release, so a let-go at
+    // any later time is a slip; and the object's position in the TCP frame
+    // changes by at most drift_max_m from the settled carry to the end (the
+    // press lets the block slide a few mm up the pads by design: d1_wipe.yaml).
+    // Off the table = lifted kLift above its rest height at the start (the
+    // table contact of a resting block flickers, so !on_table is not enough).
+    constexpr double kGap = 0.05, kSettle = 0.5, kLift = 0.002;
+    if (!has_rest_z_) rest_z_ = s.X_WO.translation().z(), has_rest_z_ = true;
+    const bool lifted = s.X_WO.translation().z() > rest_z_ + kLift && !s.on_table;
+    if (s.held && first_held_ < 0 && lifted) first_held_ = s.t;
+    if (first_held_ < 0) return;
     if (s.held) {
-      if (first_held_ < 0) first_held_ = s.t;
       last_held_ = s.t;
-    } else if (first_held_ >= 0 && s.t - last_held_ > kGap && last_held_ >= first_held_ + kSettle) {
+      const Eigen::Vector3d p_GO = (s.X_WG.conjugate() * s.X_WO).translation();
+      if (s.t - first_held_ >= kSettle) {
+        if (!has_ref_) ref_GO_ = p_GO, has_ref_ = true;
+        drift_ = std::max(drift_, (p_GO - ref_GO_).norm());
+      }
+    } else if (s.t - last_held_ > kGap && last_held_ >= first_held_ + kSettle) {
       if (lost_at_ < 0) lost_at_ = last_held_;
     }
     if (!(s.on_table && s.held)) return;
@@ -299,15 +318,19 @@ class WipeJudge : public JudgeBase {
     }
     v.figures["coverage_map"] = rows;
     v.figures["contact_samples"] = contact_samples_;
-    v.figures["held_from_s"] = first_held_;
+    v.figures["held_from_s"] = first_held_;     // the first carry (both fingers, off the table)
     v.figures["lost_grasp_at_s"] = lost_at_;  // -1: held from the settled grasp to the end
+    v.figures["drift_m"] = drift_;            // in the TCP frame, from the settled carry to the end
+    v.figures["drift_max_m"] = j_.drift_max_m;
     v.figures["last_wipe_s"] = last_wipe_;
     std::string reason;
-    if (first_held_ < 0) reason = "object never grasped";
+    if (first_held_ < 0) reason = "object never grasped (never carried off the table by both fingers)";
     else if (lost_at_ >= 0)
       reason = fmt(lost_at_ < last_wipe_ ? "slip: grasp lost at %.2f s, during the wipe (last contact %.2f s)"
                                          : "slip: grasp lost at %.2f s (last wipe contact %.2f s)",
                    lost_at_, last_wipe_);
+    else if (drift_ > j_.drift_max_m)
+      reason = fmt("slip: drift in hand %.1f mm (> %.0f mm)", 1e3 * drift_, 1e3 * j_.drift_max_m);
     else if (coverage < j_.coverage_min)
       reason = fmt("wiped %.1f %% of the area (< %.0f %%)", 100 * coverage, 100 * j_.coverage_min);
     return finish(v, reason);
@@ -318,6 +341,9 @@ class WipeJudge : public JudgeBase {
   std::vector<char> covered_;
   double first_held_ = -1, last_held_ = -1, lost_at_ = -1, last_wipe_ = -1;
   long contact_samples_ = 0;
+  bool has_ref_ = false, has_rest_z_ = false;
+  Eigen::Vector3d ref_GO_ = Eigen::Vector3d::Zero();
+  double drift_ = 0, rest_z_ = 0;
 };
 
 // ---- D2: tip trace against the square outline --------------------------------

@@ -9,9 +9,11 @@
 //      touches the table top and both fingers touch it) swept over a grid on
 //      the marked area (cell area_cell_m; a cell counts when its centre falls
 //      in a footprint; figures.coverage_map draws it); coverage >= 90 % and
-//      the grasp held: after it settles (0.5 s from the first hold) the
-//      fingers never let go for more than 50 ms until the end (D1 has no
-//      release; lost_grasp_at_s, -1 when held).
+//      the grasp held: from the first carry (both fingers touching the
+//      object while it is lifted 2 mm above its rest height and off the
+//      table; pads grazing a block on the table are no grasp) and 0.5 s of settling, the fingers never let go for
+//      more than 50 ms until the end (D1 has no release; lost_grasp_at_s, -1
+//      when held) and the drift in hand (as D3) stays <= drift_max_m.
 //   D2 draw: the tip (the marker's far end, O's (0, 0, z_max), the canonical
 //      tip region) sampled while within contact_height_m (2 mm) of the surface;
 //      >= 90 % of the square's outline (1 mm samples) within 1 cm of the
