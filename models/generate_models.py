@@ -188,6 +188,12 @@ def write(path, text):
 # so a held object stays centred between the jaws instead of the pair sliding
 # sideways along the jaw axis under a side load (a swirled bottle drifted
 # 10-18 mm in the pads with independent fingers, session 5).
+# The equality keeps MuJoCo's default softness (solref 0.02 1): the fingers
+# weigh 0.1 kg + 0.01 armature, so it gives way under large loads (15 mm
+# between the jaws while D1's finger tips stood on the table with 100-280 N,
+# session 6, before the grasp depth fix). Stiffened (solref 0.004 1, solimp
+# 0.99 0.999) it held them within 0.1 mm there, but D3 bottles_04 seed 4 then
+# drifted 12.5 mm in the hand (4.0 mm soft) and failed: not taken.
 PG70_COUPLING = ['<joint joint1="pg70_finger_left" joint2="pg70_finger_right" polycoef="0 1 0 0 0"/>']
 
 
