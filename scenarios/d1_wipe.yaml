@@ -13,7 +13,10 @@ demo:
 # along the approach: the grasp high on the sponge (TCP 32 mm above the table,
 # 3 mm below its top) keeps the finger tips 12 mm clear, so that a test block
 # grasped at the same relative height (30 mm blocks_03: TCP ~27 mm) keeps them
-# clear through the press too.
+# clear through the press too. The imitation keeps that depth: planner grasps
+# (centred on the test block's RIF region) move back along the approach to the
+# demonstrated pad depth (gift/pipeline/grasp_depth.h); centred, blocks_04's
+# finger tips were 4 mm above the table and the press stood them on it.
 # Wipe: five overlapping back-and-forth strokes along x_W, 16-17 mm apart in y
 # (less than half the narrowest test block's 40 mm contact face, blocks_04),
 # each reaching 8 mm beyond where that block's face just covers the marked
