@@ -88,6 +88,32 @@ TEST(SkillDemoD1, GripperOpenedDuringTheWipeIsASlip) {
   fs::remove(file);
 }
 
+// D1: the hold counts from the first carry (both fingers on the sponge while
+// it is lifted): squeezed on the table and never lifted, it was never
+// grasped, whatever the pads touched (open pads grazing a block on the table
+// were once taken for a hold that then "slipped").
+TEST(SkillDemoD1, SqueezedButNeverLiftedIsNoGrasp) {
+  const ScenarioSpec spec = load_scenario(testing::scenario_path("d1_wipe.yaml"));
+  std::vector<Waypoint> path;
+  for (const Waypoint& w : spec.hand_path)
+    if (w.t_s <= 5.3) path.push_back(w);  // descend, close, hold: no lift, no wipe
+  ASSERT_GE(path.size(), 3u);
+  const BuiltScene scene = build_demo_scene(spec, testing::objects_dir());
+  const std::string file = (fs::temp_directory_path() / "gift_d1_unlifted.xml").string();
+  write_built_scene(scene, file);
+  std::unique_ptr<SkillJudge> judge = make_judge(spec, scene, spec.demo_object, testing::objects_dir());
+  TeachOptions options;
+  options.observer = [&](const mjModel* m, mjData* d) { judge->observe(m, d); };
+  const TeachResult taught = teach(file, path, options);
+  ASSERT_TRUE(taught.status.ok()) << taught.status.message();
+  const Verdict v = judge->verdict();
+  std::printf("D1 never lifted: %s\n", v.failure_reason.c_str());
+  EXPECT_FALSE(v.success);
+  EXPECT_NE(v.failure_reason.find("never carried"), std::string::npos) << v.failure_reason;
+  EXPECT_LT(v.figures.at("held_from_s").get<double>(), 0.0);
+  fs::remove(file);
+}
+
 // The same demonstrations, spoilt so that the skill is NOT performed: the
 // judge must say failure, for the right reason.
 TEST_P(SkillDemo, SpoiltDemonstrationFails) {
