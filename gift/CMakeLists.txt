@@ -41,10 +41,12 @@ add_library(gift STATIC
   robot/status.cc
   robot/move_to.cc
   robot/urdf_kinematics.cc
+  robot/contact_offset.cc
   skill/skill.cc
   skill/skill_file.cc
   skill/skill_builder.cc
   pipeline/goal_pose.cc
+  pipeline/contact_task.cc
   pipeline/aligned_map.cc
   pipeline/axial_symmetry.cc
   pipeline/imitation.cc

@@ -3,6 +3,7 @@ add_library(sim STATIC
   world/mjcf_model.cc
   backend/diff_ik.cc
   backend/mujoco_robot.cc
+  backend/contact_force.cc
   backend/backend_bench.cc
   world/mjcf_compose.cc
   demo/waypoints.cc

@@ -34,6 +34,18 @@ PoseTrajectory concat(const Skill& s, int first, int last, int from_index = 0) {
   return out;
 }
 
+// The demonstrated contact forces of the same poses as concat(), or empty
+// when a segment has none.
+std::vector<Eigen::Vector3d> concat_forces(const Skill& s, int first, int last, int from_index = 0) {
+  std::vector<Eigen::Vector3d> out;
+  for (int k = first; k < last; ++k) {
+    const SkillSegment& g = s.segments[size_t(k)];
+    if (g.contact_force_W.size() != g.poses.size()) return {};
+    for (size_t i = (k == first ? size_t(from_index) : 0); i < g.poses.size(); ++i) out.push_back(g.contact_force_W[i]);
+  }
+  return out;
+}
+
 // x'_i = g x_i with g = goal x_ref*.
 PoseTrajectory moved(const PoseTrajectory& path, const DualQuaternion& goal, const DualQuaternion& ref) {
   const DualQuaternion g = (goal * ref.conjugate()).normalized();
@@ -56,7 +68,7 @@ PoseTrajectory moved_in_tool(const PoseTrajectory& path, const DualQuaternion& g
 // kinematics); never while holding the object (it would be dragged along).
 Status follow_from_here(RobotInterface& robot, PoseTrajectory path, const ImitationOptions& o,
                         double* robot_s, std::vector<std::string>* notes, bool joint_move,
-                        bool in_contact_ok = false) {
+                        bool in_contact_ok = false, const ContactForceSpec* contact = nullptr) {
   RobotState st;
   Status s = robot.read_state(st);
   if (!s.ok()) return s;
@@ -93,7 +105,18 @@ Status follow_from_here(RobotInterface& robot, PoseTrajectory path, const Imitat
   }
   path = respect_speed_limits(path, o.limits, TimeScaling::kPerSegment);
   TrackingReport rep;
-  s = robot.follow_pose_trajectory(path, &rep);
+  ContactForceReport crep;
+  s = contact ? robot.follow_pose_trajectory_in_contact(path, *contact, &rep, &crep) : robot.follow_pose_trajectory(path, &rep);
+  if (contact && s.code == StatusCode::kNotReady) {
+    notes->push_back("robot cannot track a contact force (" + s.reason + "): plain tracking");
+    s = robot.follow_pose_trajectory(path, &rep);
+  } else if (contact) {
+    char buf[220];
+    std::snprintf(buf, sizeof buf, "contact part (%.1f N, search %.0f mm): force max %.1f N, mean %.1f N in contact %.0f %% of the time, offset %.1f .. %.1f mm",
+                  contact->force_n, 1e3 * contact->max_advance_m, crep.max_force_n, crep.mean_force_n, 100 * crep.contact_fraction,
+                  1e3 * crep.min_offset_m, 1e3 * crep.max_offset_m);
+    notes->push_back(buf);
+  }
   *robot_s += rep.duration_s;
   if (s.code == StatusCode::kTimeout && in_contact_ok && rep.final_position_error_m <= o.contact_residual_max_m &&
       rep.final_rotation_error_rad <= o.contact_residual_max_deg * M_PI / 180.0) {
@@ -385,6 +408,8 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   // The end pose and the rebuilt paths for the grasp out.X_WG_goal; "" or
   // why it cannot be planned.
   PoseTrajectory approach, departure, task, retreat;
+  std::vector<Eigen::Vector3d> task_forces;  // the demo's contact force at each task pose, or empty
+  PoseTrajectory task_demo;                  // the demo's poses of the task
   const int task_from = close_segment == skill.contact_segment ? skill.contact_index : 0;
   const bool in_tool = o.task_rebuild == "object";
   if (!in_tool && o.task_rebuild != "world")
@@ -558,6 +583,10 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
       return in_tool ? moved_in_tool(p, out.X_WG_task_goal, x_e) : moved(p, out.X_WG_task_goal, x_e);
     };
     task = rebuild(PoseTrajectory(task_all.begin() + long(lift), task_all.end()));
+    task_forces = concat_forces(skill, close_segment, open_segment, task_from);
+    if (task_forces.size() == task_all.size()) task_forces.erase(task_forces.begin(), task_forces.begin() + long(lift));
+    else task_forces.clear();
+    task_demo.assign(task_all.begin() + long(lift), task_all.end());
     if (lift > 0) {
       char buf[160];
       std::snprintf(buf, sizeof buf, "task departure: %zu of %zu task poses (%.1f s) replayed at the grasp, the rest at x_eff^n",
@@ -624,7 +653,16 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     return fail("grasp", s);
   }
   if (s.ok() && !departure.empty()) s = follow_from_here(robot, departure, o, &out.execute_robot_s, &out.notes, false, true);
-  if (s.ok() && !task.empty()) s = follow_from_here(robot, task, o, &out.execute_robot_s, &out.notes, false, true);
+  if (s.ok() && !task.empty()) {
+    // The press replayed as a force where the demo measured one (contact_task.h).
+    const ContactTaskPlan press = plan_contact_task(task, task_demo, task_forces, skill.table_plane_W.head<3>().normalized(), o.contact);
+    out.notes.push_back(press.note);
+    for (const ContactPart& part : press.parts) {
+      if (!s.ok()) break;
+      s = follow_from_here(robot, part.poses, o, &out.execute_robot_s, &out.notes, false, true,
+                           part.spec ? &*part.spec : nullptr);
+    }
+  }
   if (s.ok() && open_segment < int(skill.segments.size())) {
     s = robot.move_gripper(skill.parameters.open_width_m);
     if (s.ok()) s = robot.wait(o.gripper_settle_s);

@@ -28,6 +28,7 @@
 #include "gift/fmap/map_pipeline.h"
 #include "gift/motion/time_scaling.h"
 #include "gift/pipeline/aligned_map.h"
+#include "gift/pipeline/contact_task.h"
 #include "gift/pipeline/goal_pose.h"
 #include "gift/pipeline/path_feasibility.h"
 #include "gift/pipeline/scene_objects.h"
@@ -122,6 +123,11 @@ struct ImitationOptions {
   // (x'_i = x_i x_e* x_eff^n: the object follows the demo object's trajectory)
   // or "world" (x'_i = x_eff^n x_e* x_i, NOTES.md: the path moved rigidly in W).
   std::string task_rebuild = "object";
+  // Grasp skills whose demonstration measured contact forces: the press is
+  // replayed as a force (force-limited tracking, contact_task.h), not as the
+  // demonstrated depth. A robot without force measurement (kNotReady) runs
+  // the plain path, with a note.
+  ContactTaskOptions contact;
   // Grasp skills with kinematics: every candidate grasp (the planner's, on
   // the RIF and its axial turns) is planned and its whole path (joint move,
   // approach, departure, task, retreat) tracked by IK inside the joint limits

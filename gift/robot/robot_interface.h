@@ -54,6 +54,35 @@ struct TrackingReport {
   int samples = 0;
 };
 
+// Force-limited tracking of a path that touches a surface (a pen drawing on
+// a board, a sponge pressed on a table). Along the unit push direction d
+// (W), the tool leaves the path by an offset s (m, + = further along d):
+//   F = -d . f_ext   the environment's push back on the tool and what it holds
+//                    (N; a wrist force/torque sensor after gravity compensation;
+//                    sim: the contact forces on the gripper and the held body),
+//   ds/dt = clamp(admittance_m_s_per_n (force_n - F), -max_speed_m_s, max_speed_m_s),
+//   s in [-max_yield_m, max_advance_m].
+// max_advance_m = 0: a force LIMIT (the tool yields when it pushes harder than
+// force_n and returns to the path when it pushes less); > 0: a force TARGET
+// (it also moves on along d, searching for the surface, when it pushes less).
+struct ContactForceSpec {
+  Eigen::Vector3d direction_W = -Eigen::Vector3d::UnitZ();  // unit; the way the tool pushes
+  double force_n = 10.0;                 // N, > 0
+  double max_advance_m = 0.0;            // m, >= 0
+  double max_yield_m = 0.03;             // m, >= 0
+  double admittance_m_s_per_n = 5e-4;    // (m/s) per N of force error
+  double max_speed_m_s = 0.02;           // m/s, bound on ds/dt
+};
+
+// What follow_pose_trajectory_in_contact did: the offset and the force.
+struct ContactForceReport {
+  double max_force_n = 0.0;      // largest F measured
+  double mean_force_n = 0.0;     // mean F over the steps in contact (F > 0.5 N)
+  double contact_fraction = 0.0;  // fraction of the steps in contact
+  double min_offset_m = 0.0;     // most yielded (<= 0)
+  double max_offset_m = 0.0;     // most advanced (>= 0)
+};
+
 class RobotInterface {
  public:
   virtual ~RobotInterface() = default;
@@ -80,6 +109,18 @@ class RobotInterface {
   // kCollision, kTimeout, kDiverged or kInvalidArgument, with a reason.
   virtual Status follow_pose_trajectory(const PoseTrajectory& trajectory,
                                         TrackingReport* report = nullptr) = 0;
+  // follow_pose_trajectory with force-limited tracking along spec.direction_W
+  // (ContactForceSpec above); the other five directions follow the path. The
+  // tracking report is against the shifted reference. kInvalidArgument for a
+  // bad spec; kNotReady when the robot cannot measure contact forces (the
+  // default: a backend without a force sensor; then call
+  // follow_pose_trajectory).
+  virtual Status follow_pose_trajectory_in_contact(const PoseTrajectory& trajectory, const ContactForceSpec& spec,
+                                                   TrackingReport* report = nullptr,
+                                                   ContactForceReport* contact = nullptr) {
+    (void)trajectory, (void)spec, (void)report, (void)contact;
+    return Status::Error(StatusCode::kNotReady, "this robot has no contact force measurement");
+  }
   // Same for joint positions (linear interpolation, same timing rules).
   virtual Status follow_joint_trajectory(const JointTrajectory& trajectory) = 0;
 

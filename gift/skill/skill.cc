@@ -49,6 +49,11 @@ void check_skill(const Skill& s, const std::string& name) {
     if (g.gripper_width_m.size() != g.poses.size())
       fail(f + ".gripper_width_m", "has " + std::to_string(g.gripper_width_m.size()) + " values for " +
                                        std::to_string(g.poses.size()) + " poses");
+    if (!g.contact_force_W.empty() && g.contact_force_W.size() != g.poses.size())
+      fail(f + ".contact_force_W", "has " + std::to_string(g.contact_force_W.size()) + " forces for " +
+                                       std::to_string(g.poses.size()) + " poses (one per pose or none)");
+    for (const Eigen::Vector3d& fc : g.contact_force_W)
+      if (!fc.allFinite()) fail(f + ".contact_force_W", "has a value that is not finite");
     if (i > 0 && !(g.poses.front().t_s > s.segments[i - 1].poses.back().t_s))
       fail(f + ".poses", "starts before the previous segment ends");
   }

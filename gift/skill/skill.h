@@ -36,6 +36,10 @@ struct SkillSegment {
   SkillGripperEvent start_event = SkillGripperEvent::kNone;
   PoseTrajectory poses;                       // X_WG as recorded, times from the demo start (s)
   std::vector<double> gripper_width_m;        // one per pose (pad distance, m)
+  // One per pose or empty (not measured): the environment's force on the
+  // tool and the held object during the demonstration (N, W; a wrist F/T
+  // sensor's reading): where and how hard the demonstrator pressed.
+  std::vector<Eigen::Vector3d> contact_force_W;
 };
 
 struct SkillFunction {

@@ -65,6 +65,8 @@ Skill build_skill(const DemoRecording& rec, const SceneObjects& scan, const std:
   const int n = int(rec.poses.size());
   if (int(rec.gripper_width_m.size()) != n || int(rec.object_held.size()) != n)
     throw InputError("demonstration", "needs one gripper width and one held flag per pose");
+  if (!rec.contact_force_W.empty() && int(rec.contact_force_W.size()) != n)
+    throw InputError("demonstration", "has contact forces for some poses only", "one per pose or none");
   if (scan.objects.empty())
     throw InputError("demo scan", "found no object", "check the demo scene and the perception");
   for (size_t i = 1; i < rec.events.size(); ++i)
@@ -116,6 +118,7 @@ Skill build_skill(const DemoRecording& rec, const SceneObjects& scan, const std:
     for (int i = start[k]; i < start[k + 1]; ++i) {
       seg.poses.push_back(rec.poses[size_t(i)]);
       seg.gripper_width_m.push_back(rec.gripper_width_m[size_t(i)]);
+      if (int(rec.contact_force_W.size()) == n) seg.contact_force_W.push_back(rec.contact_force_W[size_t(i)]);
     }
     s.segments.push_back(std::move(seg));
   }

@@ -44,6 +44,7 @@ struct DemoRecording {
   PoseTrajectory poses;                 // X_WG from forward kinematics, at a fixed rate
   std::vector<double> gripper_width_m;  // one per pose
   std::vector<char> object_held;        // one per pose
+  std::vector<Eigen::Vector3d> contact_force_W;  // one per pose (N, W: the environment's push on the tool), or empty
   struct Event {
     double t_s = 0.0;
     SkillGripperEvent action = SkillGripperEvent::kNone;

@@ -144,10 +144,16 @@ void save_skill(Skill s, const std::string& path) {
       row.insert(row.begin(), tp.t_s);
       poses.push_back(row);
     }
-    segs.push_back({{"name", g.name},
-                    {"start_event", to_string(g.start_event)},
-                    {"poses", poses},
-                    {"gripper_width_m", g.gripper_width_m}});
+    json seg = {{"name", g.name},
+                {"start_event", to_string(g.start_event)},
+                {"poses", poses},
+                {"gripper_width_m", g.gripper_width_m}};
+    if (!g.contact_force_W.empty()) {  // optional: the demonstrated contact force per pose
+      json forces = json::array();
+      for (const Eigen::Vector3d& f : g.contact_force_W) forces.push_back({f.x(), f.y(), f.z()});
+      seg["contact_force_W"] = forces;
+    }
+    segs.push_back(seg);
   }
   j["segments"] = segs;
   json funcs = json::array();
@@ -227,7 +233,7 @@ Skill load_skill(const std::string& path) {
   for (size_t i = 0; i < j["segments"].size(); ++i) {
     const std::string f = "segments[" + std::to_string(i) + "]";
     const json& g = j["segments"][i];
-    r.keys(g, f, {"name", "start_event", "poses", "gripper_width_m"});
+    r.keys(g, f, {"name", "start_event", "poses", "gripper_width_m"}, {"contact_force_W"});
     SkillSegment seg;
     seg.name = r.string(g["name"], f + ".name");
     seg.start_event = parse_event(r, g["start_event"], f + ".start_event");
@@ -240,6 +246,11 @@ Skill load_skill(const std::string& path) {
     }
     const Eigen::VectorXd w = r.numbers(g["gripper_width_m"], f + ".gripper_width_m");
     seg.gripper_width_m.assign(w.data(), w.data() + w.size());
+    if (g.contains("contact_force_W")) {
+      r.array(g["contact_force_W"], f + ".contact_force_W");
+      for (size_t k = 0; k < g["contact_force_W"].size(); ++k)
+        seg.contact_force_W.push_back(r.vec3(g["contact_force_W"][k], f + ".contact_force_W[" + std::to_string(k) + "]"));
+    }
     s.segments.push_back(std::move(seg));
   }
   r.array(j["functions"], "functions");

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 
 #include "gift/core/error.h"
 #include "gift/core/screw.h"
+#include "gift/robot/contact_offset.h"
+#include "sim/backend/contact_force.h"
 
 namespace sim {
 namespace {
@@ -506,8 +509,26 @@ Status MujocoRobot::wait(double duration_s) {
   return step_for(duration_s);
 }
 
+Eigen::Vector3d MujocoRobot::environment_force_W() const {
+  return sim::environment_force_W(model_.get(), data_, robot_body_, held_body());
+}
+
 Status MujocoRobot::follow_pose_trajectory(const gift::PoseTrajectory& trajectory,
                                            gift::TrackingReport* report) {
+  return follow_impl(trajectory, report, nullptr, nullptr);
+}
+
+Status MujocoRobot::follow_pose_trajectory_in_contact(const gift::PoseTrajectory& trajectory,
+                                                      const gift::ContactForceSpec& spec,
+                                                      gift::TrackingReport* report,
+                                                      gift::ContactForceReport* contact) {
+  const std::string bad = gift::check_contact_force_spec(spec);
+  if (!bad.empty()) return Status::Error(StatusCode::kInvalidArgument, bad);
+  return follow_impl(trajectory, report, &spec, contact);
+}
+
+Status MujocoRobot::follow_impl(const gift::PoseTrajectory& trajectory, gift::TrackingReport* report,
+                                const gift::ContactForceSpec* spec, gift::ContactForceReport* contact) {
   if (!started_) return Status::Error(StatusCode::kNotReady, "robot not started");
   if (trajectory.empty()) return Status::Error(StatusCode::kInvalidArgument, "empty trajectory");
   std::vector<double> times;
@@ -559,6 +580,11 @@ Status MujocoRobot::follow_pose_trajectory(const gift::PoseTrajectory& trajector
   double sum_p = 0.0, sum_r = 0.0;
   const double t_start = data_->time;
   gift::DualQuaternion X_cur = reference(0.0);
+  // Force-limited tracking: the reference moved by s along the push direction.
+  gift::ContactOffset offset(spec ? *spec : gift::ContactForceSpec{});
+  const auto finish_contact = [&]() {
+    if (spec && contact) *contact = offset.report();
+  };
   for (long k = 0;; ++k) {
     const double t = k * dt;
     const gift::DualQuaternion X_next = reference(t + dt);
@@ -569,8 +595,20 @@ Status MujocoRobot::follow_pose_trajectory(const gift::PoseTrajectory& trajector
     } else {
       V_ff_.setZero();
     }
+    if (spec) {
+      // The push of the last step's contacts (the state the controller sees).
+      const double F = -spec->direction_W.dot(environment_force_W());
+      offset.note(F);
+      const double s_m = offset.update(F, dt);
+      X_ref_ = (gift::DualQuaternion::from_translation(s_m * spec->direction_W) * X_cur).normalized();
+      V_ff_.head<3>() += offset.speed_m_s() * spec->direction_W;
+      // GIFT_CONTACT_DEBUG=N: the push and the offset every N steps.
+      static const long debug_every = std::getenv("GIFT_CONTACT_DEBUG") ? std::max(1L, std::atol(std::getenv("GIFT_CONTACT_DEBUG"))) : 0;
+      if (debug_every > 0 && k % debug_every == 0)
+        std::fprintf(stderr, "contact t %.3f F %.2f N (target %.1f) offset %.2f mm\n", data_->time, F, spec->force_n, 1e3 * s_m);
+    }
     Status s = step_once();
-    if (!s.ok()) return s;
+    if (!s.ok()) return finish_contact(), s;
     // Errors of the state the controller just saw (kinematics of step1).
     r.max_position_error_m = std::max(r.max_position_error_m, last_position_error_m_);
     r.max_rotation_error_rad = std::max(r.max_rotation_error_rad, last_rotation_error_rad_);
@@ -595,6 +633,7 @@ Status MujocoRobot::follow_pose_trajectory(const gift::PoseTrajectory& trajector
         r.mean_rotation_error_rad = sum_r / r.samples;
         r.duration_s = data_->time - t_start;
         if (report) *report = r;
+        finish_contact();
         const std::string left = fmt("%.1f mm / %.2f deg from the goal after settling",
                                      1e3 * last_position_error_m_,
                                      last_rotation_error_rad_ * 180.0 / M_PI);
@@ -621,6 +660,7 @@ Status MujocoRobot::follow_pose_trajectory(const gift::PoseTrajectory& trajector
   r.mean_rotation_error_rad = sum_r / r.samples;
   r.duration_s = data_->time - t_start;
   if (report) *report = r;
+  finish_contact();
   return Status::Ok();
 }
 

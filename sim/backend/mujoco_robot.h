@@ -123,6 +123,12 @@ class MujocoRobot : public gift::RobotInterface {
   gift::Status read_state(gift::RobotState& state) override;
   gift::Status follow_pose_trajectory(const gift::PoseTrajectory& trajectory,
                                       gift::TrackingReport* report = nullptr) override;
+  // Force-limited tracking (robot_interface.h): the push F is measured from
+  // the contacts (contact_force.h: environment_force_W) after every step.
+  gift::Status follow_pose_trajectory_in_contact(const gift::PoseTrajectory& trajectory,
+                                                 const gift::ContactForceSpec& spec,
+                                                 gift::TrackingReport* report = nullptr,
+                                                 gift::ContactForceReport* contact = nullptr) override;
   gift::Status follow_joint_trajectory(const gift::JointTrajectory& trajectory) override;
   gift::Status wait(double duration_s) override;
   gift::Status move_gripper(double width_m) override;
@@ -169,6 +175,8 @@ class MujocoRobot : public gift::RobotInterface {
   // Body touched by both fingers' geoms (-1 if none); never the robot or a
   // static body (one welded to the world, like the table).
   int held_body() const;
+  // The environment's force on the gripper, arm and held body (N, W; contact_force.h).
+  Eigen::Vector3d environment_force_W() const;
   // True when body `b` belongs to the robot (arm or gripper).
   bool is_robot_body(int b) const { return robot_body_[size_t(b)] != 0; }
 
@@ -185,6 +193,9 @@ class MujocoRobot : public gift::RobotInterface {
   Eigen::VectorXd arm_q() const;
   Eigen::VectorXd arm_qd() const;
   gift::Status run_gripper_until_stopped(double target_width_m, bool squeeze);
+  // follow_pose_trajectory, with force-limited tracking when spec is given.
+  gift::Status follow_impl(const gift::PoseTrajectory& trajectory, gift::TrackingReport* report,
+                           const gift::ContactForceSpec* spec, gift::ContactForceReport* contact);
 
   ModelPtr model_;
   MujocoRobotOptions options_;

@@ -36,6 +36,11 @@ void write_demonstration(std::ostream& out, const Demonstration& demo) {
       std::snprintf(buf, sizeof buf, "  # width_m %.5f held %d", demo.gripper_width_m[i],
                     i < demo.object_held.size() ? int(demo.object_held[i]) : 0);
       out << buf;
+      if (i < demo.contact_force_W.size()) {
+        const Eigen::Vector3d& f = demo.contact_force_W[i];
+        std::snprintf(buf, sizeof buf, " f_W %.3f %.3f %.3f", f.x(), f.y(), f.z());
+        out << buf;
+      }
     }
     out << '\n';
   }
@@ -74,6 +79,9 @@ Demonstration read_demonstration(std::istream& in, const std::string& source_nam
       if (c >> k1 >> w >> k2 >> h && k1 == "width_m" && k2 == "held") {
         demo.gripper_width_m.push_back(w);
         demo.object_held.push_back(char(h != 0));
+        std::string k3;
+        Eigen::Vector3d f;
+        if (c >> k3 >> f.x() >> f.y() >> f.z() && k3 == "f_W") demo.contact_force_W.push_back(f);
       }
       continue;
     }
@@ -106,6 +114,9 @@ Demonstration read_demonstration(std::istream& in, const std::string& source_nam
   demo.poses = gift::read_pose_trajectory(again, source_name);
   if (!demo.gripper_width_m.empty() && demo.gripper_width_m.size() != demo.poses.size()) {
     throw gift::InputError(source_name, "has gripper widths on some pose lines only");
+  }
+  if (!demo.contact_force_W.empty() && demo.contact_force_W.size() != demo.poses.size()) {
+    throw gift::InputError(source_name, "has contact forces (f_W) on some pose lines only");
   }
   return demo;
 }

@@ -6,11 +6,12 @@
 //   # rate_hz: 100
 //   # source: forward kinematics of site 'tcp'
 //   # gripper: 3.600 close               one line per gripper event (t in s)
-//   0.00 x y z qw qx qy qz  # width_m 0.0700 held 0
+//   0.00 x y z qw qx qy qz  # width_m 0.0700 held 0 f_W 0.00 0.00 12.30
 //   ...
 // Pose lines are "t x y z qw qx qy qz" (TCP in world, from forward
 // kinematics); the trailing comment gives the pad distance (m) and whether
-// an object was held at that sample.
+// an object was held at that sample, and (optional) the environment's force
+// on the tool and the held object (N, W: sim/backend/contact_force.h).
 #pragma once
 
 #include <iosfwd>
@@ -34,6 +35,7 @@ struct Demonstration {
   gift::PoseTrajectory poses;        // TCP X_WG at rate_hz
   std::vector<double> gripper_width_m;  // one per pose
   std::vector<char> object_held;        // one per pose
+  std::vector<Eigen::Vector3d> contact_force_W;  // one per pose (N, W) or empty (not measured)
   std::vector<GripperEvent> events;
 };
 

@@ -124,7 +124,10 @@ TeachResult teach(const ModelPtr& model, const std::string& scene_path, const st
   demo.rate_hz = options.rate_hz;
   demo.source = "forward kinematics of site '" + options.robot.tcp_site + "'";
   double next_progress = 1.0;
+  Eigen::Vector3d f_env_W = Eigen::Vector3d::Zero();  // the last step's contact force on the tool (N, W)
   robot.set_pre_step([&](const mjModel* pm, mjData* d) {
+    // Before mj_step1 the contacts and their forces are those of the last step's solution.
+    f_env_W = robot.environment_force_W();
     if (options.before_step) options.before_step(pm, d);
     // Gripper events at their waypoint's time (the step that reaches it).
     while (next_event < waypoints.size() && waypoints[next_event].t_s <= d->time + 0.5 * dt) {
@@ -157,6 +160,7 @@ TeachResult teach(const ModelPtr& model, const std::string& scene_path, const st
     demo.poses.push_back(tp);
     demo.gripper_width_m.push_back(robot.gripper_width_m());
     demo.object_held.push_back(char(robot.object_held()));
+    demo.contact_force_W.push_back(f_env_W);
     if (options.on_sample) options.on_sample(demo);
   });
   result.status = robot.step_for(total_s);

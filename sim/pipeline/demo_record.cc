@@ -28,6 +28,7 @@ gift::DemoRecording to_recording(const Demonstration& demo) {
   r.poses = demo.poses;
   r.gripper_width_m = demo.gripper_width_m;
   r.object_held = demo.object_held;
+  r.contact_force_W = demo.contact_force_W;
   for (const GripperEvent& e : demo.events) {
     gift::DemoRecording::Event ev;
     ev.t_s = e.t_s;

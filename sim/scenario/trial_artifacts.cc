@@ -78,6 +78,11 @@ class TrialArtifacts::Robot : public gift::RobotInterface {
                                       gift::TrackingReport* report) override {
     return inner_.follow_pose_trajectory(trajectory, report);
   }
+  gift::Status follow_pose_trajectory_in_contact(const gift::PoseTrajectory& trajectory,
+                                                 const gift::ContactForceSpec& spec, gift::TrackingReport* report,
+                                                 gift::ContactForceReport* contact) override {
+    return inner_.follow_pose_trajectory_in_contact(trajectory, spec, report, contact);
+  }
   gift::Status follow_joint_trajectory(const gift::JointTrajectory& trajectory) override {
     return inner_.follow_joint_trajectory(trajectory);
   }
