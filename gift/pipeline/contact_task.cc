@@ -61,6 +61,7 @@ ContactTaskPlan plan_contact_task(const PoseTrajectory& path, const PoseTrajecto
   spec.max_yield_m = o.max_yield_m;
   spec.admittance_m_s_per_n = o.admittance_m_s_per_n;
   spec.max_speed_m_s = o.max_speed_m_s;
+  spec.advance_speed_m_s = o.advance_speed_m_s;
   ContactForceSpec limit = spec;
   limit.max_advance_m = 0.0;
   ContactForceSpec target = spec;

@@ -40,12 +40,13 @@ struct ContactTaskOptions {
   double min_contact_s = 0.2;     // s: shorter presses are ignored (a bump)
   double lead_s = 0.3;            // s: part B starts this long before the first pose in contact
   double hold_height_m = 0.001;   // m: the press goes on while the TCP is this close to its contact height
-  double force_min_n = 3.0;       // N, bounds on the replayed press force
+  double force_min_n = 1.0;       // N, bounds on the replayed press force
   double force_max_n = 3.0;       // N
   double max_advance_m = 0.012;   // m, part B's search beyond the path
   double max_yield_m = 0.03;      // m
   double admittance_m_s_per_n = 4e-3;  // (m/s) per N of force error
-  double max_speed_m_s = 0.08;    // m/s
+  double max_speed_m_s = 0.08;    // m/s, yield speed bound (>= the path's speed into the surface)
+  double advance_speed_m_s = 0.01;  // m/s, search speed bound (a gentle touchdown)
 };
 
 struct ContactPart {

@@ -1,6 +1,6 @@
 // The admittance law of force-limited tracking (ContactForceSpec in
 // robot_interface.h), for any backend that measures the contact force:
-//   ds/dt = clamp(k (force_n - F), -v_max, v_max),  s in [-max_yield_m, max_advance_m],
+//   ds/dt = clamp(k (force_n - F), -max_speed, advance_speed),  s in [-max_yield_m, max_advance_m],
 // integrated explicitly per control step. The offset s (m) moves the
 // reference pose along the push direction d: p_ref' = p_ref + s d.
 #pragma once

@@ -60,7 +60,7 @@ struct TrackingReport {
 //   F = -d . f_ext   the environment's push back on the tool and what it holds
 //                    (N; a wrist force/torque sensor after gravity compensation;
 //                    sim: the contact forces on the gripper and the held body),
-//   ds/dt = clamp(admittance_m_s_per_n (force_n - F), -max_speed_m_s, max_speed_m_s),
+//   ds/dt = clamp(admittance_m_s_per_n (force_n - F), -max_speed_m_s, advance_speed_m_s),
 //   s in [-max_yield_m, max_advance_m].
 // max_advance_m = 0: a force LIMIT (the tool yields when it pushes harder than
 // force_n and returns to the path when it pushes less); > 0: a force TARGET
@@ -71,7 +71,8 @@ struct ContactForceSpec {
   double max_advance_m = 0.0;            // m, >= 0
   double max_yield_m = 0.03;             // m, >= 0
   double admittance_m_s_per_n = 5e-4;    // (m/s) per N of force error
-  double max_speed_m_s = 0.02;           // m/s, bound on ds/dt
+  double max_speed_m_s = 0.02;           // m/s, bound on the yield speed -ds/dt
+  double advance_speed_m_s = 0.01;       // m/s, bound on ds/dt (the search: a gentle touchdown)
 };
 
 // What follow_pose_trajectory_in_contact did: the offset and the force.
@@ -81,6 +82,7 @@ struct ContactForceReport {
   double contact_fraction = 0.0;  // fraction of the steps in contact
   double min_offset_m = 0.0;     // most yielded (<= 0)
   double max_offset_m = 0.0;     // most advanced (>= 0)
+  double final_offset_m = 0.0;   // at the end of the call
 };
 
 class RobotInterface {

@@ -108,6 +108,32 @@ TEST(SkillFile, RoundTripIsExact) {
   fs::remove_all(d);
 }
 
+TEST(SkillFile, DemonstratedContactForcesRoundTripAndAreChecked) {
+  const fs::path d = temp_dir("forces");
+  Skill s = build_skill(testing::grasp_demo(), testing::box_scene(), "D1", testing::small_basis());
+  EXPECT_TRUE(s.segments[0].contact_force_W.empty());  // the recording had none
+  SkillSegment& g = s.segments.back();
+  for (size_t i = 0; i < g.poses.size(); ++i) g.contact_force_W.push_back(Eigen::Vector3d(0.1 * double(i), -0.25, 3.0 + 1e-3 * double(i)));
+  save_skill(s, (d / "f.json").string());
+  const Skill r = load_skill((d / "f.json").string());
+  EXPECT_TRUE(r.segments[0].contact_force_W.empty());
+  EXPECT_EQ(r.segments.back().contact_force_W, g.contact_force_W);
+  // One force missing: named.
+  nlohmann::json j;
+  {
+    std::ifstream in(d / "f.json");
+    in >> j;
+  }
+  j["segments"].back()["contact_force_W"].erase(0);
+  {
+    std::ofstream out(d / "f.json");
+    out << j.dump();
+  }
+  const std::string e = input_error_message([&] { load_skill((d / "f.json").string()); });
+  EXPECT_NE(e.find("contact_force_W"), std::string::npos) << e;
+  fs::remove_all(d);
+}
+
 // Loads the saved skill after `edit` of its JSON; returns the error message.
 std::string error_after_edit(const std::function<void(nlohmann::json&)>& edit, const fs::path& d) {
   const Skill s = build_skill(testing::touch_demo(), testing::box_scene(), "D4", testing::small_basis());

@@ -33,6 +33,10 @@ TEST(TeachReplay, PickAndPlaceRoundTrip) {
   // The block was held while carried (t = 6..7.8 s) and released at the end.
   EXPECT_TRUE(demo.object_held[size_t(7.0 * demo.rate_hz)]);
   EXPECT_FALSE(demo.object_held.back());
+  // The environment's force on the tool is recorded per pose: nothing touches
+  // the carried block in the air (its weight is not a contact force).
+  ASSERT_EQ(demo.contact_force_W.size(), demo.poses.size());
+  EXPECT_LT(demo.contact_force_W[size_t(7.0 * demo.rate_hz)].norm(), 0.5);
 
   // File round trip.
   std::stringstream file;
@@ -42,6 +46,9 @@ TEST(TeachReplay, PickAndPlaceRoundTrip) {
   ASSERT_EQ(back.poses.size(), demo.poses.size());
   ASSERT_EQ(back.events.size(), demo.events.size());
   EXPECT_EQ(back.object_held, demo.object_held);
+  ASSERT_EQ(back.contact_force_W.size(), demo.contact_force_W.size());
+  for (size_t i = 0; i < demo.poses.size(); i += 37)
+    EXPECT_LT((back.contact_force_W[i] - demo.contact_force_W[i]).cwiseAbs().maxCoeff(), 6e-4);  // %.3f N
   for (size_t i = 0; i < demo.poses.size(); i += 97) {
     EXPECT_LT(gift::translation_distance(back.poses[i].X_WG, demo.poses[i].X_WG), 1e-8);
   }
