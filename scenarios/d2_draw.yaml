@@ -15,6 +15,10 @@ rest: lying
 # (quaternion 0 0.7071068 0.7071068 0, x_G = +y_W: the camera away from the tip);
 # then rotated 90 deg about x_W (0.5 -0.5 -0.5 -0.5: approach +y_W, tip down).
 # Measured in the demo: tip = TCP + 16.5 mm y_W - 90.5 mm z_W (the hand 3 mm lower presses); the square's corners (0.52..0.58, -0.13..-0.07).
+# The demonstrator records the board's push on the tool per pose (66 N at the touchdown, ~5 N median while
+# drawing); the imitation replays the press as that force, capped at 3 N (gift/pipeline/contact_task.h:
+# force-limited tracking along the table normal, searching up to 12 mm for the board), not as the
+# demonstrated depth: a stiff arm replaying the depth pressed 80-100 N or stopped 4 mm above the board.
 hand_path:
   - {t: 2.50, pose: "0.45 0.219 0.12  0 0.7071068 0.7071068 0"}
   - {t: 4.00, pose: "0.45 0.219 0.022  0 0.7071068 0.7071068 0"}
