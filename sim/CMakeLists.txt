@@ -10,6 +10,7 @@ add_library(sim STATIC
   demo/kinesthetic_teacher.cc
   demo/replay.cc
   camera/gl_context.cc
+  camera/offscreen_view.cc
   camera/depth_camera.cc
   camera/depth_noise.cc
   camera/point_cloud.cc

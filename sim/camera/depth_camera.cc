@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "gift/core/error.h"
-#include "sim/camera/gl_context.h"
 
 namespace sim {
 namespace {
@@ -45,40 +44,13 @@ DepthCamera::DepthCamera(ModelPtr model, const std::string& camera_name,
   znear_m_ = m->vis.map.znear * m->stat.extent;
   zfar_m_ = m->vis.map.zfar * m->stat.extent;
 
-  OffscreenGlContext::instance().make_current();
-  // The off-screen buffer is sized from the model at context creation: render
-  // from a copy whose buffer fits the requested resolution, without multisampling
-  // (multisampled depth would blend foreground and background at edges).
-  mjModel* sized = mj_copyModel(nullptr, m);
-  sized->vis.global.offwidth = std::max(sized->vis.global.offwidth, options.width);
-  sized->vis.global.offheight = std::max(sized->vis.global.offheight, options.height);
-  sized->vis.quality.offsamples = 0;
-  scene_ = std::make_unique<mjvScene>();
-  mjv_defaultScene(scene_.get());
-  mjv_makeScene(m, scene_.get(), 4000);
-  context_ = std::make_unique<mjrContext>();
-  mjr_defaultContext(context_.get());
-  mjr_makeContext(sized, context_.get(), mjFONTSCALE_100);
-  mj_deleteModel(sized);
-  mjr_setBuffer(mjFB_OFFSCREEN, context_.get());
-  if (context_->currentBuffer != mjFB_OFFSCREEN) {
-    throw std::runtime_error("MuJoCo: the off-screen framebuffer is not available");
-  }
-  mjv_defaultOption(&vis_option_);
-  for (int i = 0; i < mjNGROUP; ++i) vis_option_.sitegroup[i] = 0;  // sites are markers, not surfaces
-  scene_->flags[mjRND_SHADOW] = options.shadows;
-  scene_->flags[mjRND_REFLECTION] = 0;
-  scene_->flags[mjRND_SKYBOX] = 0;
+  // Without multisampling (offscreen_view.h): multisampled depth would blend
+  // foreground and background at edges.
+  view_ = std::make_unique<OffscreenView>(m, options.width, options.height, options.shadows);
   depth_buffer_.resize(size_t(options.width) * options.height);
 }
 
-DepthCamera::~DepthCamera() {
-  if (context_) {
-    OffscreenGlContext::instance().make_current();
-    mjr_freeContext(context_.get());
-  }
-  if (scene_) mjv_freeScene(scene_.get());
-}
+DepthCamera::~DepthCamera() = default;
 
 Eigen::Isometry3d DepthCamera::X_WC(const mjData& d) const {
   // cam_xmat is row-major with the MuJoCo camera axes as columns; the optical
@@ -94,32 +66,15 @@ Eigen::Isometry3d DepthCamera::X_WC(const mjData& d) const {
 }
 
 void DepthCamera::render(const mjData& d, gift::DepthImage* depth, RgbImage* rgb) {
-  OffscreenGlContext::instance().make_current();
-  // Every camera has its own framebuffer object in the one GL context: bind ours.
-  mjr_setBuffer(mjFB_OFFSCREEN, context_.get());
-  const mjModel* m = model_.get();
   const int W = options_.width, H = options_.height;
   mjvCamera cam;
   mjv_defaultCamera(&cam);
   cam.type = mjCAMERA_FIXED;
   cam.fixedcamid = camera_id_;
-  // mjv_updateScene only reads the state (its mjData* is non-const for
-  // perturbation bookkeeping we do not use).
-  mjv_updateScene(m, const_cast<mjData*>(&d), &vis_option_, nullptr, &cam, mjCAT_ALL,
-                  scene_.get());
-  if (options_.fovy_deg > 0) {
-    // Override the model's fovy: the frustum spans +-znear tan(fovy/2) vertically.
-    const float half = float(znear_m_ * std::tan(0.5 * fovy_deg_ * M_PI / 180.0));
-    for (int e = 0; e < 2; ++e) {
-      scene_->camera[e].frustum_bottom = -half;
-      scene_->camera[e].frustum_top = half;
-    }
-  }
-  const mjrRect viewport = {0, 0, W, H};
-  mjr_render(viewport, scene_.get(), context_.get());
+  // options_.fovy_deg > 0 overrides the model's fovy (the frustum spans +-znear tan(fovy/2)).
+  view_->render(model_.get(), d, cam, options_.fovy_deg > 0 ? fovy_deg_ : 0.0, znear_m_);
   if (rgb) rgb_buffer_.resize(size_t(W) * H * 3);
-  mjr_readPixels(rgb ? rgb_buffer_.data() : nullptr, depth ? depth_buffer_.data() : nullptr,
-                 viewport, context_.get());
+  view_->read(rgb ? rgb_buffer_.data() : nullptr, depth ? depth_buffer_.data() : nullptr);
 
   if (depth) {
     depth->intrinsics = intrinsics_;
@@ -140,10 +95,7 @@ void DepthCamera::render(const mjData& d, gift::DepthImage* depth, RgbImage* rgb
     rgb->width = W;
     rgb->height = H;
     rgb->rgb.resize(size_t(W) * H * 3);
-    for (int v = 0; v < H; ++v) {
-      std::copy_n(rgb_buffer_.data() + size_t(H - 1 - v) * W * 3, size_t(W) * 3,
-                  rgb->rgb.data() + size_t(v) * W * 3);
-    }
+    flip_rgb_rows(rgb_buffer_.data(), W, H, rgb->rgb.data());
   }
 }
 

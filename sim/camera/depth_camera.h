@@ -22,6 +22,7 @@
 
 #include "gift/robot/depth_image.h"
 #include "sim/camera/depth_noise.h"
+#include "sim/camera/offscreen_view.h"
 #include "sim/world/mjcf_model.h"
 
 namespace sim {
@@ -69,9 +70,7 @@ class DepthCamera {
   double fovy_deg_ = 0.0;
   gift::CameraIntrinsics intrinsics_;
   double znear_m_ = 0.0, zfar_m_ = 0.0;
-  std::unique_ptr<mjvScene> scene_;
-  std::unique_ptr<mjrContext> context_;
-  mjvOption vis_option_;
+  std::unique_ptr<OffscreenView> view_;
   std::vector<float> depth_buffer_;          // height x width, bottom-up
   std::vector<std::uint8_t> rgb_buffer_;     // height x width x 3, bottom-up
 };

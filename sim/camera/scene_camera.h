@@ -1,7 +1,7 @@
 // An off-screen RGB view of a MuJoCo scene from a free camera placed in the
 // world (not one of the model's cameras): the fixed "scene camera" of the
 // execution videos (sim/scenario/trial_artifacts.h). Same GL context as the
-// depth cameras (gl_context.h), its own off-screen framebuffer.
+// depth cameras (gl_context.h), its own off-screen framebuffer (offscreen_view.h).
 //
 // Camera (MuJoCo's free camera, world frame W, z up): it looks along
 //   f = (cos el cos az, cos el sin az, sin el)
@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
+#include "sim/camera/offscreen_view.h"
 #include "sim/viz/image.h"
 #include "sim/world/mjcf_model.h"
 
@@ -48,9 +49,7 @@ class SceneCamera {
  private:
   ModelPtr model_;
   SceneCameraOptions options_;
-  std::unique_ptr<mjvScene> scene_;
-  std::unique_ptr<mjrContext> context_;
-  mjvOption vis_option_;
+  std::unique_ptr<OffscreenView> view_;
   std::vector<unsigned char> buffer_;  // height x width x 3, bottom-up
 };
 
