@@ -1,6 +1,8 @@
 // scan_scene through the MuJoCo robot (OSMesa renders: not `fast`): the block of
 // scenes/table.xml is found and meshed close to its true surface; views the
 // arm cannot reach are skipped with a warning, not a crash.
+#include <memory>
+
 #include <gtest/gtest.h>
 
 #include "gift/mesh/mesh_validation.h"
@@ -18,70 +20,75 @@ namespace {
 
 std::string source(const std::string& rel) { return std::string(GIFT_SOURCE_DIR) + "/" + rel; }
 
-TEST(ScanScene, FindsTheTableBlockWithNoiseOn) {
-  const sim::ModelPtr model = sim::load_mjcf_file(source("scenes/table.xml"));
-  sim::MujocoRobotOptions options;
-  options.camera_options.width = 320;
-  options.camera_options.height = 240;
-  sim::MujocoRobot robot(model, options);
-  ASSERT_TRUE(robot.start().ok());
+// The bench robot on scenes/table.xml (one block on the table) with a small
+// wrist camera, started; and the check that a scan found that block close to
+// its true surface (the oracle's mesh at the state the scan ended in).
+class ScanScene : public ::testing::Test {
+ protected:
+  void start_robot(int width_px = 320, int height_px = 240) {
+    model_ = sim::load_mjcf_file(source("scenes/table.xml"));
+    sim::MujocoRobotOptions options;
+    options.camera_options.width = width_px;
+    options.camera_options.height = height_px;
+    robot_ = std::make_unique<sim::MujocoRobot>(model_, options);
+    ASSERT_TRUE(robot_->start().ok());
+  }
+
+  void expect_the_block_found(const gift::SceneScan& scan) {
+    ASSERT_EQ(scan.objects.size(), 1u) << (scan.warnings.empty() ? "" : scan.warnings.front());
+    mj_forward(model_.get(), robot_->data());
+    const sim::ScanEvaluation ev = sim::evaluate_scan(scan, sim::oracle_scan(model_.get(), robot_->data()));
+    EXPECT_EQ(ev.objects_matched, 1);
+    EXPECT_LT(ev.chamfer_mean_m, 0.002);
+    EXPECT_LT(ev.chamfer_p95_m, 0.005);
+  }
+
+  sim::ModelPtr model_;
+  std::unique_ptr<sim::MujocoRobot> robot_;
+};
+
+TEST_F(ScanScene, FindsTheTableBlockWithNoiseOn) {
+  ASSERT_NO_FATAL_FAILURE(start_robot());
   gift::ScanOptions scan_options;
   scan_options.views.azimuths_deg = {90, 135, 270};
   scan_options.views.look_at_W = {0.5, 0.08, 0.05};
-  const gift::SceneScan scan = gift::scan_scene(robot, scan_options);
+  const gift::SceneScan scan = gift::scan_scene(*robot_, scan_options);
   EXPECT_GE(scan.views_used, 3);
-  ASSERT_EQ(scan.objects.size(), 1u) << (scan.warnings.empty() ? "" : scan.warnings.front());
+  ASSERT_NO_FATAL_FAILURE(expect_the_block_found(scan));
   EXPECT_TRUE(gift::validate_mesh(scan.objects[0].mesh_W).is_valid_for_spectral());
-  mj_forward(model.get(), robot.data());
-  const sim::ScanEvaluation ev = sim::evaluate_scan(scan, sim::oracle_scan(model.get(), robot.data()));
-  EXPECT_EQ(ev.objects_matched, 1);
-  EXPECT_LT(ev.chamfer_mean_m, 0.002);
-  EXPECT_LT(ev.chamfer_p95_m, 0.005);
   // Back at the start pose.
   gift::RobotState state;
-  ASSERT_TRUE(robot.read_state(state).ok());
+  ASSERT_TRUE(robot_->read_state(state).ok());
   EXPECT_LT((state.X_WG.translation() - Eigen::Vector3d(0.55, 0, 0.45)).norm(), 0.003);
 }
 
-TEST(ScanScene, UnreachableViewsAreSkippedWithAWarning) {
-  const sim::ModelPtr model = sim::load_mjcf_file(source("scenes/table.xml"));
-  sim::MujocoRobotOptions options;
-  options.camera_options.width = 160;
-  options.camera_options.height = 120;
-  sim::MujocoRobot robot(model, options);
-  ASSERT_TRUE(robot.start().ok());
+TEST_F(ScanScene, UnreachableViewsAreSkippedWithAWarning) {
+  ASSERT_NO_FATAL_FAILURE(start_robot(160, 120));  // only the start view renders
   gift::ScanOptions scan_options;
   scan_options.views.azimuths_deg = {90, 270};
   scan_options.views.radius_m = 2.5;  // far beyond the arm's reach
   scan_options.views.move_duration_s = 0.5;
-  const gift::SceneScan scan = gift::scan_scene(robot, scan_options);
+  const gift::SceneScan scan = gift::scan_scene(*robot_, scan_options);
   int skipped = 0;
   for (const std::string& w : scan.warnings) skipped += w.find("skipped") != std::string::npos;
   EXPECT_EQ(skipped, 2);
   EXPECT_EQ(scan.views_used, 1);  // the start view only
 }
 
-
-
 // Rolls by IK: a far-side view (azimuth 0, beyond the objects: the wrist
 // would have to reach ~0.87 m from the shoulder) is skipped before any motion
 // with a clear reason; views on the robot's side are reached by joint moves
 // and give the block as well as the TCP-motion scan does.
-TEST(ScanScene, IkRollsSkipFarSideViewsBeforeMovingAndReachTheOthers) {
-  const sim::ModelPtr model = sim::load_mjcf_file(source("scenes/table.xml"));
-  sim::MujocoRobotOptions options;
-  options.camera_options.width = 320;
-  options.camera_options.height = 240;
-  sim::MujocoRobot robot(model, options);
-  ASSERT_TRUE(robot.start().ok());
+TEST_F(ScanScene, IkRollsSkipFarSideViewsBeforeMovingAndReachTheOthers) {
+  ASSERT_NO_FATAL_FAILURE(start_robot());
   gift::ScanOptions scan_options;
   scan_options.kinematics = sim::bench_arm_kinematics(source("scenes/table.xml"));
   ASSERT_TRUE(scan_options.kinematics);
   scan_options.views.azimuths_deg = {0, 90, 135, 270};
   scan_options.views.look_at_W = {0.5, 0.08, 0.05};
   gift::RobotState before;
-  ASSERT_TRUE(robot.read_state(before).ok());
-  const gift::SceneScan scan = gift::scan_scene(robot, scan_options);
+  ASSERT_TRUE(robot_->read_state(before).ok());
+  const gift::SceneScan scan = gift::scan_scene(*robot_, scan_options);
   int no_roll = 0, skipped = 0;
   for (const std::string& w : scan.warnings) {
     skipped += w.find("skipped") != std::string::npos;
@@ -90,14 +97,9 @@ TEST(ScanScene, IkRollsSkipFarSideViewsBeforeMovingAndReachTheOthers) {
   EXPECT_EQ(no_roll, 1);
   EXPECT_EQ(skipped, 1);
   EXPECT_EQ(scan.views_used, 4);  // start + 3 reached
-  ASSERT_EQ(scan.objects.size(), 1u) << (scan.warnings.empty() ? "" : scan.warnings.front());
-  mj_forward(model.get(), robot.data());
-  const sim::ScanEvaluation ev = sim::evaluate_scan(scan, sim::oracle_scan(model.get(), robot.data()));
-  EXPECT_EQ(ev.objects_matched, 1);
-  EXPECT_LT(ev.chamfer_mean_m, 0.002);
-  EXPECT_LT(ev.chamfer_p95_m, 0.005);
+  ASSERT_NO_FATAL_FAILURE(expect_the_block_found(scan));
   gift::RobotState after;
-  ASSERT_TRUE(robot.read_state(after).ok());
+  ASSERT_TRUE(robot_->read_state(after).ok());
   EXPECT_LT((after.X_WG.translation() - before.X_WG.translation()).norm(), 0.003);  // back at the start
   // A scene away from the bench's models/ directory: no kinematics (the caller scans without IK).
   EXPECT_FALSE(sim::bench_arm_kinematics("/nonexistent/scenes/x.xml"));
