@@ -74,6 +74,16 @@ target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gift PUBLIC Eigen3::Eigen)
 target_link_libraries(gift PRIVATE nlohmann_json::nlohmann_json)  # skill files (gift/skill)
 target_link_libraries(gift PRIVATE assimp::assimp CGAL::CGAL)  # mesh I/O, repair
+# The sanitizer build's longest TU is mesh/mesh_repair.cc: CGAL's templates (repair, remeshing,
+# self-intersections). GIFT_SANITIZE_CGAL=OFF (scripts/test.sh) compiles that one file without
+# instrumentation and without debug info: 72 CPU-s against 265 (-O1, same load, 2026-12-14). The
+# ASan runtime still checks every allocation it makes and frees, and every access the other TUs make to
+# meshes it returns; what is lost is the checking of accesses inside CGAL's code and our conversions in
+# that file (inline functions it shares with other TUs may also be linked from its uninstrumented copy).
+option(GIFT_SANITIZE_CGAL "Under GIFT_SANITIZE, instrument mesh/mesh_repair.cc (CGAL) too" ON)
+if(GIFT_SANITIZE AND NOT GIFT_SANITIZE_CGAL)
+  set_property(SOURCE mesh/mesh_repair.cc APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all -g0)
+endif()
 
 # Spectral / functional maps: Spectra (header-only), SuiteSparse CHOLMOD (no
 # CMake config in Debian 12: found by hand), nanoflann (header-only).

@@ -6,6 +6,9 @@ include(GoogleTest)
 # Label `fast` marks tests cheap enough to run under the sanitizers in CI;
 # GIFT_ONLY_FAST_TESTS=ON (the sanitizer build of scripts/test.sh) builds only those.
 option(GIFT_ONLY_FAST_TESTS "Build only the tests labelled fast" OFF)
+# GIFT_SKIP_FAST_TESTS=ON builds only the tests not labelled fast: scripts/test.sh's Release build,
+# whose fast tests then run once, under the sanitizers (the sanitizer build of the same sources).
+option(GIFT_SKIP_FAST_TESTS "Build only the tests not labelled fast" OFF)
 # One CTest test per program (default) or per GoogleTest case. A process start
 # costs 0.3 CPU-s for a program that links sim (Release) and 1.0 CPU-s under
 # ASan, two thirds of it the dynamic loader and the kernel mapping ~190 shared
@@ -13,9 +16,16 @@ option(GIFT_ONLY_FAST_TESTS "Build only the tests labelled fast" OFF)
 # discovery starts one more per program at build time. Per program, a failure
 # names the program; rerun one case with `<build>/tests/<program> --gtest_filter=...`.
 option(GIFT_TEST_PER_CASE "One CTest test per GoogleTest case (gtest_discover_tests)" OFF)
+# Extra compile options for the test programs' own source files (not the libraries they test), after
+# the build type's: scripts/test.sh compiles them at -O1 in Release and -O0 under the sanitizers (the
+# work is in the libraries; laplacian_test.cc under ASan: 26 CPU-s at -O0 against 36 at -O1).
+set(GIFT_TEST_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the test sources (;-list), e.g. -O1")
 function(gift_test source)
   cmake_parse_arguments(T "" "" "LABELS;LIBS" ${ARGN})
   if(GIFT_ONLY_FAST_TESTS AND NOT "fast" IN_LIST T_LABELS)
+    return()
+  endif()
+  if(GIFT_SKIP_FAST_TESTS AND "fast" IN_LIST T_LABELS)
     return()
   endif()
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${source})
@@ -23,6 +33,9 @@ function(gift_test source)
   string(REPLACE "/" "_" name ${name})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE gift_test_support ${T_LIBS} GTest::gtest GTest::gtest_main)
+  if(GIFT_TEST_COMPILE_OPTIONS)
+    target_compile_options(${name} PRIVATE ${GIFT_TEST_COMPILE_OPTIONS})
+  endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   # Where the tests find the sources (models, scenes) and the `gift` program.
   target_compile_definitions(${name} PRIVATE
