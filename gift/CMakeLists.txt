@@ -80,9 +80,13 @@ target_link_libraries(gift PRIVATE assimp::assimp CGAL::CGAL)  # mesh I/O, repai
 # ASan runtime still checks every allocation it makes and frees, and every access the other TUs make to
 # meshes it returns; what is lost is the checking of accesses inside CGAL's code and our conversions in
 # that file (inline functions it shares with other TUs may also be linked from its uninstrumented copy).
+# __SANITIZE_ADDRESS__ stays defined there so that the headers make the same choices as in the other
+# TUs: Eigen allocates with its own aligned malloc under ASan and with plain malloc without, and a
+# matrix allocated in one TU and freed in another was a heap-buffer-overflow in mesh_repair_test.
 option(GIFT_SANITIZE_CGAL "Under GIFT_SANITIZE, instrument mesh/mesh_repair.cc (CGAL) too" ON)
 if(GIFT_SANITIZE AND NOT GIFT_SANITIZE_CGAL)
   set_property(SOURCE mesh/mesh_repair.cc APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all -g0)
+  set_property(SOURCE mesh/mesh_repair.cc APPEND PROPERTY COMPILE_DEFINITIONS __SANITIZE_ADDRESS__=1)
 endif()
 
 # Spectral / functional maps: Spectra (header-only), SuiteSparse CHOLMOD (no
