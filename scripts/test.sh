@@ -35,7 +35,8 @@ ctest --test-dir "$root/build" --output-on-failure -j "$jobs"
 phase "fast tests under ASan + UBSan"
 # -O1 -g1 (line tables): what ASan recommends, and it compiles in 56 % of the
 # CPU time of -O2 -g (mesh_repair.cc: 191 s against 344 s, measured 2026-12-14).
-# Test files at -O0 (laplacian_test.cc: 26 CPU-s against 36 at -O1); CGAL's
+# Test files at -O0 (laplacian_test.cc: 26 CPU-s against 36 at -O1; the tests
+# whose own code is heavy keep -O1: tests/CMakeLists.txt); CGAL's
 # mesh_repair.cc not instrumented (72 CPU-s against 265; what that gives up:
 # gift/CMakeLists.txt, GIFT_SANITIZE_CGAL).
 "$root/scripts/setup.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
