@@ -25,23 +25,20 @@ phase() {
 fast_in_release="${GIFT_TEST_FAST_IN_RELEASE:-0}"
 skip_fast=ON
 [[ "$fast_in_release" == 1 ]] && skip_fast=OFF
-# The test programs' own files (not the libraries) at -O1 in Release: the
-# work they test is in the libraries, built as for scripts/run.sh (-O3).
 phase "build (Release) and test suite (GIFT_SKIP_FAST_TESTS=$skip_fast)"
-"$root/scripts/setup.sh" "$root/build" -DGIFT_TEST_COMPILE_OPTIONS=-O1 -DGIFT_SKIP_FAST_TESTS="$skip_fast"
+"$root/scripts/setup.sh" "$root/build" -DGIFT_SKIP_FAST_TESTS="$skip_fast"
 phase "Release tests"
 ctest --test-dir "$root/build" --output-on-failure -j "$jobs"
 
 phase "fast tests under ASan + UBSan"
 # -O1 -g1 (line tables): what ASan recommends, and it compiles in 56 % of the
 # CPU time of -O2 -g (mesh_repair.cc: 191 s against 344 s, measured 2026-12-14).
-# Test files at -O0 (laplacian_test.cc: 26 CPU-s against 36 at -O1; the tests
-# whose own code is heavy keep -O1: tests/CMakeLists.txt); CGAL's
-# mesh_repair.cc not instrumented (72 CPU-s against 265; what that gives up:
-# gift/CMakeLists.txt, GIFT_SANITIZE_CGAL).
+# The command files at -O0 (argument glue: a batch compiles in 27 CPU-s against
+# 39; sim/CMakeLists.txt); CGAL's mesh_repair.cc not instrumented (72 CPU-s
+# against 265; what that gives up: gift/CMakeLists.txt, GIFT_SANITIZE_CGAL).
 "$root/scripts/setup.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
-  -DGIFT_SANITIZE=ON -DGIFT_ONLY_FAST_TESTS=ON -DGIFT_TEST_COMPILE_OPTIONS=-O0 -DGIFT_SANITIZE_CGAL=OFF
+  -DGIFT_SANITIZE=ON -DGIFT_ONLY_FAST_TESTS=ON -DGIFT_CLI_COMPILE_OPTIONS=-O0 -DGIFT_SANITIZE_CGAL=OFF
 phase "sanitizer tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0" \

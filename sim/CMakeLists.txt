@@ -96,6 +96,14 @@ set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)
 # 2026-12-14): compiled in batches of 6 files, CLI11 is compiled 5 times, not 26.
 option(GIFT_UNITY_CLI "Compile the command files of `gift` in batches (unity build)" ON)
 set_target_properties(gift_cli PROPERTIES UNITY_BUILD ${GIFT_UNITY_CLI} UNITY_BUILD_BATCH_SIZE 6)
+# Extra compile options of the command files (argument parsing and printing over the libraries),
+# after the build type's: scripts/test.sh's sanitizer build compiles them at -O0 (a batch of 6 under
+# ASan: 27 CPU-s against 39 at -O1, 2026-12-14). Not used for the test files: there -O0 saved 0-27 %
+# of compile but their own code ran up to 2.4x longer (grasp_planner_test 24.5 against 10.1 CPU-s).
+set(GIFT_CLI_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the gift command files (;-list), e.g. -O0")
+if(GIFT_CLI_COMPILE_OPTIONS)
+  target_compile_options(gift_cli PRIVATE ${GIFT_CLI_COMPILE_OPTIONS})
+endif()
 target_link_libraries(gift_cli PRIVATE sim gift CLI11::CLI11 nlohmann_json::nlohmann_json)
 # `gift sim bench` finds its default scene in the source tree.
 target_compile_definitions(gift_cli PRIVATE GIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,15 +16,6 @@ option(GIFT_SKIP_FAST_TESTS "Build only the tests not labelled fast" OFF)
 # discovery starts one more per program at build time. Per program, a failure
 # names the program; rerun one case with `<build>/tests/<program> --gtest_filter=...`.
 option(GIFT_TEST_PER_CASE "One CTest test per GoogleTest case (gtest_discover_tests)" OFF)
-# Extra compile options for the test programs' own source files (not the libraries they test), after
-# the build type's: scripts/test.sh compiles them at -O1 in Release and -O0 under the sanitizers (the
-# work is in the libraries; laplacian_test.cc under ASan: 26 CPU-s of compile at -O0 against 36 at
-# -O1, and its run 0.6-0.9 CPU-s against 0.44).
-set(GIFT_TEST_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the test sources (;-list), e.g. -O1")
-# Tests whose own code does the heavy work keep the build type's options: process_views_test ray-casts
-# its synthetic views in the test (tests/gift/perception/synthetic_views.h); under ASan at -O0 it ran
-# 78 CPU-s against 32 at -O1, for 6 CPU-s less compile (2026-12-14).
-set(GIFT_TESTS_KEEP_OPTIMIZATION gift_perception_process_views_test)
 function(gift_test source)
   cmake_parse_arguments(T "" "" "LABELS;LIBS" ${ARGN})
   if(GIFT_ONLY_FAST_TESTS AND NOT "fast" IN_LIST T_LABELS)
@@ -38,9 +29,6 @@ function(gift_test source)
   string(REPLACE "/" "_" name ${name})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE gift_test_support ${T_LIBS} GTest::gtest GTest::gtest_main)
-  if(GIFT_TEST_COMPILE_OPTIONS AND NOT name IN_LIST GIFT_TESTS_KEEP_OPTIMIZATION)
-    target_compile_options(${name} PRIVATE ${GIFT_TEST_COMPILE_OPTIONS})
-  endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   # Where the tests find the sources (models, scenes) and the `gift` program.
   target_compile_definitions(${name} PRIVATE
