@@ -25,8 +25,9 @@ phase() {
 fast_in_release="${GIFT_TEST_FAST_IN_RELEASE:-0}"
 skip_fast=ON
 [[ "$fast_in_release" == 1 ]] && skip_fast=OFF
+# The gift command files in two unity batches of 13 (sim/CMakeLists.txt), both builds.
 phase "build (Release) and test suite (GIFT_SKIP_FAST_TESTS=$skip_fast)"
-"$root/scripts/setup.sh" "$root/build" -DGIFT_SKIP_FAST_TESTS="$skip_fast"
+"$root/scripts/setup.sh" "$root/build" -DGIFT_SKIP_FAST_TESTS="$skip_fast" -DGIFT_UNITY_CLI_BATCH=13
 phase "Release tests"
 ctest --test-dir "$root/build" --output-on-failure -j "$jobs"
 
@@ -38,7 +39,8 @@ phase "fast tests under ASan + UBSan"
 # against 265; what that gives up: gift/CMakeLists.txt, GIFT_SANITIZE_CGAL).
 "$root/scripts/setup.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
-  -DGIFT_SANITIZE=ON -DGIFT_ONLY_FAST_TESTS=ON -DGIFT_CLI_COMPILE_OPTIONS=-O0 -DGIFT_SANITIZE_CGAL=OFF
+  -DGIFT_SANITIZE=ON -DGIFT_ONLY_FAST_TESTS=ON -DGIFT_CLI_COMPILE_OPTIONS=-O0 -DGIFT_SANITIZE_CGAL=OFF \
+  -DGIFT_UNITY_CLI_BATCH=13
 phase "sanitizer tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0" \

@@ -96,6 +96,11 @@ set_target_properties(gift_cli PROPERTIES OUTPUT_NAME gift)
 # 2026-12-14): compiled in batches of 6 files, CLI11 is compiled 5 times, not 26.
 option(GIFT_UNITY_CLI "Compile the command files of `gift` in batches (unity build)" ON)
 set_target_properties(gift_cli PROPERTIES UNITY_BUILD ${GIFT_UNITY_CLI} UNITY_BUILD_BATCH_SIZE 6)
+# GIFT_UNITY_CLI_BATCH: files per batch. scripts/test.sh builds with 13 (two batches): CLI11 compiled
+# twice, not five times; two batches of 6 files took 53 CPU-s under ASan (-O0), their 12 files in one
+# batch 30 (2026-12-14); two equal batches also end together before the tests link.
+set(GIFT_UNITY_CLI_BATCH 6 CACHE STRING "Command files per unity batch of gift")
+set_target_properties(gift_cli PROPERTIES UNITY_BUILD_BATCH_SIZE ${GIFT_UNITY_CLI_BATCH})
 # Extra compile options of the command files (argument parsing and printing over the libraries),
 # after the build type's: scripts/test.sh's sanitizer build compiles them at -O0 (a batch of 6 under
 # ASan: 27 CPU-s against 39 at -O1, 2026-12-14). Not used for the test files: there -O0 saved 0-27 %
