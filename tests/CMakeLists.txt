@@ -6,6 +6,9 @@ include(GoogleTest)
 # Label `fast` marks tests cheap enough to run under the sanitizers in CI;
 # GIFT_ONLY_FAST_TESTS=ON (the sanitizer build of scripts/test.sh) builds only those.
 option(GIFT_ONLY_FAST_TESTS "Build only the tests labelled fast" OFF)
+# GIFT_SKIP_FAST_TESTS=ON builds only the tests not labelled fast: scripts/test.sh's Release build,
+# whose fast tests then run once, under the sanitizers (the sanitizer build of the same sources).
+option(GIFT_SKIP_FAST_TESTS "Build only the tests not labelled fast" OFF)
 # One CTest test per program (default) or per GoogleTest case. A process start
 # costs 0.3 CPU-s for a program that links sim (Release) and 1.0 CPU-s under
 # ASan, two thirds of it the dynamic loader and the kernel mapping ~190 shared
@@ -16,6 +19,9 @@ option(GIFT_TEST_PER_CASE "One CTest test per GoogleTest case (gtest_discover_te
 function(gift_test source)
   cmake_parse_arguments(T "" "" "LABELS;LIBS" ${ARGN})
   if(GIFT_ONLY_FAST_TESTS AND NOT "fast" IN_LIST T_LABELS)
+    return()
+  endif()
+  if(GIFT_SKIP_FAST_TESTS AND "fast" IN_LIST T_LABELS)
     return()
   endif()
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${source})
