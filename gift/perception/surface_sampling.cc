@@ -39,14 +39,16 @@ Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vecto
 
 }  // namespace
 
-SurfaceSamples sample_surface(const TriangleMesh& mesh, int n, std::uint64_t seed) {
+SurfaceSamples sample_surface(const TriangleMesh& mesh, int n, std::uint64_t seed, SampleNormals normals) {
   if (n < 1) throw InputError("surface sample count", "must be >= 1, got " + std::to_string(n));
   const Eigen::VectorXd area = mesh.num_faces() > 0 ? face_areas(mesh) : Eigen::VectorXd();
   if (area.size() == 0 || !(area.sum() > 0)) {
     throw InputError("mesh '" + mesh.name + "'", "has no face of positive area to sample",
                      "check the mesh with `gift mesh check`");
   }
-  const Eigen::MatrixX3d N = face_normals(mesh);
+  const Eigen::MatrixX3d N = face_normals(mesh);                   // nF x 3
+  const bool smooth = normals == SampleNormals::kSmooth;
+  const Eigen::MatrixX3d VN = smooth ? vertex_normals(mesh) : Eigen::MatrixX3d();  // nV x 3
   std::vector<double> cumulative(size_t(area.size()));
   std::partial_sum(area.data(), area.data() + area.size(), cumulative.begin());
   std::mt19937_64 rng(seed);
@@ -70,6 +72,13 @@ SurfaceSamples sample_surface(const TriangleMesh& mesh, int n, std::uint64_t see
     const Eigen::Vector3d c = mesh.V.row(mesh.F(f, 2)).transpose();
     out.points.col(i) = a + u * (b - a) + v * (c - a);
     out.normals.col(i) = N.row(f).transpose();
+    if (smooth) {
+      // (1 - u - v) a + u b + v c, as the point; the face normal where the
+      // vertex normals cancel (a degenerate fold).
+      const Eigen::Vector3d m = (1.0 - u - v) * VN.row(mesh.F(f, 0)).transpose() +
+                                u * VN.row(mesh.F(f, 1)).transpose() + v * VN.row(mesh.F(f, 2)).transpose();
+      if (m.norm() > 1e-9) out.normals.col(i) = m.normalized();
+    }
   }
   return out;
 }

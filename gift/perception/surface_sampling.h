@@ -21,7 +21,17 @@ struct SurfaceSamples {
 // proportional to its area, uniform barycentric point inside), from a
 // std::mt19937_64(seed): the same call gives the same points. n >= 1.
 // Throws InputError if the mesh has no face of positive area.
-SurfaceSamples sample_surface(const TriangleMesh& mesh, int n, std::uint64_t seed = 1);
+//
+// normals: kFace gives each sample its triangle's normal; kSmooth the
+// area-weighted vertex normals (gift::vertex_normals) interpolated with the
+// sample's barycentric weights and normalised (Phong): on a tessellated
+// curved surface the normal then turns continuously instead of in steps of
+// the facets' angle, as the true surface's does (the grasp planner's
+// antipodal test compares normals within a friction cone). Same points
+// either way.
+enum class SampleNormals { kFace, kSmooth };
+SurfaceSamples sample_surface(const TriangleMesh& mesh, int n, std::uint64_t seed = 1,
+                              SampleNormals normals = SampleNormals::kFace);
 
 // The number of samples for about one per spacing_m^2 of area (>= 1).
 int samples_for_spacing(const TriangleMesh& mesh, double spacing_m);

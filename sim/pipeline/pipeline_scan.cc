@@ -1,5 +1,6 @@
 #include "sim/pipeline/pipeline_scan.h"
 
+#include <algorithm>
 #include <limits>
 #include <utility>
 
@@ -7,6 +8,7 @@
 #include "gift/mesh/mesh_geometry.h"
 #include "gift/objects/object_files.h"
 #include "gift/perception/scene_scan.h"
+#include "gift/perception/surface_sampling.h"
 
 namespace sim {
 namespace {
@@ -49,8 +51,15 @@ gift::SceneObjects camera_scan(TrialWorld& world, const PipelineScanOptions& cam
     gift::SceneObject o;
     o.label = p.label;
     o.mesh_W = std::move(p.mesh_W);
-    o.points_W = std::move(p.points_W);
-    o.normals_W = std::move(p.normals_W);
+    if (camera.cloud_spacing_m > 0.0 && o.mesh_W.num_faces() > 0) {
+      const int n = std::max(camera.cloud_min_points, gift::samples_for_spacing(o.mesh_W, camera.cloud_spacing_m));
+      gift::SurfaceSamples s = gift::sample_surface(o.mesh_W, n, camera.cloud_seed, gift::SampleNormals::kSmooth);
+      o.points_W = std::move(s.points);
+      o.normals_W = std::move(s.normals);
+    } else {
+      o.points_W = std::move(p.points_W);
+      o.normals_W = std::move(p.normals_W);
+    }
     o.X_WO = p.X_WO;
     for (const std::string& w : p.warnings) out.warnings.push_back(o.label + ": " + w);
     out.objects.push_back(std::move(o));

@@ -2,6 +2,7 @@
 // gift/perception/scene_scan.h) or, as an ablation, the simulator's truth.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,6 +31,18 @@ struct PipelineScanOptions {
   // inside the joint limits and unreachable views are skipped before any
   // motion (gift::ScanOptions::kinematics); null = fixed rolls.
   std::shared_ptr<const gift::UrdfKinematics> kinematics;
+  // The cloud each object hands to the pipeline (grasp planner, collision
+  // scene, path check): the reconstructed mesh sampled uniformly by area
+  // with its normals interpolated from the vertices (gift::sample_surface,
+  // SampleNormals::kSmooth), about one point per
+  // cloud_spacing_m^2 and at least cloud_min_points, instead of the measured
+  // points plus the mesh vertices no view saw. The measured side of a lying
+  // marker is its top only; the rest is the Poisson surface either way, and
+  // the mesh is watertight and smooth where the depth noise is not. <= 0
+  // spacing: the perception's cloud as it is (measured + completion).
+  double cloud_spacing_m = 0.0015;
+  int cloud_min_points = 3000;
+  std::uint64_t cloud_seed = 1;  // same seed, same cloud
 };
 gift::SceneObjects scan_for_pipeline(TrialWorld& world, const std::string& perception,
                                      const std::string& objects_dir, const PipelineScanOptions& camera = {});

@@ -50,6 +50,29 @@ TEST(SurfaceSamples, LieOnTheSurfaceAndAreDeterministic) {
   EXPECT_THROW(gift::sample_surface(gift::TriangleMesh{}, 10), gift::InputError);
 }
 
+TEST(SurfaceSamples, SmoothNormalsFollowTheCurvedSurfaceBetterThanFacetNormals) {
+  // A coarse sphere (80 facets, ~20 deg between neighbours): the true normal
+  // at a point is its direction from the centre. Same points either way.
+  const gift::TriangleMesh sphere = gift::make_icosphere(1, 0.05);
+  const gift::SurfaceSamples f = gift::sample_surface(sphere, 3000, 5, gift::SampleNormals::kFace);
+  const gift::SurfaceSamples s = gift::sample_surface(sphere, 3000, 5, gift::SampleNormals::kSmooth);
+  EXPECT_EQ((f.points - s.points).norm(), 0.0);
+  double face_err = 0.0, smooth_err = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    const Eigen::Vector3d r = s.points.col(i).normalized();
+    EXPECT_NEAR(s.normals.col(i).norm(), 1.0, 1e-9);
+    face_err += std::acos(std::min(1.0, f.normals.col(i).dot(r)));
+    smooth_err += std::acos(std::min(1.0, s.normals.col(i).dot(r)));
+  }
+  EXPECT_LT(smooth_err, 0.5 * face_err) << "mean angle error face " << face_err / 3000 << " rad, smooth "
+                                       << smooth_err / 3000 << " rad";
+  // Rigid motions move the samples and turn their normals with them.
+  const Eigen::Isometry3d X = Eigen::Translation3d(0.3, -0.1, 0.2) * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized());
+  const gift::SurfaceSamples m = gift::sample_surface(moved(sphere, X), 3000, 5, gift::SampleNormals::kSmooth);
+  EXPECT_LT(((X.linear() * s.normals) - m.normals).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((((X.linear() * s.points).colwise() + X.translation()) - m.points).cwiseAbs().maxCoeff(), 1e-9);
+}
+
 TEST(SymmetricSurfaceDistance, ZeroForTheSameSurfaceAndTheOffsetForAShiftedPlane) {
   const gift::TriangleMesh a = gift::make_box(0.06, 0.04, 0.1, 4);
   EXPECT_LT(gift::symmetric_surface_distances(a, gift::make_box(0.06, 0.04, 0.1, 9), 2000).maxCoeff(), 1e-12);
