@@ -116,6 +116,8 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
     TriangleMesh mesh;
     std::vector<char> far;
     int n_far = 0;
+    int n_uncovered = 0;    // points farther than trim_distance_m from every surface vertex
+    bool uncovered = false;
     // Poisson, repaired, and its vertices farther than trim_distance_m from
     // every point; a surface mostly that far (a thin object the octree does
     // not resolve) is redone one depth finer, up to poisson_max_depth.
@@ -144,17 +146,31 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
         far[size_t(v)] = d2.empty() || d2[0] > options.trim_distance_m * options.trim_distance_m;
         n_far += far[size_t(v)];
       }
+      // Data the surface does not come near (distance to its vertices).
+      n_uncovered = 0;
+      if (options.uncovered_max_fraction < 1.0) {
+        const PointTree surface(mesh.V.transpose());
+        for (Eigen::Index i = 0; i < points_W.cols(); ++i) {  // the data, not the added bottom
+          surface.nearest(P.col(i), 1, idx, d2);
+          n_uncovered += (d2.empty() || d2[0] > options.trim_distance_m * options.trim_distance_m) ? 1 : 0;
+        }
+      }
+      uncovered = n_uncovered > options.uncovered_max_fraction * double(points_W.cols());
       const bool rejected = n_far > 0 && n_far > options.trim_max_fraction * mesh.num_vertices();
-      if (!rejected || po.depth >= options.poisson_max_depth ||
-          n_far <= options.retry_far_fraction * mesh.num_vertices())
-        break;
+      if (po.depth >= options.poisson_max_depth) break;
+      if (uncovered) {
+        out.notes.push_back(std::to_string(n_uncovered) + " of " + std::to_string(points_W.cols()) +
+                            " points far from the surface: one depth finer");
+        continue;
+      }
+      if (!rejected || n_far <= options.retry_far_fraction * mesh.num_vertices()) break;
       out.notes.push_back(std::to_string(n_far) + " of " + std::to_string(mesh.num_vertices()) +
                           " vertices far from the data: one depth finer");
     }
     if (options.trim_distance_m > 0) {
       // Only a modest cut is refilled (hole filling over most of a surface
       // gives meshes the remesher cannot handle); otherwise keep Poisson's.
-      if (n_far > 0 && n_far > options.trim_max_fraction * mesh.num_vertices()) {
+      if (uncovered || (n_far > 0 && n_far > options.trim_max_fraction * mesh.num_vertices())) {
         // Poisson left the data behind (an open, incomplete cloud): the convex
         // hull of the points is the closed surface the data support.
         RepairResult hull = repair_mesh(convex_hull_surface(P), repair);
@@ -162,7 +178,9 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
         out.used_convex_hull = true;
         out.notes.push_back("Poisson surface rejected (" + std::to_string(n_far) + " of " +
                             std::to_string(tree.size() > 0 ? int(far.size()) : 0) +
-                            " vertices far from the data): convex hull of the points instead" + took("trim"));
+                            " vertices far from the data, " + std::to_string(n_uncovered) + " of " +
+                            std::to_string(points_W.cols()) +
+                            " points far from it): convex hull of the points instead" + took("trim"));
       } else if (n_far > 0) {
         TriangleMesh trimmed;
         trimmed.name = mesh.name;
@@ -224,6 +242,33 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
       std::string how;
       for (const std::string& n : r.notes) how += (how.empty() ? "" : "; ") + n;
       out.notes.push_back("remesh: " + how + took("remesh"));
+    }
+    if (!out.used_convex_hull && options.uncovered_max_fraction < 1.0 && mesh.num_vertices() > 0) {
+      // Trimming, refilling and unfolding can still cut a part of the object
+      // away (a thin top): the data far from the final surface decide.
+      const PointTree surface(mesh.V.transpose());
+      std::vector<int> idx;
+      std::vector<double> d2;
+      int lost = 0;
+      for (Eigen::Index i = 0; i < points_W.cols(); ++i) {  // the data, not the added bottom
+        surface.nearest(P.col(i), 1, idx, d2);
+        lost += (d2.empty() || d2[0] > options.trim_distance_m * options.trim_distance_m) ? 1 : 0;
+      }
+      if (lost > options.uncovered_max_fraction * double(points_W.cols())) {
+        RepairResult hull = repair_mesh(convex_hull_surface(P), repair);
+        mesh = std::move(hull.mesh);
+        out.used_convex_hull = true;
+        if (options.target_vertices > 0) {
+          RemeshOptions remesh;
+          remesh.target_vertices = options.target_vertices;
+          remesh.sharp_edge_deg = 0.0;
+          remesh.max_attempts = 3;
+          mesh = remesh_to_vertex_count(mesh, remesh).mesh;
+        }
+        out.notes.push_back("the surface left " + std::to_string(lost) + " of " + std::to_string(points_W.cols()) +
+                            " points farther than " + std::to_string(int(std::lround(1000 * options.trim_distance_m))) +
+                            " mm: convex hull of the points instead" + took("hull"));
+      }
     }
     const MeshReport report = validate_mesh(mesh);
     if (!report.is_valid_for_spectral() || !report.is_closed()) {

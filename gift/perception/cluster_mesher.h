@@ -39,6 +39,13 @@ struct ClusterMeshOptions {
   // clutter.xml: its unseen half) is not retried: finer depths gave the same.
   int poisson_max_depth = 8;
   double retry_far_fraction = 0.6;
+  // The other way round: a surface that leaves more than
+  // uncovered_max_fraction of the points farther than trim_distance_m from
+  // its vertices lost part of the object (the top 30 mm of clutter's
+  // standing 22 mm marker once its unseen half was mirrored in): it is
+  // redone one depth finer up to poisson_max_depth, then replaced by the
+  // convex hull of the points. 1 = no check.
+  double uncovered_max_fraction = 0.02;
   int target_vertices = 2200;       // 0 = keep the repaired Poisson mesh
 };
 

@@ -272,11 +272,26 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   mo.target_vertices = o.target_vertices;
   mo.trim_distance_m = o.trim_distance_m;
   std::vector<ClusterMesh> meshes(kept.size());
+  std::vector<std::string> mirror_notes(kept.size());
+  const Eigen::Vector3d up_W =
+      plane.found ? Eigen::Vector3d(plane.plane_W.head<3>()) : o.table_normal_hint_W.normalized();
   std::atomic<size_t> next{0};
   auto worker = [&]() {
     for (size_t i = next++; i < kept.size(); i = next++) {
-      meshes[i] = mesh_cluster(select(object_points, kept[i].index), select(object_normals, kept[i].index),
-                               scan.table_plane_W, mo);
+      Eigen::Matrix3Xd P = select(object_points, kept[i].index), N = select(object_normals, kept[i].index);
+      if (o.mirror_complete) {
+        const MirrorCompletion mc =
+            mirror_completion(P, N, select(object_viewpoints, kept[i].index), up_W, views, o.mirror);
+        mirror_notes[i] = mc.note;
+        if (mc.applied) {
+          const Eigen::Index n0 = P.cols();
+          P.conservativeResize(3, n0 + mc.points_W.cols());
+          N.conservativeResize(3, n0 + mc.points_W.cols());
+          P.rightCols(mc.points_W.cols()) = mc.points_W;
+          N.rightCols(mc.points_W.cols()) = mc.normals_W;
+        }
+      }
+      meshes[i] = mesh_cluster(P, N, scan.table_plane_W, mo);
     }
   };
   const int threads = std::max(1, std::min<int>(o.threads, int(kept.size())));
@@ -310,6 +325,7 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
     PerceivedObject obj;
     obj.mesh_W = std::move(meshes[i].mesh);
     obj.notes = meshes[i].notes;
+    if (!mirror_notes[i].empty()) obj.notes.push_back(mirror_notes[i]);
     obj.points_W = select(object_points, c.index);
     obj.normals_W = select(object_normals, c.index);
     obj.measured_points = int(obj.points_W.cols());

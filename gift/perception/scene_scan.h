@@ -16,7 +16,8 @@
 //   5. DBSCAN (eps, min points; nanoflann radius search); clusters that
 //      split into several large parts at eps / 2 are split there (objects
 //      touching each other are kept apart where a narrow gap allows);
-//   6. per cluster: points on the table plane under its footprint (its
+//   6. per cluster: the unseen far side mirrored from the seen side
+//      (mirror_completion.h, mirror_complete); points on the table plane under its footprint (its
 //      whole shadow on the table by default, footprint_band_m) are
 //      added (normal pointing down: the data never see the bottom; this
 //      closes the surface the way the paper's Dirichlet boundary does, and
@@ -49,6 +50,7 @@
 
 #include "gift/core/dual_quaternion.h"
 #include "gift/mesh/triangle_mesh.h"
+#include "gift/perception/mirror_completion.h"
 #include "gift/robot/depth_image.h"
 #include "gift/robot/robot_interface.h"
 #include "gift/robot/urdf_kinematics.h"
@@ -155,6 +157,13 @@ struct PerceptionOptions {
   // p95 8.0 -> 3.8 mm; a 12 mm band closed only the seen half). Overhangs
   // (a cup wider at its rim) get a bottom as wide as their shadow.
   double footprint_band_m = 1.0;
+  // Before meshing: the side no view saw, mirrored from the seen side about
+  // a vertical plane the views do not contradict (mirror_completion.h).
+  // Objects at the edge of the arm's reach are seen from the front and
+  // above only, and Poisson closed their far side tightly behind the
+  // measured points (a D3 bottle 52 instead of 62 mm deep).
+  bool mirror_complete = true;
+  MirrorCompletionOptions mirror;
   // Octree depth of the Poisson solve: cells of 1.1 x the object's largest
   // extent / 2^depth (~2.6 mm for a 15 cm bottle). 6 against 7: 40 % less
   // CPU (Poisson and remeshing a 4x smaller surface), the same chamfer on
