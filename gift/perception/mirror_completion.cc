@@ -170,6 +170,12 @@ MirrorCompletion mirror_completion(const Eigen::Matrix3Xd& points_W, const Eigen
     kept_p.push_back(q);
     new_back = std::max(new_back, d.dot(q));
   }
+  if (new_back - back > o.max_depth_gain_m) {
+    out.note = fmt("mirror completion: not applied, the plane %.1f mm behind the front would add %.1f mm of depth "
+                   "(more than %.1f mm: not a hidden far side)",
+                   1e3 * (best_s - front), 1e3 * (new_back - back), 1e3 * o.max_depth_gain_m);
+    return out;
+  }
   if (new_back - back < o.min_depth_gain_m) {
     out.note = fmt("mirror completion: not applied, the plane %.1f mm behind the front adds only %.1f mm of depth "
                    "(the views saw the far side)",

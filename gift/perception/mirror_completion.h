@@ -61,6 +61,11 @@ struct MirrorCompletionOptions {
   // clutter's can; 2.5-2.7 mm on clutter's standing marker and box, where
   // adding them cost the marker its top; 0 on a box seen end-on).
   double min_depth_gain_m = 0.003;
+  // ... and by at most this much: a larger gain means the plane was put far
+  // behind an object whose far side the views could not refute (Table I's
+  // single-object scans of a wide low button box: the object's pose moved
+  // > 50 mm), not a hidden far side.
+  double max_depth_gain_m = 0.02;
 };
 
 struct MirrorCompletion {
