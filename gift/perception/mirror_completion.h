@@ -63,9 +63,10 @@ struct MirrorCompletionOptions {
   double min_depth_gain_m = 0.003;
   // ... and by at most this much: a larger gain means the plane was put far
   // behind an object whose far side the views could not refute (Table I's
-  // single-object scans of a wide low button box: the object's pose moved
-  // > 50 mm), not a hidden far side.
-  double max_depth_gain_m = 0.02;
+  // single-object scans of button_boxes_04 and 06: their poses moved
+  // > 50 mm), not a hidden far side. 20 mm was too tight: it lost D3's
+  // camera success on bottles_05 (a 62 mm bottle seen from the front).
+  double max_depth_gain_m = 0.04;
 };
 
 struct MirrorCompletion {
