@@ -424,35 +424,43 @@ DepthImage get_depth_image(const Message& m) {
 void put_teach_samples(Message& m, size_t from, const std::vector<TeachSample>& samples) {
   m.header["from"] = from;
   m.header["count"] = samples.size();
-  m.header["columns"] = kTeachSampleColumns;
-  m.payload.assign(samples.size() * kTeachSampleColumns * sizeof(double), '\0');
+  bool with_force = !samples.empty();
+  for (const TeachSample& x : samples) with_force = with_force && x.force_measured;
+  const size_t cols = with_force ? kTeachSampleColumnsWithForce : kTeachSampleColumns;
+  m.header["columns"] = cols;
+  m.payload.assign(samples.size() * cols * sizeof(double), '\0');
   for (size_t i = 0; i < samples.size(); ++i) {
-    double row[kTeachSampleColumns];
+    double row[kTeachSampleColumnsWithForce];
     row[0] = samples[i].t_s;
     pose_to_numbers(samples[i].X_WG, row + 1);
     const auto c = samples[i].X_WG.coeffs();  // rw rx ry rz dw dx dy dz
     for (int k = 0; k < 8; ++k) row[8 + k] = c[k];
     row[16] = samples[i].gripper_width_m;
     row[17] = samples[i].object_held ? 1.0 : 0.0;
-    std::memcpy(&m.payload[i * kTeachSampleColumns * sizeof(double)], row, sizeof row);
+    for (int k = 0; k < 3; ++k) row[18 + k] = samples[i].contact_force_W[k];
+    std::memcpy(&m.payload[i * cols * sizeof(double)], row, cols * sizeof(double));
   }
 }
 
 std::vector<TeachSample> get_teach_samples(const Message& m, size_t& from) {
   from = count_field(m.header, "from", size_t(1) << 30);
   const size_t n = count_field(m.header, "count", size_t(1) << 24);
-  if (count_field(m.header, "columns", 64) != kTeachSampleColumns)
-    bad_field("teach samples: 'columns' must be " + std::to_string(kTeachSampleColumns));
-  const std::vector<double> v = doubles_of(m, n, kTeachSampleColumns, "teach samples");
+  const size_t cols = count_field(m.header, "columns", 64);
+  if (cols != kTeachSampleColumns && cols != kTeachSampleColumnsWithForce)
+    bad_field("teach samples: 'columns' must be " + std::to_string(kTeachSampleColumns) + " or " +
+              std::to_string(kTeachSampleColumnsWithForce) + " (with the contact force)");
+  const std::vector<double> v = doubles_of(m, n, cols, "teach samples");
   std::vector<TeachSample> out(n);
   for (size_t i = 0; i < n; ++i) {
-    const double* row = &v[i * kTeachSampleColumns];
+    const double* row = &v[i * cols];
     const std::string what = "teach sample " + std::to_string(from + i);
     out[i].t_s = row[0];
     out[i].X_WG = dq_from_numbers(row + 8, pose_from_numbers(row + 1, what), what);
     out[i].gripper_width_m = row[16];
     if (row[17] != 0.0 && row[17] != 1.0) bad_field(what + ": object_held must be 0 or 1");
     out[i].object_held = row[17] == 1.0;
+    out[i].force_measured = cols == kTeachSampleColumnsWithForce;
+    if (out[i].force_measured) out[i].contact_force_W = Eigen::Vector3d(row[18], row[19], row[20]);
     if (i > 0 && !(out[i].t_s > out[i - 1].t_s)) bad_field(what + ": times must increase");
   }
   return out;

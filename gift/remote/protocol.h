@@ -167,8 +167,11 @@ void put_depth_image(Message& m, const DepthImage& image);
 DepthImage get_depth_image(const Message& m);
 
 // Teach samples (kTeachSamples reply): header {"from": i, "count": N,
-// "columns": 18}; payload N rows of 18 float64:
+// "columns": 18 | 21}; payload N rows of 18 (or 21) float64:
 //   t_s  x y z qw qx qy qz  rw rx ry rz dw dx dy dz  gripper_width_m  object_held (0 | 1)
+//   [fx fy fz]: the environment's force on the tool (N, W), when the robot
+//   measures it (the sim does; an arm's external-wrench estimate would);
+//   21 columns only when every sample of the batch has it.
 // t_s: robot clock since the first sample (s); the pose is X_WG with its
 // exact dual quaternion (as in "dq" trajectories; a bridge may repeat the
 // pose's own coefficients); width: pad distance (m).
@@ -177,8 +180,11 @@ struct TeachSample {
   DualQuaternion X_WG;
   double gripper_width_m = 0.0;
   bool object_held = false;
+  bool force_measured = false;                            // contact_force_W holds a measurement
+  Eigen::Vector3d contact_force_W = Eigen::Vector3d::Zero();  // N, W: the environment's force on the tool
 };
-constexpr size_t kTeachSampleColumns = 18;
+constexpr size_t kTeachSampleColumns = 18;           // without the force
+constexpr size_t kTeachSampleColumnsWithForce = 21;  // + fx fy fz
 void put_teach_samples(Message& m, size_t from, const std::vector<TeachSample>& samples);
 // Throws ProtocolError(kBadField) for a shape or value outside the schema.
 std::vector<TeachSample> get_teach_samples(const Message& m, size_t& from);

@@ -102,6 +102,10 @@ Demonstration to_demonstration(const gift::remote::TeachRecording& recording, do
   demo.scene = scene_label;
   demo.rate_hz = rate_hz;
   demo.source = "teach mode samples of the robot";
+  // The contact force only when the robot measured it at every sample (the
+  // demonstration keeps one per pose or none).
+  bool force = !recording.samples.empty();
+  for (const gift::remote::TeachSample& x : recording.samples) force = force && x.force_measured;
   for (const gift::remote::TeachSample& x : recording.samples) {
     gift::TimedPose p;
     p.t_s = x.t_s;
@@ -109,6 +113,7 @@ Demonstration to_demonstration(const gift::remote::TeachRecording& recording, do
     demo.poses.push_back(p);
     demo.gripper_width_m.push_back(x.gripper_width_m);
     demo.object_held.push_back(char(x.object_held));
+    if (force) demo.contact_force_W.push_back(x.contact_force_W);
   }
   for (const gift::remote::TeachEvent& e : recording.events)
     demo.events.push_back({e.t_s, e.close ? GripperAction::kClose : GripperAction::kOpen});

@@ -450,6 +450,7 @@ struct RobotServer::Impl {
       x.X_WG = dm.poses.back().X_WG;
       x.gripper_width_m = dm.gripper_width_m.back();
       x.object_held = dm.object_held.back() != 0;
+      if (!dm.contact_force_W.empty()) x.force_measured = true, x.contact_force_W = dm.contact_force_W.back();
       std::lock_guard<std::mutex> lock(teach_mutex);
       teach_samples.push_back(x);
       while (teach_events.size() < dm.events.size()) {

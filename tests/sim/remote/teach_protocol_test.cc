@@ -58,6 +58,33 @@ TEST(TeachProtocol, SamplesRoundTripToTheBitThroughAFrame) {
   EXPECT_EQ(from, 5u);
 }
 
+// The contact force travels when every sample has it (21 columns), to the
+// bit; a batch where one sample lacks it goes without (18 columns).
+TEST(TeachProtocol, ContactForceRoundTripsWhenMeasured) {
+  std::vector<TeachSample> v = some_samples(6);
+  for (size_t i = 0; i < v.size(); ++i) {
+    v[i].force_measured = true;
+    v[i].contact_force_W = Eigen::Vector3d(0.1 * double(i), -2.5, 12.0 + 1.0 / 3.0);
+  }
+  Message m;
+  put_teach_samples(m, 0, v);
+  EXPECT_EQ(m.header["columns"], kTeachSampleColumnsWithForce);
+  size_t from = 0;
+  const std::vector<TeachSample> w = get_teach_samples(m, from);
+  ASSERT_EQ(w.size(), v.size());
+  for (size_t i = 0; i < v.size(); ++i) {
+    EXPECT_TRUE(w[i].force_measured);
+    EXPECT_TRUE(w[i].contact_force_W == v[i].contact_force_W) << i;
+    EXPECT_TRUE(w[i].X_WG.coeffs() == v[i].X_WG.coeffs()) << i;
+    EXPECT_EQ(w[i].object_held, v[i].object_held);
+  }
+  v[3].force_measured = false;
+  Message partial;
+  put_teach_samples(partial, 0, v);
+  EXPECT_EQ(partial.header["columns"], kTeachSampleColumns);
+  for (const TeachSample& x : get_teach_samples(partial, from)) EXPECT_FALSE(x.force_measured);
+}
+
 TEST(TeachProtocol, RowsOutsideTheSchemaAreRefused) {
   const auto refused = [](Message m, const char* what) {
     size_t from = 0;
