@@ -8,16 +8,13 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/errors.h"
+#include "tests/support/poses.h"
 
 namespace gift {
 namespace {
 
-DualQuaternion random_pose(std::mt19937_64& rng, double spread = 0.5) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
-  q.normalize();
-  return DualQuaternion::from_position_quaternion(Eigen::Vector3d(n(rng), n(rng), n(rng)) * spread, q);
-}
+// Translation components N(0, spread^2) (m).
+DualQuaternion random_pose(std::mt19937_64& rng, double spread = 0.5) { return testing::random_pose(rng, spread); }
 
 Eigen::Vector3d approach_of(const DualQuaternion& X) { return X.transform_vector(Eigen::Vector3d::UnitZ()); }
 
