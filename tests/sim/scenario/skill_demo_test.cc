@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -37,6 +39,21 @@ void expect_coverage_map_matches(const Verdict& v, const ScenarioSpec& spec) {
     swept += std::count(row.begin(), row.end(), '#');
   }
   EXPECT_DOUBLE_EQ(double(swept) / double(nx * ny), v.figures.at("coverage").get<double>());
+}
+
+// Teaches `path` in the scenario's built demo scene (written to a temporary
+// file `stem`.xml) with the scenario's judge observing; the judge's verdict.
+Verdict judged_demo(const ScenarioSpec& spec, const std::vector<Waypoint>& path, const std::string& stem) {
+  const BuiltScene scene = build_demo_scene(spec, testing::objects_dir());
+  const std::string file = (fs::temp_directory_path() / (stem + ".xml")).string();
+  write_built_scene(scene, file);
+  std::unique_ptr<SkillJudge> judge = make_judge(spec, scene, spec.demo_object, testing::objects_dir());
+  TeachOptions options;
+  options.observer = [&](const mjModel* m, mjData* d) { judge->observe(m, d); };
+  const TeachResult taught = teach(file, path, options);
+  fs::remove(file);
+  EXPECT_TRUE(taught.status.ok()) << taught.status.message();
+  return judge->verdict();
 }
 
 TEST_P(SkillDemo, DemonstrationPassesItsJudge) {
@@ -72,20 +89,11 @@ TEST(SkillDemoD1, GripperOpenedDuringTheWipeIsASlip) {
     path.push_back(w);
   }
   ASSERT_TRUE(opened);
-  const BuiltScene scene = build_demo_scene(spec, testing::objects_dir());
-  const std::string file = (fs::temp_directory_path() / "gift_d1_opened.xml").string();
-  write_built_scene(scene, file);
-  std::unique_ptr<SkillJudge> judge = make_judge(spec, scene, spec.demo_object, testing::objects_dir());
-  TeachOptions options;
-  options.observer = [&](const mjModel* m, mjData* d) { judge->observe(m, d); };
-  const TeachResult taught = teach(file, path, options);
-  ASSERT_TRUE(taught.status.ok()) << taught.status.message();
-  const Verdict v = judge->verdict();
+  const Verdict v = judged_demo(spec, path, "gift_d1_opened");
   std::printf("D1 opened mid-wipe: %s\n", v.failure_reason.c_str());
   EXPECT_FALSE(v.success) << v.figures.dump(2);
   EXPECT_NE(v.failure_reason.find("slip"), std::string::npos) << v.failure_reason;
   EXPECT_GT(v.figures.at("lost_grasp_at_s").get<double>(), 15.0);
-  fs::remove(file);
 }
 
 // D1: the hold counts from the first carry (both fingers on the sponge while
@@ -98,20 +106,11 @@ TEST(SkillDemoD1, SqueezedButNeverLiftedIsNoGrasp) {
   for (const Waypoint& w : spec.hand_path)
     if (w.t_s <= 5.3) path.push_back(w);  // descend, close, hold: no lift, no wipe
   ASSERT_GE(path.size(), 3u);
-  const BuiltScene scene = build_demo_scene(spec, testing::objects_dir());
-  const std::string file = (fs::temp_directory_path() / "gift_d1_unlifted.xml").string();
-  write_built_scene(scene, file);
-  std::unique_ptr<SkillJudge> judge = make_judge(spec, scene, spec.demo_object, testing::objects_dir());
-  TeachOptions options;
-  options.observer = [&](const mjModel* m, mjData* d) { judge->observe(m, d); };
-  const TeachResult taught = teach(file, path, options);
-  ASSERT_TRUE(taught.status.ok()) << taught.status.message();
-  const Verdict v = judge->verdict();
+  const Verdict v = judged_demo(spec, path, "gift_d1_unlifted");
   std::printf("D1 never lifted: %s\n", v.failure_reason.c_str());
   EXPECT_FALSE(v.success);
   EXPECT_NE(v.failure_reason.find("never carried"), std::string::npos) << v.failure_reason;
   EXPECT_LT(v.figures.at("held_from_s").get<double>(), 0.0);
-  fs::remove(file);
 }
 
 // The same demonstrations, spoilt so that the skill is NOT performed: the
@@ -137,20 +136,11 @@ TEST_P(SkillDemo, SpoiltDemonstrationFails) {
     }
     path.push_back(w);
   }
-  const BuiltScene scene = build_demo_scene(spec, testing::objects_dir());
-  const std::string file = (fs::temp_directory_path() / ("gift_spoilt_" + spec.skill + ".xml")).string();
-  write_built_scene(scene, file);
-  std::unique_ptr<SkillJudge> judge = make_judge(spec, scene, spec.demo_object, testing::objects_dir());
-  TeachOptions options;
-  options.observer = [&](const mjModel* m, mjData* d) { judge->observe(m, d); };
-  const TeachResult taught = teach(file, path, options);
-  ASSERT_TRUE(taught.status.ok()) << taught.status.message();
-  const Verdict v = judge->verdict();
+  const Verdict v = judged_demo(spec, path, "gift_spoilt_" + spec.skill);
   std::printf("%s spoilt: %s: %s\n", spec.skill.c_str(), v.success ? "success" : "failure", v.failure_reason.c_str());
   EXPECT_FALSE(v.success) << v.figures.dump(2);
   EXPECT_NE(v.failure_reason.find(expect), std::string::npos) << v.failure_reason;
   if (spec.skill == "D1") expect_coverage_map_matches(v, spec);
-  fs::remove(file);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, SkillDemo,
