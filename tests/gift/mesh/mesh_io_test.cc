@@ -238,7 +238,9 @@ TEST(MeshIo, ColoursAreWrittenAndDoNotDisturbGeometry) {
     const TriangleMesh r = read_mesh(path);
     std::ifstream in(path);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (ext == "ply") EXPECT_NE(text.find("property uchar red"), std::string::npos);
+    if (ext == "ply") {
+      EXPECT_NE(text.find("property uchar red"), std::string::npos);
+    }
     const auto c0 = c.row(0);
     EXPECT_NE(text.find(ext == "ply" ? " " + std::to_string(int(c0[0])) + " " + std::to_string(int(c0[1])) +
                                            " " + std::to_string(int(c0[2])) + "\n"
