@@ -24,6 +24,29 @@ bool inside_ccw(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d&
   return true;
 }
 
+// How many of the first n_data columns of P (the data, not the added
+// bottom) lie farther than distance_m from every vertex of mesh.
+int points_far_from(const TriangleMesh& mesh, const Eigen::Matrix3Xd& P, Eigen::Index n_data, double distance_m) {
+  const PointTree surface(mesh.V.transpose());
+  std::vector<int> idx;
+  std::vector<double> d2;
+  int far = 0;
+  for (Eigen::Index i = 0; i < n_data; ++i) {
+    surface.nearest(P.col(i), 1, idx, d2);
+    far += (d2.empty() || d2[0] > distance_m * distance_m) ? 1 : 0;
+  }
+  return far;
+}
+
+// Remeshing of a cluster's closed surface to target_vertices.
+RemeshOptions cluster_remesh_options(int target_vertices) {
+  RemeshOptions remesh;
+  remesh.target_vertices = target_vertices;
+  remesh.sharp_edge_deg = 0.0;  // Poisson surfaces are smooth: no feature lines
+  remesh.max_attempts = 3;      // (each run costs ~0.2 s per object)
+  return remesh;
+}
+
 }  // namespace
 
 Eigen::Matrix3Xd footprint_points(const Eigen::Matrix3Xd& points_W, const Eigen::Vector4d& plane_W,
@@ -147,14 +170,9 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
         n_far += far[size_t(v)];
       }
       // Data the surface does not come near (distance to its vertices).
-      n_uncovered = 0;
-      if (options.uncovered_max_fraction < 1.0) {
-        const PointTree surface(mesh.V.transpose());
-        for (Eigen::Index i = 0; i < points_W.cols(); ++i) {  // the data, not the added bottom
-          surface.nearest(P.col(i), 1, idx, d2);
-          n_uncovered += (d2.empty() || d2[0] > options.trim_distance_m * options.trim_distance_m) ? 1 : 0;
-        }
-      }
+      n_uncovered = options.uncovered_max_fraction < 1.0
+                        ? points_far_from(mesh, P, points_W.cols(), options.trim_distance_m)
+                        : 0;
       uncovered = n_uncovered > options.uncovered_max_fraction * double(points_W.cols());
       const bool rejected = n_far > 0 && n_far > options.trim_max_fraction * mesh.num_vertices();
       if (po.depth >= options.poisson_max_depth) break;
@@ -233,11 +251,7 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
                             " pairs of self-intersecting faces: " +
                             (used ? "cut and refilled" : "cutting and refilling failed, kept them") + took("unfold"));
       }
-      RemeshOptions remesh;
-      remesh.target_vertices = options.target_vertices;
-      remesh.sharp_edge_deg = 0.0;  // Poisson surfaces are smooth: no feature lines
-      remesh.max_attempts = 3;      // (each run costs ~0.2 s per object)
-      RemeshResult r = remesh_to_vertex_count(mesh, remesh);
+      RemeshResult r = remesh_to_vertex_count(mesh, cluster_remesh_options(options.target_vertices));
       mesh = std::move(r.mesh);
       std::string how;
       for (const std::string& n : r.notes) how += (how.empty() ? "" : "; ") + n;
@@ -246,25 +260,13 @@ ClusterMesh mesh_cluster(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3X
     if (!out.used_convex_hull && options.uncovered_max_fraction < 1.0 && mesh.num_vertices() > 0) {
       // Trimming, refilling and unfolding can still cut a part of the object
       // away (a thin top): the data far from the final surface decide.
-      const PointTree surface(mesh.V.transpose());
-      std::vector<int> idx;
-      std::vector<double> d2;
-      int lost = 0;
-      for (Eigen::Index i = 0; i < points_W.cols(); ++i) {  // the data, not the added bottom
-        surface.nearest(P.col(i), 1, idx, d2);
-        lost += (d2.empty() || d2[0] > options.trim_distance_m * options.trim_distance_m) ? 1 : 0;
-      }
+      const int lost = points_far_from(mesh, P, points_W.cols(), options.trim_distance_m);
       if (lost > options.uncovered_max_fraction * double(points_W.cols())) {
         RepairResult hull = repair_mesh(convex_hull_surface(P), repair);
         mesh = std::move(hull.mesh);
         out.used_convex_hull = true;
-        if (options.target_vertices > 0) {
-          RemeshOptions remesh;
-          remesh.target_vertices = options.target_vertices;
-          remesh.sharp_edge_deg = 0.0;
-          remesh.max_attempts = 3;
-          mesh = remesh_to_vertex_count(mesh, remesh).mesh;
-        }
+        if (options.target_vertices > 0)
+          mesh = remesh_to_vertex_count(mesh, cluster_remesh_options(options.target_vertices)).mesh;
         out.notes.push_back("the surface left " + std::to_string(lost) + " of " + std::to_string(points_W.cols()) +
                             " points farther than " + std::to_string(int(std::lround(1000 * options.trim_distance_m))) +
                             " mm: convex hull of the points instead" + took("hull"));
