@@ -80,6 +80,7 @@ const char* to_string(MessageType type) {
     case MessageType::kCaptureDepth: return "capture_depth";
     case MessageType::kTeach: return "teach";
     case MessageType::kTeachSamples: return "teach_samples";
+    case MessageType::kFollowPoseTrajectoryInContact: return "follow_pose_trajectory_in_contact";
     case MessageType::kSimTrial: return "sim.trial";
     case MessageType::kSimHoldObjects: return "sim.hold_objects";
     case MessageType::kSimVerdict: return "sim.verdict";
@@ -106,6 +107,7 @@ bool is_request_type(uint16_t type) {
     case MessageType::kCaptureDepth:
     case MessageType::kTeach:
     case MessageType::kTeachSamples:
+    case MessageType::kFollowPoseTrajectoryInContact:
       return true;
     default:
       return is_sim_extension_type(type);
@@ -268,6 +270,49 @@ TrackingReport tracking_report_from_json(const json& v) {
   r.final_rotation_error_rad = number_from_json(v, "final_rotation_error_rad");
   r.duration_s = number_from_json(v, "duration_s");
   r.samples = int(number_from_json(v, "samples"));
+  return r;
+}
+
+json contact_force_spec_to_json(const ContactForceSpec& s) {
+  return {{"direction_W", {s.direction_W.x(), s.direction_W.y(), s.direction_W.z()}},
+          {"force_n", s.force_n},
+          {"max_advance_m", s.max_advance_m},
+          {"max_yield_m", s.max_yield_m},
+          {"admittance_m_s_per_n", s.admittance_m_s_per_n},
+          {"max_speed_m_s", s.max_speed_m_s},
+          {"advance_speed_m_s", s.advance_speed_m_s}};
+}
+
+ContactForceSpec contact_force_spec_from_json(const json& v) {
+  if (!v.is_object()) bad_field("'contact' must be an object");
+  ContactForceSpec s;
+  const Eigen::VectorXd d = vector_from_json(v.contains("direction_W") ? v["direction_W"] : json(), "contact.direction_W");
+  if (d.size() != 3) bad_field("'contact.direction_W' must be 3 numbers");
+  s.direction_W = d;
+  s.force_n = number_from_json(v, "force_n");
+  s.max_advance_m = number_from_json(v, "max_advance_m");
+  s.max_yield_m = number_from_json(v, "max_yield_m");
+  s.admittance_m_s_per_n = number_from_json(v, "admittance_m_s_per_n");
+  s.max_speed_m_s = number_from_json(v, "max_speed_m_s");
+  s.advance_speed_m_s = number_from_json(v, "advance_speed_m_s");
+  return s;
+}
+
+json contact_force_report_to_json(const ContactForceReport& r) {
+  return {{"max_force_n", r.max_force_n},       {"mean_force_n", r.mean_force_n},
+          {"contact_fraction", r.contact_fraction}, {"min_offset_m", r.min_offset_m},
+          {"max_offset_m", r.max_offset_m},     {"final_offset_m", r.final_offset_m}};
+}
+
+ContactForceReport contact_force_report_from_json(const json& v) {
+  if (!v.is_object()) bad_field("'contact_report' must be an object");
+  ContactForceReport r;
+  r.max_force_n = number_from_json(v, "max_force_n");
+  r.mean_force_n = number_from_json(v, "mean_force_n");
+  r.contact_fraction = number_from_json(v, "contact_fraction");
+  r.min_offset_m = number_from_json(v, "min_offset_m");
+  r.max_offset_m = number_from_json(v, "max_offset_m");
+  r.final_offset_m = number_from_json(v, "final_offset_m");
   return r;
 }
 

@@ -35,6 +35,7 @@ constexpr uint32_t kMaxJsonBytes = 64 * 1024;
 constexpr uint16_t kReplyBit = 0x8000;
 constexpr int kSimExtensionVersion = 1;  // hello reply field "sim_extension" (absent: none)
 constexpr int kTeachVersion = 1;         // hello reply field "teach" (absent: no teach mode)
+constexpr int kContactForceVersion = 1;  // hello reply field "contact_force" (absent: no force-limited tracking)
 
 enum class MessageType : uint16_t {
   kHello = 1,
@@ -51,6 +52,9 @@ enum class MessageType : uint16_t {
   // Teach mode (optional; hello field "teach": 1): hand-guided recording.
   kTeach = 19,           // hand-guiding mode; the robot samples its state at rate_hz on its clock (blocks)
   kTeachSamples = 20,    // the samples recorded so far from index "from" (served at once, also during kTeach)
+  // Force-limited tracking (optional; hello field "contact_force": 1): a
+  // pose trajectory plus a ContactForceSpec {"contact": ...} (blocks).
+  kFollowPoseTrajectoryInContact = 21,
   // The optional sim extension (version kSimExtensionVersion, docs/remote-protocol.md
   // "Sim extension"): what a scored simulator trial needs beyond the robot
   // interface. A bridge to a real robot answers them with an "unsupported"
@@ -135,6 +139,19 @@ Status get_status(const nlohmann::json& header);
 
 nlohmann::json tracking_report_to_json(const TrackingReport& r);
 TrackingReport tracking_report_from_json(const nlohmann::json& value);
+
+// Force-limited tracking (kFollowPoseTrajectoryInContact): the request's
+// "contact" {"direction_W": [x, y, z], "force_n", "max_advance_m",
+// "max_yield_m", "admittance_m_s_per_n", "max_speed_m_s",
+// "advance_speed_m_s"} (every field required; the ranges are the robot's
+// to check: check_contact_force_spec) and the reply's "contact_report"
+// {"max_force_n", "mean_force_n", "contact_fraction", "min_offset_m",
+// "max_offset_m", "final_offset_m"}. Throw ProtocolError(kBadField) for a
+// missing or non-finite field.
+nlohmann::json contact_force_spec_to_json(const ContactForceSpec& spec);
+ContactForceSpec contact_force_spec_from_json(const nlohmann::json& value);
+nlohmann::json contact_force_report_to_json(const ContactForceReport& r);
+ContactForceReport contact_force_report_from_json(const nlohmann::json& value);
 
 // Exact poses (sim extension): a pose field X may come with "X_dq", the
 // dual quaternion's 8 coefficients [rw rx ry rz dw dx dy dz]. (x, y, z, q)

@@ -12,6 +12,7 @@
 
 #include "gift/core/error.h"
 #include "gift/remote/curve_keys.h"
+#include "gift/robot/contact_offset.h"
 
 namespace gift::remote {
 namespace {
@@ -295,7 +296,8 @@ Status RemoteRobot::read_state(RobotState& state) {
   return Status::Ok();
 }
 
-Status RemoteRobot::follow_pose_trajectory(const PoseTrajectory& trajectory, TrackingReport* report) {
+Status RemoteRobot::send_pose_trajectory(MessageType type, const PoseTrajectory& trajectory, const json& extra,
+                                         TrackingReport* report, Message& reply) {
   if (Status a = motion_allowed(); !a.ok()) return a;
   for (size_t i = 0; i < trajectory.size(); ++i) {
     if (!trajectory[i].X_WG.all_finite() || !trajectory[i].X_WG.is_unit(1e-6) || !std::isfinite(trajectory[i].t_s)) {
@@ -303,10 +305,11 @@ Status RemoteRobot::follow_pose_trajectory(const PoseTrajectory& trajectory, Tra
                            "trajectory pose " + std::to_string(i) + " is not a finite unit dual quaternion");
     }
   }
-  Message req, reply;
-  req.type = uint16_t(MessageType::kFollowPoseTrajectory);
+  Message req;
+  req.type = uint16_t(type);
   // Exact dual quaternions to a sim-extension server (bit-identical physics).
   put_pose_trajectory(req, trajectory, welcome_.value("sim_extension", 0) >= 1);
+  for (const auto& [key, value] : extra.items()) req.header[key] = value;
   req.header["want_report"] = report != nullptr;
   Status s = call(req, reply, options_.link_timeout_s);
   if (!s.ok()) return s;
@@ -316,6 +319,33 @@ Status RemoteRobot::follow_pose_trajectory(const PoseTrajectory& trajectory, Tra
       *report = tracking_report_from_json(reply.header["report"]);
     } catch (const ProtocolError& e) {
       if (s.ok()) return Status::Error(StatusCode::kFailed, std::string("tracking report: ") + e.what());
+    }
+  }
+  return s;
+}
+
+Status RemoteRobot::follow_pose_trajectory(const PoseTrajectory& trajectory, TrackingReport* report) {
+  Message reply;
+  return send_pose_trajectory(MessageType::kFollowPoseTrajectory, trajectory, json::object(), report, reply);
+}
+
+Status RemoteRobot::follow_pose_trajectory_in_contact(const PoseTrajectory& trajectory, const ContactForceSpec& spec,
+                                                      TrackingReport* report, ContactForceReport* contact) {
+  if (welcome_.value("contact_force", 0) < kContactForceVersion) {
+    return Status::Error(StatusCode::kNotReady,
+                         "the robot server offers no force-limited tracking (its hello has no contact_force)");
+  }
+  if (const std::string why = check_contact_force_spec(spec); !why.empty()) {
+    return Status::Error(StatusCode::kInvalidArgument, why);
+  }
+  Message reply;
+  Status s = send_pose_trajectory(MessageType::kFollowPoseTrajectoryInContact, trajectory,
+                                  {{"contact", contact_force_spec_to_json(spec)}}, report, reply);
+  if (contact && reply.header.contains("contact_report")) {
+    try {
+      *contact = contact_force_report_from_json(reply.header["contact_report"]);
+    } catch (const ProtocolError& e) {
+      if (s.ok()) return Status::Error(StatusCode::kFailed, std::string("contact report: ") + e.what());
     }
   }
   return s;

@@ -76,6 +76,15 @@ class RemoteRobot : public RobotInterface {
   Eigen::VectorXd upper_limits() const override { return upper_; }
   Status read_state(RobotState& state) override;
   Status follow_pose_trajectory(const PoseTrajectory& trajectory, TrackingReport* report = nullptr) override;
+  // Force-limited tracking on the server's robot (message
+  // follow_pose_trajectory_in_contact). kNotReady, without sending, when the
+  // server's hello does not offer "contact_force" (a bridge whose arm
+  // measures no contact force): the caller then tracks the plain path, as
+  // with any robot without the measurement. kInvalidArgument for a bad spec
+  // (check_contact_force_spec), as in process.
+  Status follow_pose_trajectory_in_contact(const PoseTrajectory& trajectory, const ContactForceSpec& spec,
+                                           TrackingReport* report = nullptr,
+                                           ContactForceReport* contact = nullptr) override;
   Status follow_joint_trajectory(const JointTrajectory& trajectory) override;
   Status wait(double duration_s) override;
   Status move_gripper(double width_m) override;
@@ -119,6 +128,10 @@ class RemoteRobot : public RobotInterface {
   Status lost(const std::string& why);  // marks the link lost, drops the socket
   Status motion_allowed() const;
   Status simple(MessageType type, nlohmann::json header, Message* reply_out = nullptr);
+  // Sends a pose trajectory request of `type` (header fields of `extra`
+  // added) and reads its status and tracking report.
+  Status send_pose_trajectory(MessageType type, const PoseTrajectory& trajectory, const nlohmann::json& extra,
+                              TrackingReport* report, Message& reply);
 
   std::string endpoint_;
   ClientOptions options_;

@@ -592,6 +592,19 @@ struct RobotServer::Impl {
         r.header["report"] = gift::remote::tracking_report_to_json(report);
         break;
       }
+      case MessageType::kFollowPoseTrajectoryInContact: {
+        if (!options.offer_contact_force)
+          throw ProtocolError(ProtocolErrorCode::kUnsupported, "this server offers no force-limited tracking");
+        const gift::PoseTrajectory t = gift::remote::get_pose_trajectory(q);
+        if (!q.header.contains("contact")) throw ProtocolError(ProtocolErrorCode::kBadField, "'contact' is missing");
+        const gift::ContactForceSpec spec = gift::remote::contact_force_spec_from_json(q.header["contact"]);
+        gift::TrackingReport report;
+        gift::ContactForceReport contact;
+        s = R.follow_pose_trajectory_in_contact(t, spec, &report, &contact);
+        r.header["report"] = gift::remote::tracking_report_to_json(report);
+        r.header["contact_report"] = gift::remote::contact_force_report_to_json(contact);
+        break;
+      }
       case MessageType::kFollowJointTrajectory: s = R.follow_joint_trajectory(gift::remote::get_joint_trajectory(q)); break;
       case MessageType::kWait: s = R.wait(gift::remote::number_from_json(q.header, "duration_s")); break;
       case MessageType::kMoveGripper: s = R.move_gripper(gift::remote::number_from_json(q.header, "width_m")); break;
@@ -742,6 +755,7 @@ void RobotServer::init() {
                {"sim_extension", gift::remote::kSimExtensionVersion},
                {"teach", gift::remote::kTeachVersion},
                {"trials", !I.options.scenarios_dir.empty()}};
+  if (I.options.offer_contact_force) I.welcome["contact_force"] = gift::remote::kContactForceVersion;
   gift::remote::put_status(I.welcome, Status::Ok());
   I.install_hooks(R);
   I.robot_thread = std::thread([impl = impl_.get()] { impl->robot_loop(); });

@@ -58,6 +58,10 @@ struct RobotServerOptions {
   std::string robot_name = "sim::MujocoRobot";  // in the hello reply
   std::string scene;                            // in the hello reply
   std::function<void(const std::string&)> log;  // one line per event; default: stderr
+  // Offer force-limited tracking (hello "contact_force": 1, message
+  // follow_pose_trajectory_in_contact). false: serve as an arm without a
+  // contact force measurement (its clients track the plain path).
+  bool offer_contact_force = true;
   // Sim extension (docs/remote-protocol.md "Sim extension"): sim.trial
   // builds the trial a client names, resolved here only: the scenario
   // scenarios_dir/<name>.yaml, the objects under objects_dir.

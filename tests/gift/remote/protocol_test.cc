@@ -213,6 +213,61 @@ TEST(Protocol, JointTrajectoryStateReportDepthRoundTrip) {
   EXPECT_THROW(get_depth_image(short_depth), ProtocolError);
 }
 
+TEST(Protocol, ContactForceSpecAndReportRoundTrip) {
+  ContactForceSpec spec;
+  spec.direction_W = Eigen::Vector3d(0.6, 0.0, -0.8);
+  spec.force_n = 2.5;
+  spec.max_advance_m = 0.012;
+  spec.max_yield_m = 0.0301;
+  spec.admittance_m_s_per_n = 4e-3;
+  spec.max_speed_m_s = 0.08;
+  spec.advance_speed_m_s = 0.011;
+  // Through the wire as text: every double survives to the last bit.
+  const nlohmann::json wire = nlohmann::json::parse(contact_force_spec_to_json(spec).dump());
+  const ContactForceSpec b = contact_force_spec_from_json(wire);
+  EXPECT_EQ(b.direction_W, spec.direction_W);
+  EXPECT_EQ(b.force_n, spec.force_n);
+  EXPECT_EQ(b.max_advance_m, spec.max_advance_m);
+  EXPECT_EQ(b.max_yield_m, spec.max_yield_m);
+  EXPECT_EQ(b.admittance_m_s_per_n, spec.admittance_m_s_per_n);
+  EXPECT_EQ(b.max_speed_m_s, spec.max_speed_m_s);
+  EXPECT_EQ(b.advance_speed_m_s, spec.advance_speed_m_s);
+  // Every field is required; wrong shapes are named bad fields.
+  for (const auto& [key, value] : wire.items()) {
+    nlohmann::json w = wire;
+    w.erase(key);
+    try {
+      contact_force_spec_from_json(w);
+      ADD_FAILURE() << "accepted a spec without " << key;
+    } catch (const ProtocolError& e) {
+      EXPECT_EQ(e.code(), ProtocolErrorCode::kBadField);
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+  nlohmann::json w = wire;
+  w["direction_W"] = {0.0, 1.0};
+  EXPECT_THROW(contact_force_spec_from_json(w), ProtocolError);
+  EXPECT_THROW(contact_force_spec_from_json(nlohmann::json::array()), ProtocolError);
+
+  ContactForceReport r;
+  r.max_force_n = 7.25;
+  r.mean_force_n = 2.125;
+  r.contact_fraction = 0.4;
+  r.min_offset_m = -0.003;
+  r.max_offset_m = 0.0105;
+  r.final_offset_m = 0.01;
+  const ContactForceReport rb =
+      contact_force_report_from_json(nlohmann::json::parse(contact_force_report_to_json(r).dump()));
+  EXPECT_EQ(rb.max_force_n, r.max_force_n);
+  EXPECT_EQ(rb.mean_force_n, r.mean_force_n);
+  EXPECT_EQ(rb.contact_fraction, r.contact_fraction);
+  EXPECT_EQ(rb.min_offset_m, r.min_offset_m);
+  EXPECT_EQ(rb.max_offset_m, r.max_offset_m);
+  EXPECT_EQ(rb.final_offset_m, r.final_offset_m);
+  EXPECT_TRUE(is_request_type(uint16_t(MessageType::kFollowPoseTrajectoryInContact)));
+  EXPECT_STREQ(to_string(MessageType::kFollowPoseTrajectoryInContact), "follow_pose_trajectory_in_contact");
+}
+
 TEST(Protocol, StatusNamesRoundTrip) {
   for (int c = int(StatusCode::kOk); c <= int(StatusCode::kFailed); ++c) {
     nlohmann::json h;

@@ -200,6 +200,86 @@ TEST(RobotServer, RemoteRunMatchesInProcess) {
   EXPECT_EQ(reply.header.value("busy", true), false);
 }
 
+// A closed gripper pressed on the table top (z = 0) with a 3 N force
+// target (the default admittance: the closed pads are rigid, a stiffer law
+// bounces on the table): the path stops 3 mm short (the fingertips are 20 mm
+// beyond the TCP), the search finds the table. Statuses and reports.
+struct PressResult {
+  std::vector<Status> statuses;
+  gift::TrackingReport tracking;
+  gift::ContactForceReport contact;
+  gift::RobotState end;
+};
+
+PressResult press_on_table(gift::RobotInterface& robot) {
+  PressResult r;
+  const Eigen::Quaterniond q_down(0, 0, 1, 0);  // z_G = -z_W
+  auto tcp_at = [&](double x, double z) {
+    return gift::DualQuaternion::from_position_quaternion(Eigen::Vector3d(x, -0.15, z), q_down);
+  };
+  r.statuses.push_back(robot.start());
+  r.statuses.push_back(robot.move_gripper(0.0));
+  r.statuses.push_back(gift::move_to_pose(robot, tcp_at(0.55, 0.06), 3.0));
+  gift::ContactForceSpec spec;
+  spec.force_n = 3.0;
+  spec.max_advance_m = 0.02;
+  gift::RobotState s;
+  robot.read_state(s);
+  const gift::PoseTrajectory path = {{0.0, s.X_WG}, {1.0, tcp_at(0.55, 0.023)}, {3.0, tcp_at(0.58, 0.023)}};
+  r.statuses.push_back(robot.follow_pose_trajectory_in_contact(path, spec, &r.tracking, &r.contact));
+  spec.force_n = -1.0;  // refused as in process
+  r.statuses.push_back(robot.follow_pose_trajectory_in_contact(path, spec));
+  robot.read_state(r.end);
+  return r;
+}
+
+TEST(RobotServer, ForceLimitedTrackingRunsRemotelyAsInProcess) {
+  MujocoRobot local(load_mjcf_file(kScene));
+  const PressResult a = press_on_table(local);
+  ServerThread server;
+  gift::remote::RemoteRobot remote(server.endpoint(), client_options());
+  EXPECT_EQ(remote.welcome().value("contact_force", 0), gift::remote::kContactForceVersion);
+  const PressResult b = press_on_table(remote);
+  ASSERT_EQ(a.statuses.size(), b.statuses.size());
+  for (size_t i = 0; i < a.statuses.size(); ++i) {
+    EXPECT_EQ(a.statuses[i].code, b.statuses[i].code) << i << ": " << b.statuses[i].message();
+  }
+  ASSERT_TRUE(b.statuses[3].ok()) << b.statuses[3].message();
+  EXPECT_EQ(b.statuses[4].code, StatusCode::kInvalidArgument);
+  std::printf("press: max %.2f N, mean %.2f N, contact %.0f %%, offset %.1f..%.1f mm (local %.1f)\n",
+              b.contact.max_force_n, b.contact.mean_force_n, 100 * b.contact.contact_fraction,
+              1e3 * b.contact.min_offset_m, 1e3 * b.contact.max_offset_m, 1e3 * a.contact.max_offset_m);
+  // Found the table. (Rigid pads on a rigid table under a stiff position
+  // servo: the contact comes and goes, ~40 N while it lasts; held objects
+  // give D1/D2 the compliance this law needs.)
+  EXPECT_GT(b.contact.max_force_n, 1.0) << "the search found the table";
+  EXPECT_GT(b.contact.contact_fraction, 0.0);
+  EXPECT_NEAR(b.contact.final_offset_m, 0.003, 0.002) << "the table is 3 mm beyond the path";
+  EXPECT_NEAR(a.contact.max_force_n, b.contact.max_force_n, 1e-9);
+  EXPECT_NEAR(a.contact.mean_force_n, b.contact.mean_force_n, 1e-9);
+  EXPECT_NEAR(a.contact.final_offset_m, b.contact.final_offset_m, 1e-12);
+  EXPECT_EQ(a.tracking.samples, b.tracking.samples);
+  EXPECT_EQ(a.end.t_s, b.end.t_s) << "same number of physics steps";
+  EXPECT_LT((a.end.joints.q - b.end.joints.q).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(RemoteRobot, ForceLimitedTrackingNeedsTheServersOffer) {
+  // A bridge without contact_force in its hello: kNotReady without sending,
+  // the caller tracks the plain path (as for an in-process robot without
+  // the measurement).
+  RobotServerOptions o;
+  o.offer_contact_force = false;
+  ServerThread server(o);
+  gift::remote::RemoteRobot remote(server.endpoint(), client_options());
+  EXPECT_FALSE(remote.welcome().contains("contact_force"));
+  ASSERT_TRUE(remote.start().ok());
+  gift::RobotState s;
+  ASSERT_TRUE(remote.read_state(s).ok());
+  const Status st = remote.follow_pose_trajectory_in_contact({{0.0, s.X_WG}, {0.5, s.X_WG}}, {});
+  EXPECT_EQ(st.code, StatusCode::kNotReady) << st.message();
+  EXPECT_NE(st.reason.find("contact_force"), std::string::npos) << st.reason;
+}
+
 TEST(RobotServer, DepthFrameCrossesWithIntrinsicsAndPose) {
   // A synthetic renderer (no OSMesa in this test): a ramp, the camera at
   // the TCP, the robot time.
