@@ -25,26 +25,28 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Poses of segments [first, last) of the skill, from `from_index` of the first.
-PoseTrajectory concat(const Skill& s, int first, int last, int from_index = 0) {
-  PoseTrajectory out;
+// A per-pose field of segments [first, last) of the skill (poses, contact
+// forces), from `from_index` of the first; empty when a segment's field does
+// not have one entry per pose (a skill recorded without forces).
+template <typename T>
+std::vector<T> concat_field(const Skill& s, int first, int last, int from_index,
+                            std::vector<T> SkillSegment::*field) {
+  std::vector<T> out;
   for (int k = first; k < last; ++k) {
-    const PoseTrajectory& p = s.segments[size_t(k)].poses;
-    for (size_t i = (k == first ? size_t(from_index) : 0); i < p.size(); ++i) out.push_back(p[i]);
+    const SkillSegment& g = s.segments[size_t(k)];
+    const std::vector<T>& v = g.*field;
+    if (v.size() != g.poses.size()) return {};
+    for (size_t i = (k == first ? size_t(from_index) : 0); i < v.size(); ++i) out.push_back(v[i]);
   }
   return out;
 }
 
-// The demonstrated contact forces of the same poses as concat(), or empty
-// when a segment has none.
+PoseTrajectory concat(const Skill& s, int first, int last, int from_index = 0) {
+  return concat_field(s, first, last, from_index, &SkillSegment::poses);
+}
+
 std::vector<Eigen::Vector3d> concat_forces(const Skill& s, int first, int last, int from_index = 0) {
-  std::vector<Eigen::Vector3d> out;
-  for (int k = first; k < last; ++k) {
-    const SkillSegment& g = s.segments[size_t(k)];
-    if (g.contact_force_W.size() != g.poses.size()) return {};
-    for (size_t i = (k == first ? size_t(from_index) : 0); i < g.poses.size(); ++i) out.push_back(g.contact_force_W[i]);
-  }
-  return out;
+  return concat_field(s, first, last, from_index, &SkillSegment::contact_force_W);
 }
 
 // x'_i = g x_i with g = goal x_ref*.
