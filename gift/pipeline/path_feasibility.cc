@@ -22,20 +22,28 @@ double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, cons
   return (p - (a + u * ab)).norm();
 }
 
+// The smallest capsule distance to the plane and the points (m); *which:
+// the 0-based capsule it belongs to (link which + 1), when not null.
 double clearance_to(const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& segs, const ArmCapsules& c,
-                    const Eigen::Vector4d& plane, const Eigen::Matrix3Xd& pts, double stop_below) {
+                    const Eigen::Vector4d& plane, const Eigen::Matrix3Xd& pts, double stop_below, int* which = nullptr) {
   double best = kInf;
   const Eigen::Vector3d n = plane.head<3>();
+  const auto keep = [&](double d, size_t k) {
+    if (d < best) {
+      best = d;
+      if (which) *which = int(k);
+    }
+  };
   for (size_t k = size_t(std::max(0, c.first_checked)); k < segs.size(); ++k) {
     const auto& [a, b] = segs[k];
     const double r = c.radius_m[k];
-    best = std::min(best, std::min(n.dot(a), n.dot(b)) + plane[3] - r);
+    keep(std::min(n.dot(a), n.dot(b)) + plane[3] - r, k);
     const Eigen::Vector3d lo = a.cwiseMin(b).array() - (r + stop_below + 0.05);
     const Eigen::Vector3d hi = a.cwiseMax(b).array() + (r + stop_below + 0.05);
     for (Eigen::Index i = 0; i < pts.cols(); ++i) {
       const Eigen::Vector3d p = pts.col(i);
       if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
-      best = std::min(best, segment_distance(p, a, b) - r);
+      keep(segment_distance(p, a, b) - r, k);
     }
   }
   return best;
@@ -148,15 +156,18 @@ PathFeasibility check_arm_path(const UrdfKinematics& kin, const Eigen::Isometry3
   };
   const auto collides = [&](const ArmPathPart& part, const std::string& where) -> std::string {
     const auto segs = capsule_segments(kin, X_WB, q, o.capsules);
-    double c = clearance_to(segs, o.capsules, table_plane_W, obstacles_W, o.clearance_m);
-    if (part.target_in_place && target_W.cols() > 0)
-      c = std::min(c, clearance_to(segs, o.capsules, Eigen::Vector4d(0, 0, 1, 1e9), target_W, o.clearance_m));
+    int link = 0, link_target = 0;
+    double c = clearance_to(segs, o.capsules, table_plane_W, obstacles_W, o.clearance_m, &link);
+    if (part.target_in_place && target_W.cols() > 0) {
+      const double ct = clearance_to(segs, o.capsules, Eigen::Vector4d(0, 0, 1, 1e9), target_W, o.clearance_m, &link_target);
+      if (ct < c) c = ct, link = link_target;
+    }
     r.min_clearance_m = std::min(r.min_clearance_m, c);
     if (c >= o.clearance_m) return "";
-    // Name what it hits: the table or a point.
+    // Name what it hits: the table or a point, and which link (capsule k is link k + 1).
     const double ct = clearance_to(segs, o.capsules, table_plane_W, Eigen::Matrix3Xd(3, 0), 0.0);
-    std::snprintf(buf, sizeof buf, "%s: an arm link comes %.1f mm from %s (clearance %.1f mm wanted)", where.c_str(),
-                  1e3 * c, ct <= c + 1e-9 ? "the table" : "a scanned object", 1e3 * o.clearance_m);
+    std::snprintf(buf, sizeof buf, "%s: arm link %d comes %.1f mm from %s (clearance %.1f mm wanted)", where.c_str(),
+                  link + 1, 1e3 * c, ct <= c + 1e-9 ? "the table" : "a scanned object", 1e3 * o.clearance_m);
     return buf;
   };
   const auto margin_ok = [&](const std::string& where) -> std::string {
@@ -283,7 +294,7 @@ std::string choose_feasible_grasp(std::vector<GraspCandidateOption>& candidates,
       std::snprintf(buf, sizeof buf, "grasp candidate %zu (from the finger regions)", i);
     return std::string(buf);
   };
-  std::string first_error;
+  std::string first_error, first_infeasible;
   long first_planned = -1, best = -1;
   double best_margin = -kInf;
   std::string best_note;
@@ -314,6 +325,7 @@ std::string choose_feasible_grasp(std::vector<GraspCandidateOption>& candidates,
     const PathFeasibility f = check_arm_path(*check->kinematics, check->X_WB, check->q_start, parts(),
                                              check->table_plane_W, check->obstacles_W, check->target_W, check->options);
     if (!f.feasible) {
+      if (first_infeasible.empty()) first_infeasible = f.reason;
       notes->push_back(describe(i) + ": path infeasible: " + f.reason);
       continue;
     }
@@ -324,11 +336,12 @@ std::string choose_feasible_grasp(std::vector<GraspCandidateOption>& candidates,
     if (f.min_limit_margin_rad >= check->preferred_margin_rad) break;
     notes->push_back(describe(i) + buf + ", below the preferred margin: looking further");
   }
-  if (best < 0 && first_planned >= 0) {
-    best = first_planned;
-    best_note = describe(size_t(best)) + ": no candidate's whole path passed the check (" +
-                std::to_string(checked) + " checked); the first planned one is executed";
-  }
+  // Candidates planned but none ran clear: fail here, with the first one's
+  // reason (executing it anyway put link 6 on the table at 600-700 N in D3:
+  // on hardware a collision).
+  if (best < 0 && first_planned >= 0)
+    return "no grasp candidate's whole path passed the arm check (" + std::to_string(checked) + " of " +
+           std::to_string(candidates.size()) + " checked; the first: " + first_infeasible + ")";
   if (best < 0) return first_error.empty() ? std::string("no grasp candidate") : first_error;
   set(candidates[size_t(best)]);
   notes->push_back(best_note);

@@ -162,9 +162,11 @@ struct PathCheckSetup {
 // set and planned again last, so its notes (plan()'s) and paths are the ones
 // left. Returns "" when one was chosen; else why none could be planned. With
 // check null, the first candidate that plans is taken. When candidates plan
-// but none passes the check, the first that plans is taken, with a note
-// saying so (the physics has the last word). notes: one line per rejected
-// candidate and one for the chosen.
+// but none passes the check (every turn tried, at most max_checked checked),
+// none is taken: the result says so with the first candidate's reason (an
+// arm link on the table or a joint at its limit is a collision or a stop on
+// hardware, not something to try). notes: one line per rejected candidate
+// and one for the chosen.
 std::string choose_feasible_grasp(std::vector<GraspCandidateOption>& candidates, const std::function<bool()>& more,
                                   const std::function<void(const GraspCandidateOption&)>& set,
                                   const std::function<std::string()>& plan,

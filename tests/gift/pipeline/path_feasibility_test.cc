@@ -178,6 +178,57 @@ TEST(PathFeasibility, ChoiceTakesTheFirstFeasibleCandidateAndPlansItLast) {
   EXPECT_LT(translation_distance(chosen, cands[0].X_WG), 1e-12);
 }
 
+TEST(PathFeasibility, ChoiceFailsWhenNoCandidatesPathPasses) {
+  // Every candidate plans, none is reachable: no grasp is taken (the old
+  // fallback executed the first one), the reason names the check and the
+  // first candidate's failure, and further turns are asked for first.
+  const UrdfKinematics kin = arm();
+  const DualQuaternion X0 = DualQuaternion::from_isometry(kin.forward(home()));
+  std::vector<GraspCandidateOption> cands(2);
+  for (size_t i = 0; i < cands.size(); ++i)
+    cands[i].X_WG = (DualQuaternion::from_translation(Eigen::Vector3d(1.5 + 0.1 * double(i), 0, 0)) * X0).normalized();
+  DualQuaternion chosen;
+  PoseTrajectory path;
+  PathCheckSetup check;
+  check.kinematics = &kin;
+  check.q_start = home();
+  std::vector<std::string> notes;
+  int more_calls = 0;
+  const auto more = [&] {
+    ++more_calls;
+    if (more_calls > 1) return false;
+    GraspCandidateOption c;
+    c.X_WG = (DualQuaternion::from_translation(Eigen::Vector3d(0, 1.6, 0)) * X0).normalized();
+    cands.push_back(c);
+    return true;
+  };
+  const std::string err = choose_feasible_grasp(
+      cands, more, [&](const GraspCandidateOption& c) { chosen = c.X_WG; },
+      [&] {
+        path = line(X0, chosen.translation() - X0.translation());
+        return std::string();
+      },
+      [&] { return std::vector<ArmPathPart>{{"approach", path}}; }, &check, &notes);
+  EXPECT_NE(err.find("no grasp candidate's whole path passed the arm check (3 of 3 checked"), std::string::npos) << err;
+  EXPECT_NE(err.find("approach"), std::string::npos) << err;
+  EXPECT_EQ(more_calls, 2);  // the added turn was checked, then none was left
+  ASSERT_EQ(notes.size(), 3u);
+  for (const std::string& n : notes) EXPECT_NE(n.find("path infeasible"), std::string::npos) << n;
+  // The same candidates with a reachable one last: that one is taken.
+  cands.push_back(GraspCandidateOption{});
+  cands.back().X_WG = (DualQuaternion::from_translation(Eigen::Vector3d(0.02, 0, 0)) * X0).normalized();
+  notes.clear();
+  EXPECT_EQ(choose_feasible_grasp(
+                cands, [] { return false; }, [&](const GraspCandidateOption& c) { chosen = c.X_WG; },
+                [&] {
+                  path = line(X0, chosen.translation() - X0.translation());
+                  return std::string();
+                },
+                [&] { return std::vector<ArmPathPart>{{"approach", path}}; }, &check, &notes),
+            "");
+  EXPECT_LT(translation_distance(chosen, cands.back().X_WG), 1e-12);
+}
+
 TEST(PathFeasibility, BadInputsThrow) {
   const UrdfKinematics kin = arm();
   EXPECT_THROW(check_arm_path(kin, Eigen::Isometry3d::Identity(), Eigen::VectorXd(3), {}, kTable,
