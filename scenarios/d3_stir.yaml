@@ -26,7 +26,24 @@ demo:
 #   test bottles' lower grasps); camera on top (x_G ~ +z_W). Orientation
 #   q_g = R_z(90) R_y(15) (0 0.7071068 0 0.7071068) = -0.4304593 0.5609855
 #   0.5609855 0.4304593 (w x y z). Pre-grasp 10 cm back along the approach,
-#   reached from above.
+#   reached from above, after a first waypoint (t = 1.5 s) straight above
+#   the demo spot, 5 cm short of it, in the home orientation (session 7):
+#   the imitation moves the approach rigidly to the test grasp (x'_i = g x_i),
+#   so this waypoint lands above the test bottle, near the arm's home, and the
+#   1.5 s blend-in from home stays short. The old one (0.52, 0.18, 0.27),
+#   34 cm back along -y_W, landed at y ~ -0.3 for test bottles and the blend
+#   towards it ran joint 6 into its limit (bottles_06 seed 6).
+#   Why not steeper (session 7, measured): the palm face is only 40 mm behind
+#   the TCP and the wrist camera sits on top (x_G up) up to 80 mm from the
+#   jaw axis, so a hand tilted alpha about the jaw axis leans its top edge
+#   0.08 sin(alpha) - 0.04 cos(alpha) towards the bottle: already at 15 deg
+#   the housing touches the demo bottle (1.2 N, tilts it ~5 deg), at 25-55 deg
+#   it knocks the bottle over (also with the camera below: then the palm's
+#   upper edge does it, and below 45 deg the housing reaches the table). The
+#   planner drops the test grasps whose housing meets the bottle's cloud, so
+#   the grasps it keeps are tilted only ~5 deg, where link 6 passes the table
+#   by tenths of a millimetre (tilt 8 in the demo: the forearm, link 5, then
+#   meets the table or the distractors instead: 0/9).
 # - the bottle is grasped where the ground-truth RIF puts the pads (mid-body,
 #   z = 58 mm), lifted (a gentle first 4 mm, then) to TCP z = 0.21 (its bottom 15 cm up: above the
 #   distractors, <= 12 cm, when an imitation carries a test bottle here),
@@ -34,14 +51,26 @@ demo:
 #   grasp to x_eff^n over these 1.5 s), swirled R_z(psi) R_x(15 deg)
 #   R_z(-psi) q_g about the TCP, psi in 45 deg steps of 0.25 s, three turns
 #   (the bottle creeps in the pads about the jaw axis with time: 0.35 s steps
-#   and a 1.5 s hold gave 9-10.5 mm of drift in the demo, these 6.5 mm), then put back on its spot, the TCP 4 mm
-#   below the grasp's height (the bottle turns in the pads about the jaw axis
+#   and a 1.5 s hold gave 9-10.5 mm of drift in the demo, these 6.5 mm), then put back on its spot, the TCP 1 mm
+#   below the grasp's height (4 mm before session 7; the bottle turns in the pads about the jaw axis
 #   while swirled, ~6-10 deg: pressed on the table it stands flat again;
 #   released above the table, tilted, it fell over), held there 0.8 s before
 #   the release (the demonstrator's hand lags the waypoints by ~0.3 s: opened
 #   earlier, it dropped the bottle from 2-6 mm, and the skill's EIF pose, the
 #   last held pose at the deepest approach, fell on the lift instead of the
 #   put-down), released, and left backwards along the approach.
+#   Session 7: the put-down goes to 1 mm below the grasp's height (not 4),
+#   slowing to 8 mm/s over its last 7 mm (0.064 at 19.9 s, 0.057 at 20.8 s):
+#   the skill builder takes the EIF pose among the poses held WITHOUT a gap
+#   from the close on, and the 16 mm/s touchdown to 0.054 made the pads lose
+#   the bottle for one 10 ms sample (97 N on the table), so the EIF pose fell
+#   on the lift at the grasp: the imitation then rebuilt the whole task from
+#   the table, carried the test bottle 0.5 m along the table to the demo spot
+#   (the arm's links through the distractors: -0.7 .. -4.8 mm in the path
+#   check) and replayed the 15 s hold as a 3 N press (offsets -30 .. +12 mm).
+#   Now the EIF pose is the release (segment 2 pose 0), the lift is replayed
+#   at the grasp and the carry runs at z 0.21. Still fragile: the hold gap is
+#   chaotic (one of four variants of this touchdown still had it).
 # - the demonstration spot (0.58, 0.52) lies outside the test placement area
 #   below: the imitation puts each test bottle down where the demo bottle
 #   ended (its EIF end pose), and the arm's wrist, which reaches 0.3 m back
@@ -56,7 +85,7 @@ demo:
 #   any yaw, +-y_O faced the approach cone only by chance (a RIF turned about
 #   the axis, axial_symmetry.h, is reachable but off that region).
 hand_path:
-  - {t: 1.50, pose: "0.5234 0.1826 0.2708  -0.2436246 0.3174951 0.8834546 0.2436226"}
+  - {t: 1.50, pose: "0.5800 0.4700 0.4200  0.0000000 0.0000000 1.0000000 0.0000000"}
   - {t: 3.00, pose: "0.5800 0.4234 0.2000  -0.4304593 0.5609855 0.5609855 0.4304593"}
   - {t: 4.50, pose: "0.5800 0.4234 0.0839  -0.4304593 0.5609855 0.5609855 0.4304593"}
   - {t: 6.00, pose: "0.5800 0.5200 0.0580  -0.4304593 0.5609855 0.5609855 0.4304593"}
@@ -92,11 +121,12 @@ hand_path:
   - {t: 16.50, pose: "0.5800 0.5200 0.2100  -0.5000000 0.5000000 0.5000000 0.5000000"}
   - {t: 17.50, pose: "0.5800 0.5200 0.2100  -0.4304593 0.5609855 0.5609855 0.4304593"}
   - {t: 19.00, pose: "0.5800 0.5200 0.0780  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 20.50, pose: "0.5800 0.5200 0.0540  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 21.30, pose: "0.5800 0.5200 0.0540  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 21.60, pose: "0.5800 0.5200 0.0540  -0.4304593 0.5609855 0.5609855 0.4304593", gripper: open}
-  - {t: 22.60, pose: "0.5800 0.5200 0.0540  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 23.80, pose: "0.5800 0.4427 0.0747  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 19.90, pose: "0.5800 0.5200 0.0640  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 20.80, pose: "0.5800 0.5200 0.0570  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 21.30, pose: "0.5800 0.5200 0.0570  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 21.60, pose: "0.5800 0.5200 0.0570  -0.4304593 0.5609855 0.5609855 0.4304593", gripper: open}
+  - {t: 22.60, pose: "0.5800 0.5200 0.0570  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 23.80, pose: "0.5800 0.4427 0.0777  -0.4304593 0.5609855 0.5609855 0.4304593"}
   - {t: 24.80, pose: "0.5800 0.4427 0.2200  -0.4304593 0.5609855 0.5609855 0.4304593"}
 test_objects: [bottles_01, bottles_04, bottles_05, bottles_06]
 distractors: [cups_02, boxes_01]
