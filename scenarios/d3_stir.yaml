@@ -26,8 +26,9 @@ demo:
 #   test bottles' lower grasps); camera on top (x_G ~ +z_W). Orientation
 #   q_g = R_z(90) R_y(15) (0 0.7071068 0 0.7071068) = -0.4304593 0.5609855
 #   0.5609855 0.4304593 (w x y z). Pre-grasp 10 cm back along the approach,
-#   reached from above, after a first waypoint (t = 1.5 s) straight above
-#   the demo spot, 5 cm short of it, in the home orientation (session 7):
+#   reached from above, after a first waypoint (t = 1.5 s) 0.40 m above the
+#   table, 5 cm short of the demo spot, in the home orientation (session 7;
+#   at 0.42 m the whole-path joint margin fell to 0.28 rad, d3_reach_test):
 #   the imitation moves the approach rigidly to the test grasp (x'_i = g x_i),
 #   so this waypoint lands above the test bottle, near the arm's home, and the
 #   1.5 s blend-in from home stays short. The old one (0.52, 0.18, 0.27),
@@ -76,7 +77,7 @@ demo:
 #   ended (its EIF end pose), and the arm's wrist, which reaches 0.3 m back
 #   along -y_W from there (link 6's capsule down to y = 0.21), stays clear
 #   of the placed objects (y <= 0.16 + footprint <= 4.5 cm). Whole-path IK of this hand path from home: feasible, joint
-#   margin 0.58 rad (gift/pipeline/path_feasibility.h); test placements in
+#   margin > 0.3 rad (0.58 before session 7; tests/sim/scenario/d3_reach_test.cc); test placements in
 #   x 0.45-0.64, y -0.06-0.16 are reachable for grasps at z 0.035.
 # - test objects (and distractors) are placed with yaw 90 +- 30 deg, the demo
 #   bottle's yaw +- 30: the judge wants the pads on the ground-truth RIF, at
@@ -85,7 +86,7 @@ demo:
 #   any yaw, +-y_O faced the approach cone only by chance (a RIF turned about
 #   the axis, axial_symmetry.h, is reachable but off that region).
 hand_path:
-  - {t: 1.50, pose: "0.5800 0.4700 0.4200  0.0000000 0.0000000 1.0000000 0.0000000"}
+  - {t: 1.50, pose: "0.5800 0.4700 0.4000  0.0000000 0.0000000 1.0000000 0.0000000"}
   - {t: 3.00, pose: "0.5800 0.4234 0.2000  -0.4304593 0.5609855 0.5609855 0.4304593"}
   - {t: 4.50, pose: "0.5800 0.4234 0.0839  -0.4304593 0.5609855 0.5609855 0.4304593"}
   - {t: 6.00, pose: "0.5800 0.5200 0.0580  -0.4304593 0.5609855 0.5609855 0.4304593"}
