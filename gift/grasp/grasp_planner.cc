@@ -375,7 +375,18 @@ GraspPlan plan_grasps_report(const Eigen::Matrix3Xd& P, const Eigen::Matrix3Xd& 
   std::vector<double> rotations;
   for (const Pair& pr : pairs) {
     const Eigen::Vector3d pa = S.col(pr.a), pb = S.col(pr.b);
-    const Eigen::Vector3d u = (pa - pb).normalized();
+    // The jaw axis u: closing pads turn the object until its surface normals
+    // at the contacts face them, so in the pose it settles in u lies along
+    // n_a - n_b (outward normals), not along the line between two samples at
+    // different heights of a cylinder (a marker turned 6.7 deg in yaw on the
+    // table as the jaws closed, and the plan, which assumed it would not,
+    // put its tip 13 mm off). Both normals lie in the line's friction cone,
+    // so their mean direction does too (checked: else the line is kept).
+    Eigen::Vector3d u = (pa - pb).normalized();
+    if (o.jaw_axis_from_normals) {
+      const Eigen::Vector3d n_ab = N.col(samples[pr.a]) - N.col(samples[pr.b]);
+      if (n_ab.norm() > 1e-9 && n_ab.normalized().dot(u) >= cos_cone) u = n_ab.normalized();
+    }
     const Eigen::Vector3d mid = 0.5 * (pa + pb);
     // Rotation origin e0: the approach nearest to the reference approach if
     // one is given, else towards the cloud centroid; normal to u.

@@ -113,6 +113,12 @@ struct GraspPlannerOptions {
   // off-centre contact.
   double table_clearance_m = 0.002;
   double pad_edge_margin_m = 0.002;
+  // The jaw axis (y_G) of a contact pair's poses: along n_a - n_b (the
+  // pair's outward normals: the pose the object settles in once parallel
+  // pads have closed on it) instead of the line between the two contact
+  // samples, which on a cylinder is skewed when they lie at different
+  // heights along its axis (within the friction cone).
+  bool jaw_axis_from_normals = true;
 };
 
 // What the planner saw, for messages and benchmarks.

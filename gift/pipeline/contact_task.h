@@ -41,7 +41,13 @@ struct ContactTaskOptions {
   double lead_s = 0.3;            // s: part B starts this long before the first pose in contact
   double hold_height_m = 0.001;   // m: the press goes on while the TCP is this close to its contact height
   double force_min_n = 1.0;       // N, bounds on the replayed press force
-  double force_max_n = 3.0;       // N
+  // N. 1.5, not 3: the board's friction on the nib (0.6 x the press) turns a
+  // long tool in the pads about the jaw axis (MuJoCo's soft friction creeps
+  // under a steady load, the more the harder it is pressed): the
+  // screwdriver markers_05, held 119 mm from its tip, traced 74 % of the
+  // square at 3 N, 100 % at 1.5 N (it pitched 3.5 deg in the pads over the
+  // square). D1's press is replayed at 1.5 N too (d1_wipe 4/4, session 7).
+  double force_max_n = 1.5;
   double max_advance_m = 0.012;   // m, part B's search beyond the path
   double max_yield_m = 0.03;      // m
   double admittance_m_s_per_n = 4e-3;  // (m/s) per N of force error

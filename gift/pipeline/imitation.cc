@@ -578,6 +578,24 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
             lift = i;
             break;
           }
+      // The EIF pose before any lift (D2: the marker's contact with the table
+      // is where it lay at the grasp): the departure is the demo's first
+      // ascent after it, to where it stops rising (1 mm below its running
+      // maximum). Rebuilt at x_eff^n, the lift rose where the demo object lay
+      // and the blend-in dragged the object 9 cm along the table at grasp
+      // height (markers_05 seed 5: it turned 7 deg in the pads).
+      if (lift == 0) {
+        double h_run = height(size_t(e));
+        size_t top = size_t(e);
+        for (size_t i = size_t(e) + 1; i < task_all.size() && height(i) >= h_run - 0.001; ++i)
+          if (height(i) > h_run) h_run = height(i), top = i;
+        if (h_run - height(0) >= o.depart_min_lift_m)
+          for (size_t i = size_t(e); i <= top; ++i)
+            if (height(i) >= h_run - 0.001) {
+              lift = i;
+              break;
+            }
+      }
     }
     departure =
         lift > 0 ? moved(PoseTrajectory(task_all.begin(), task_all.begin() + long(lift) + 1), out.X_WG_goal, skill.X_WG_contact)

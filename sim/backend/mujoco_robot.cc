@@ -264,6 +264,18 @@ int MujocoRobot::held_body() const {
 
 bool MujocoRobot::object_held() const { return held_body() >= 0; }
 
+bool MujocoRobot::finger_touches_object(int f) const {
+  const mjModel* m = model_.get();
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    if (con.dist > 0.0) continue;
+    const int b1 = m->geom_bodyid[con.geom1], b2 = m->geom_bodyid[con.geom2];
+    if (finger_subtree_[size_t(f)][b1] && !robot_body_[b2] && m->body_weldid[b2] != 0) return true;
+    if (finger_subtree_[size_t(f)][b2] && !robot_body_[b1] && m->body_weldid[b1] != 0) return true;
+  }
+  return false;
+}
+
 Status MujocoRobot::read_state(gift::RobotState& state) {
   if (!started_) return Status::Error(StatusCode::kNotReady, "robot not started");
   state.t_s = data_->time;
@@ -406,8 +418,11 @@ void MujocoRobot::compute_gripper_controls() {
       // and the marker slid 15 mm up the pads when its nib met the board.
       // The rest of the asked force is applied on the joint, within the
       // actuator's force range (zero when the servo can deliver it).
+      // Unlimited closing: only while the finger touches an object (the last
+      // mm, in contact), never on the way: undamped, the full force slammed
+      // the pads onto a lying marker and knocked it away (D2 demo).
       double extra = 0.0;
-      if (v_close > 0.0 && options_.grasp_full_force_below_stop) {
+      if (options_.grasp_full_force_below_stop && (v_close > 0.0 || finger_touches_object(f))) {
         const double servo = gear * (gain * ctrl + b[0] + b[1] * q + (limited ? 0.0 : b[2] * qd));
         extra = f_close - servo;
         if (m->actuator_forcelimited[a]) {

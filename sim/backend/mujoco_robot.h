@@ -93,15 +93,18 @@ struct MujocoRobotOptions {
   // servo gripper limits its gripping speed to keep the impact small.
   // Unlimited, the constant force slams the pads shut at 1-2 m/s: a 10 g
   // lying marker (D2 markers_01) was knocked out of the jaws and thrown off
-  // the table. 0.05 fixes that, but changes D1 (blocks_04 seed 2 then slips
-  // during the wipe), so it is off until the D1 grasp is robust to it.
-  // m/s per finger; <= 0: unlimited (the behaviour of sessions 1-4).
-  double grasp_closing_speed_m_s = 0.0;
-  // With the speed limit: the part of the grasp force a position-like finger
-  // servo cannot give (its target stops at the closed stop, so it pushes at
-  // most kp q: 18 N on a 12 mm marker against the 40 N asked, and the
-  // marker slid 10-15 mm up the pads when its nib met the board) is applied
-  // on the joint.
+  // the table; the slam pitched the screwdriver markers_05 3 deg in the pads
+  // (its tip 7 mm off the square) and, at 80 N, shot it 12 mm up them.
+  // 0.05 once made D1 blocks_04 seed 2 slip; since the D1 grasp depth and
+  // judge fixes (session 6) D1 holds with it (4/4 and ci 2/2, session 7).
+  // m/s per finger; <= 0: unlimited (the behaviour of sessions 1-6).
+  double grasp_closing_speed_m_s = 0.05;
+  // The part of the grasp force a position-like finger servo cannot give
+  // (its target stops at the closed stop, so it pushes at most kp q: 15-23 N
+  // on a 10-15 mm marker against the 40 N asked; the marker slid 10-15 mm
+  // up the pads when its nib met the board, the screwdriver markers_05
+  // turned in them) is applied on the joint: with the speed limit always,
+  // unlimited only while the finger touches an object.
   bool grasp_full_force_below_stop = true;
 };
 
@@ -193,6 +196,8 @@ class MujocoRobot : public gift::RobotInterface {
   Eigen::VectorXd arm_q() const;
   Eigen::VectorXd arm_qd() const;
   gift::Status run_gripper_until_stopped(double target_width_m, bool squeeze);
+  // Finger f's subtree touches a movable non-robot body (contacts of the last mj_step1).
+  bool finger_touches_object(int f) const;
   // follow_pose_trajectory, with force-limited tracking when spec is given.
   gift::Status follow_impl(const gift::PoseTrajectory& trajectory, gift::TrackingReport* report,
                            const gift::ContactForceSpec* spec, gift::ContactForceReport* contact);

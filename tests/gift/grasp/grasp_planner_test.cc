@@ -167,8 +167,17 @@ TEST(GraspPlanner, LyingCylinderIsGraspedHigherUpThePads) {
             plan.grasps.size());
   const double hl = 0.5 * o.gripper.pad_length_m;
   for (const GraspCandidate& g : plan.grasps) {
+    // The jaws normal to the cylinder's axis (x_W); each contact on its
+    // surface (r from the axis, patch centroids sit a little inside), at the
+    // equator or above it by at most the friction cone's reach (a pair of
+    // samples up the sides whose normals are within the cone of the jaw line:
+    // the pads, slid up from the table, stop on them).
+    const Eigen::Vector3d y_G = g.X_WG.transform_vector(Eigen::Vector3d::UnitY());
+    EXPECT_LT(std::abs(y_G.x()), 0.02);
     for (const Eigen::Vector3d& p : {g.contact_a_W, g.contact_b_W}) {
-      EXPECT_NEAR(p.z(), r, 0.002);
+      EXPECT_NEAR(Eigen::Vector2d(p.y(), p.z() - r).norm(), r, 0.001);
+      EXPECT_GE(p.z(), r - 0.002);
+      EXPECT_LE(p.z(), r + r * std::sin(std::atan(o.friction_coefficient)) + 0.0005);
       // On the pad, towards its far end: z_G of the contact in (0, hl].
       const Eigen::Vector3d p_G = g.X_WG.conjugate().transform_point(p);
       EXPECT_GT(p_G.z(), 0.5 * hl);
@@ -193,6 +202,35 @@ TEST(GraspPlanner, LyingCylinderIsGraspedHigherUpThePads) {
   GraspPlannerOptions no_slide = o;
   no_slide.pad_edge_margin_m = hl;
   EXPECT_TRUE(plan_grasps(c.points, c.normals, no_slide).empty());
+}
+
+// Closing pads turn a cylinder until its contact normals face them: every
+// grasp's jaw axis y_G is normal to the axis (the pose it settles in), for a
+// lying cylinder in any pose; from the line between the contact samples it
+// may be skewed within the friction cone.
+TEST(GraspPlanner, JawAxisIsNormalToACylindersAxis) {
+  const double r = 0.006;
+  const TriangleMesh cyl = make_cylinder(r, 0.12, 48, 40);  // axis z
+  const OrientedCloud c = sample_oriented_cloud(cyl, 3000, 5);
+  std::mt19937_64 rng(8);
+  for (int trial = 0; trial < 3; ++trial) {
+    const DualQuaternion X = trial == 0 ? DualQuaternion() : testing::random_pose(rng, 0.3);
+    const OrientedCloud cm = moved(c, X);
+    const Eigen::Vector3d axis_W = X.transform_vector(Eigen::Vector3d::UnitZ());
+    GraspPlannerOptions o;
+    const std::vector<GraspCandidate> grasps = plan_grasps(cm.points, cm.normals, o);
+    ASSERT_FALSE(grasps.empty());
+    for (const GraspCandidate& g : grasps) {
+      const Eigen::Vector3d y_G = g.X_WG.transform_vector(Eigen::Vector3d::UnitY());
+      EXPECT_LT(std::abs(y_G.dot(axis_W)), std::sin(1.0 * M_PI / 180.0)) << "trial " << trial;
+    }
+    // From the sample line: within the friction cone, not necessarily normal.
+    o.jaw_axis_from_normals = false;
+    for (const GraspCandidate& g : plan_grasps(cm.points, cm.normals, o)) {
+      const Eigen::Vector3d y_G = g.X_WG.transform_vector(Eigen::Vector3d::UnitY());
+      EXPECT_LT(std::abs(y_G.dot(axis_W)), std::sin(std::atan(o.friction_coefficient)) + 1e-9);
+    }
+  }
 }
 
 // With a 30 deg approach cone the approaches spread over the cone (the full

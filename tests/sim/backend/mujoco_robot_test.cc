@@ -285,6 +285,54 @@ TEST(MujocoRobot, SqueezingAStaticBodyIsNotHolding) {
   EXPECT_FALSE(robot.object_held());
 }
 
+// A 10 mm object, narrower than the servo can squeeze with the asked force
+// (its target stops at the closed stop: kp q = 3000 N/m x 5 mm = 15 N per
+// finger), still gets the full grasp force on each pad, with the closing
+// speed limited and without (the rest is applied on the finger joint while
+// the finger touches the object); without that, the servo's 15 N.
+TEST(MujocoRobot, NarrowObjectGetsTheFullGraspForce) {
+  for (const auto& [v, full] : {std::pair<double, bool>{0.0, true}, {0.05, true}, {0.0, false}}) {
+    // The test arm's 40 mm block made 10 mm thin across the jaws (y), with the
+    // scenes' stiff object contacts (scene_builder.cc).
+    std::string xml = testing::test_arm_mjcf(true);
+    const std::string block_size = "name=\"block\" type=\"box\" size=\"0.02 0.02 0.02\"";
+    ASSERT_NE(xml.find(block_size), std::string::npos);
+    xml.replace(xml.find(block_size), block_size.size(), "name=\"block\" type=\"box\" size=\"0.01 0.005 0.01\" priority=\"1\" solref=\"0.005 1\" solimp=\"0.95 0.99 0.001\"");
+    const ModelPtr m = load_mjcf_string(xml, "test_arm_thin.xml");
+    MujocoRobotOptions o;
+    o.grasp_closing_speed_m_s = v;
+    o.grasp_full_force_below_stop = full;
+    MujocoRobot robot(m, o);
+    ASSERT_TRUE(robot.start().ok());
+    ASSERT_TRUE(robot.move_gripper(0.03).ok());
+    bool pinned = true;
+    pin_block_in_gripper(robot, pinned);
+    const gift::Status g = robot.grasp(40.0);
+    ASSERT_TRUE(g.ok()) << g.message();
+    ASSERT_TRUE(robot.wait(0.2).ok());
+    EXPECT_NEAR(robot.gripper_width_m(), 0.01, 0.001);
+    const mjModel* mm = robot.model();
+    const mjData* d = robot.data();
+    const int block = mj_name2id(mm, mjOBJ_GEOM, "block");
+    const int pad[2] = {mj_name2id(mm, mjOBJ_GEOM, "pad_left"), mj_name2id(mm, mjOBJ_GEOM, "pad_right")};
+    double normal[2] = {0.0, 0.0};
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      for (int k = 0; k < 2; ++k)
+        if ((con.geom1 == pad[k] && con.geom2 == block) || (con.geom2 == pad[k] && con.geom1 == block)) {
+          mjtNum f[6];
+          mj_contactForce(mm, d, c, f);
+          normal[k] += f[0];
+        }
+    }
+    for (int k = 0; k < 2; ++k) {
+      if (full) EXPECT_NEAR(normal[k], 40.0, 4.0) << "pad " << k << " N, closing speed " << v;
+      else EXPECT_LT(normal[k], 25.0) << "pad " << k << " N: the servo alone, at its closed stop";
+    }
+    pinned = false;
+  }
+}
+
 TEST(MujocoRobot, GraspOnNothingFails) {
   MujocoRobot robot(arm_model(false));
   ASSERT_TRUE(robot.start().ok());
