@@ -166,12 +166,52 @@ std::vector<DualQuaternion> plan_views(const ViewPlanOptions& o) {
   return out;
 }
 
-SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOptions& o) {
-  const auto t0 = Clock::now();
-  const std::clock_t c0 = std::clock();
+namespace {
+
+// process_views in two halves, so that scan_scene can decide its second look
+// from the clusters before any object is meshed: steps 1-5 (cluster_views)
+// and 6-7 (mesh_clusters). Together they are process_views.
+struct ClusteredViews {
+  SceneScan scan;        // warnings, table plane, views used, step times so far
+  bool done = false;     // nothing to mesh (no points, no objects): `scan` is the result
+  bool plane_found = false;
+  Eigen::Matrix3Xd object_points, object_normals, object_viewpoints;  // 3 x n, above the table, inliers
+  std::vector<std::uint64_t> seen, border;  // per point: bit v = seen in view v / on its border band
+  std::vector<Cluster> kept;                // clusters of >= min_cluster_points
+  Clock::time_point t0, t_step;             // start of process_views, of the current step
+  std::clock_t c0 = 0;                      // CPU at the start
+};
+
+void finish_scan(ClusteredViews& c) {
+  c.scan.process_s = seconds_since(c.t0);
+  c.scan.process_cpu_s = double(std::clock() - c.c0) / CLOCKS_PER_SEC;
+}
+
+// Image border: seen in a view = >= 2 % of the cluster's points (and >= 10);
+// cut in that view = >= 3 of its points on the border band.
+void count_views(const ClusteredViews& c, const Cluster& cluster, size_t views, int* seeing, int* cut) {
+  *seeing = *cut = 0;
+  for (size_t v = 0; v < views; ++v) {
+    const std::uint64_t bit = std::uint64_t(1) << v;
+    int n_seen = 0, n_border = 0;
+    for (int k : cluster.index) {
+      n_seen += (c.seen[size_t(k)] & bit) != 0;
+      n_border += (c.border[size_t(k)] & bit) != 0;
+    }
+    if (n_seen >= std::max(10, int(0.02 * double(cluster.index.size())))) {
+      ++*seeing;
+      *cut += n_border >= 3;
+    }
+  }
+}
+
+ClusteredViews cluster_views(const std::vector<DepthImage>& views, const PerceptionOptions& o) {
+  ClusteredViews out;
+  out.t0 = Clock::now();
+  out.c0 = std::clock();
   check_options(o);
   if (views.empty()) throw InputError("depth views", "none given", "capture at least one depth image");
-  SceneScan scan;
+  SceneScan& scan = out.scan;
   FusionOptions fo;
   fo.min_depth_m = o.min_depth_m;
   fo.max_depth_m = o.max_depth_m;
@@ -180,10 +220,10 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   fo.workspace_max_W = o.workspace_max_W;
   fo.border_margin_px = o.border_margin_px;
   fo.voxel_m = o.voxel_m;
-  auto t_step = Clock::now();
+  out.t_step = Clock::now();
   auto step = [&](const char* name) {
-    scan.step_s.emplace_back(name, seconds_since(t_step));
-    t_step = Clock::now();
+    scan.step_s.emplace_back(name, seconds_since(out.t_step));
+    out.t_step = Clock::now();
   };
   const FusedCloud fused = fuse_views(views, fo);
   step("fuse");
@@ -197,9 +237,8 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
     }
   }
   auto finish = [&]() {
-    scan.process_s = seconds_since(t0);
-    scan.process_cpu_s = double(std::clock() - c0) / CLOCKS_PER_SEC;
-    return scan;
+    out.done = true;
+    return std::move(out);
   };
   if (fused.size() == 0) {
     scan.warnings.push_back("no points in the workspace: no table, no objects");
@@ -210,6 +249,7 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   const PlaneFit plane = fit_plane_ransac(fused.points_W, o.table_normal_hint_W, o.table_max_tilt_deg,
                                           o.plane_distance_m, o.plane_max_iterations);
   std::vector<int> above;
+  out.plane_found = plane.found;
   if (plane.found) {
     scan.table_plane_W = plane.plane_W;
     for (Eigen::Index i = 0; i < fused.points_W.cols(); ++i)
@@ -227,10 +267,11 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   std::vector<int> keep;
   keep.reserve(inliers.size());
   for (int i : inliers) keep.push_back(above[size_t(i)]);
-  const Eigen::Matrix3Xd object_points = select(fused.points_W, keep);
-  const Eigen::Matrix3Xd object_viewpoints = select(fused.viewpoints_W, keep);
-  const std::vector<std::uint64_t> seen = select(fused.seen_by, keep);
-  const std::vector<std::uint64_t> border = select(fused.on_border, keep);
+  out.object_points = select(fused.points_W, keep);
+  out.object_viewpoints = select(fused.viewpoints_W, keep);
+  out.seen = select(fused.seen_by, keep);
+  out.border = select(fused.on_border, keep);
+  const Eigen::Matrix3Xd& object_points = out.object_points;
   step("outliers");
   if (int(object_points.cols()) < o.min_cluster_points) {
     scan.warnings.push_back("no objects: " + std::to_string(object_points.cols()) +
@@ -238,13 +279,12 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
                             std::to_string(o.min_cluster_points) + ")");
     return finish();
   }
-  const Eigen::Matrix3Xd object_normals =
-      estimate_normals(object_points, object_viewpoints, o.normal_neighbours, o.threads);
+  out.object_normals = estimate_normals(object_points, out.object_viewpoints, o.normal_neighbours, o.threads);
   step("normals");
 
   // Clustering.
   std::vector<Cluster> clusters = cluster_points(object_points, o, scan.warnings);
-  std::vector<Cluster> kept;
+  std::vector<Cluster>& kept = out.kept;
   for (Cluster& c : clusters) {
     if (int(c.index.size()) < o.min_cluster_points) {
       Eigen::Vector3d centre = select(object_points, c.index).rowwise().mean();
@@ -257,6 +297,19 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   }
 
   step("cluster");
+  return out;
+}
+
+SceneScan mesh_clusters(ClusteredViews in, const std::vector<DepthImage>& views, const PerceptionOptions& o) {
+  if (in.done) {
+    finish_scan(in);
+    return std::move(in.scan);
+  }
+  SceneScan& scan = in.scan;
+  const std::vector<Cluster>& kept = in.kept;
+  const Eigen::Matrix3Xd &object_points = in.object_points, &object_normals = in.object_normals,
+                        &object_viewpoints = in.object_viewpoints;
+  const bool plane_found = in.plane_found;
   // Meshing, objects in parallel.
   ClusterMeshOptions mo;
   mo.close_bottom = o.close_bottom;
@@ -274,7 +327,7 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   std::vector<ClusterMesh> meshes(kept.size());
   std::vector<std::string> mirror_notes(kept.size());
   const Eigen::Vector3d up_W =
-      plane.found ? Eigen::Vector3d(plane.plane_W.head<3>()) : o.table_normal_hint_W.normalized();
+      plane_found ? Eigen::Vector3d(scan.table_plane_W.head<3>()) : o.table_normal_hint_W.normalized();
   std::atomic<size_t> next{0};
   auto worker = [&]() {
     for (size_t i = next++; i < kept.size(); i = next++) {
@@ -299,7 +352,7 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (auto& th : pool) th.join();
-  step("mesh");
+  scan.step_s.emplace_back("mesh", seconds_since(in.t_step));
   {
     std::vector<std::pair<std::string, double>> parts;  // first-seen order
     for (const ClusterMesh& m : meshes)
@@ -311,7 +364,7 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
     scan.step_s.insert(scan.step_s.end(), parts.begin(), parts.end());
   }
 
-  const Eigen::Vector3d up = plane.found ? Eigen::Vector3d(plane.plane_W.head<3>()) : o.table_normal_hint_W.normalized();
+  const Eigen::Vector3d up = up_W;
   for (size_t i = 0; i < kept.size(); ++i) {
     const Cluster& c = kept[i];
     const Eigen::Vector3d centre = select(object_points, c.index).rowwise().mean();
@@ -355,21 +408,8 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
     const ObjectFrame frame = object_frame(obj.mesh_W, up);
     obj.X_WO = frame.X_WO;
     obj.size_m = frame.size_m;
-    // Image border: seen in a view = >= 2 % of the points (and >= 10);
-    // cut in that view = >= 3 of its points on the border band.
     int views_seeing = 0, views_cut = 0;
-    for (size_t v = 0; v < views.size(); ++v) {
-      const std::uint64_t bit = std::uint64_t(1) << v;
-      int n_seen = 0, n_border = 0;
-      for (int k : c.index) {
-        n_seen += (seen[size_t(k)] & bit) != 0;
-        n_border += (border[size_t(k)] & bit) != 0;
-      }
-      if (n_seen >= std::max(10, int(0.02 * double(c.index.size())))) {
-        ++views_seeing;
-        views_cut += n_border >= 3;
-      }
-    }
+    count_views(in, c, views.size(), &views_seeing, &views_cut);
     obj.views_seeing = views_seeing;
     obj.views_cut = views_cut;
     if (views_seeing > 0 && views_cut == views_seeing) {
@@ -377,7 +417,7 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
       obj.warnings.push_back("cut by the image border in every view that sees it (" +
                              std::to_string(views_seeing) + "): the part outside is Poisson's guess");
     }
-    if (!plane.found) obj.warnings.push_back("no table plane: the bottom is not closed from data");
+    if (!plane_found) obj.warnings.push_back("no table plane: the bottom is not closed from data");
     if (meshes[i].used_convex_hull)
       obj.warnings.push_back("cloud too incomplete for Poisson (" + std::to_string(c.index.size()) +
                              " points): the mesh is their convex hull");
@@ -394,7 +434,14 @@ SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOp
     for (const std::string& w : scan.objects[i].warnings) scan.warnings.push_back(scan.objects[i].label + ": " + w);
   }
   if (scan.objects.empty()) scan.warnings.push_back("no objects detected");
-  return finish();
+  finish_scan(in);
+  return std::move(in.scan);
+}
+
+}  // namespace
+
+SceneScan process_views(const std::vector<DepthImage>& views, const PerceptionOptions& o) {
+  return mesh_clusters(cluster_views(views, o), views, o);
 }
 
 SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
@@ -518,20 +565,52 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
     if (!s.ok()) warnings.push_back("could not return to the start pose: " + s.message());
   }
   double render_s = seconds_since(t0);
-  SceneScan scan = process_views(images, options.perception);
   // Objects cut by the image border (a tall bottle): look again at each
   // from farther away, aimed at its middle, so all of it fits in the image
   // (its bounding sphere inside the narrower field of view), then process
-  // every view together.
+  // every view together. The first look clusters the views without meshing
+  // them: when there is a second look, every view is meshed together after
+  // it, so meshes of the first views alone would be thrown away (~40 % of a
+  // scan's CPU in the D2 and D4 trials). Its object boxes are the measured
+  // points plus the mirrored far side (mirror_completion.h), the surface
+  // the meshes would have put there.
+  const PerceptionOptions& po = options.perception;
+  ClusteredViews look = cluster_views(images, po);
+  struct CutCluster {
+    Eigen::Vector3d lo, hi, mean;  // box and mean of the measured (+ mirrored) points, W
+  };
+  std::vector<CutCluster> cut_clusters;
+  const Eigen::Vector3d up_W = look.plane_found ? Eigen::Vector3d(look.scan.table_plane_W.head<3>())
+                                                : po.table_normal_hint_W.normalized();
+  for (size_t i = 0; !look.done && i < look.kept.size(); ++i) {
+    int seeing = 0, cut = 0;
+    count_views(look, look.kept[i], images.size(), &seeing, &cut);
+    if (!(cut >= 2 && 2 * cut >= seeing)) continue;
+    Eigen::Matrix3Xd P = select(look.object_points, look.kept[i].index);
+    if (po.mirror_complete) {
+      const MirrorCompletion mc = mirror_completion(P, select(look.object_normals, look.kept[i].index),
+                                                    select(look.object_viewpoints, look.kept[i].index), up_W,
+                                                    images, po.mirror);
+      if (mc.applied) {
+        const Eigen::Index n0 = P.cols();
+        P.conservativeResize(3, n0 + mc.points_W.cols());
+        P.rightCols(mc.points_W.cols()) = mc.points_W;
+      }
+    }
+    cut_clusters.push_back({P.rowwise().minCoeff(), P.rowwise().maxCoeff(), P.rowwise().mean()});
+  }
+  // In the objects' order (x, then y, as process_views sorts them).
+  std::sort(cut_clusters.begin(), cut_clusters.end(), [](const CutCluster& a, const CutCluster& b) {
+    return a.mean.x() < b.mean.x() - 1e-9 || (std::abs(a.mean.x() - b.mean.x()) <= 1e-9 && a.mean.y() < b.mean.y());
+  });
   std::vector<DualQuaternion> more;
   std::string rescanned;
   int cut_seen = 0;
-  for (const PerceivedObject& o : scan.objects) {
-    const bool mostly_cut = o.views_cut >= 2 && 2 * o.views_cut >= o.views_seeing;
-    if (!mostly_cut || cut_seen >= options.rescan_cut_objects) continue;
+  for (const CutCluster& o : cut_clusters) {
+    if (cut_seen >= options.rescan_cut_objects) continue;
     ++cut_seen;
-    const Eigen::Vector3d lo = o.points_W.rowwise().minCoeff(), hi = o.points_W.rowwise().maxCoeff();
-    const double table_z = scan.table_plane_W.head<3>().norm() > 0.5 ? -scan.table_plane_W[3] : lo.z();
+    const Eigen::Vector3d lo = o.lo, hi = o.hi;
+    const double table_z = look.scan.table_plane_W.head<3>().norm() > 0.5 ? -look.scan.table_plane_W[3] : lo.z();
     const Eigen::Vector3d centre(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.5 * (table_z + hi.z()));
     const double sphere_m = 0.5 * (hi - Eigen::Vector3d(lo.x(), lo.y(), table_z)).norm() + options.rescan_margin_m;
     const CameraIntrinsics& in = first.intrinsics;
@@ -542,12 +621,17 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
     const std::vector<DualQuaternion> t = plan_views(again);
     more.insert(more.end(), t.begin(), t.end());
     char buf[160];
-    std::snprintf(buf, sizeof buf, "%s%s (%.0f mm tall; %zu views at %.2f m)", rescanned.empty() ? "" : ", ",
-                  o.label.c_str(), 1000 * (hi.z() - table_z), t.size(), again.radius_m);
+    std::snprintf(buf, sizeof buf, "%sthe object at (%.3f, %.3f) m (%.0f mm tall; %zu views at %.2f m)",
+                  rescanned.empty() ? "" : ", ", o.mean.x(), o.mean.y(), 1000 * (hi.z() - table_z), t.size(),
+                  again.radius_m);
     rescanned += buf;
   }
-  if (!more.empty()) {
-    const double first_process_s = scan.process_s, first_cpu_s = scan.process_cpu_s;
+  SceneScan scan;
+  if (more.empty()) {
+    scan = mesh_clusters(std::move(look), images, po);
+  } else {
+    const double first_process_s = seconds_since(look.t0);
+    const double first_cpu_s = double(std::clock() - look.c0) / CLOCKS_PER_SEC;
     const size_t before = images.size();
     const auto t1 = Clock::now();
     RobotState now;
@@ -564,9 +648,11 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
     warnings.push_back("cut by the image border in most views, looked at again: " + rescanned + "; " +
                        std::to_string(images.size() - before) + " views captured");
     if (images.size() > before) {
-      scan = process_views(images, options.perception);
+      scan = process_views(images, po);
       scan.process_s += first_process_s;  // both passes are the pipeline's time
       scan.process_cpu_s += first_cpu_s;
+    } else {
+      scan = mesh_clusters(std::move(look), images, po);  // no second view: the first look's clusters
     }
   }
   scan.render_s = render_s;

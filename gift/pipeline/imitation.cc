@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 
 #include "gift/core/error.h"
@@ -24,6 +25,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double process_cpu_s() { return double(std::clock()) / CLOCKS_PER_SEC; }  // all threads
 
 // Poses of segments [first, last) of the skill, from `from_index` of the first.
 PoseTrajectory concat(const Skill& s, int first, int last, int from_index = 0) {
@@ -163,28 +165,41 @@ std::vector<ObjectMatch> match_objects(const Skill& skill, const SceneObjects& s
     const TriangleMesh& mesh = scan.objects[i].mesh_W;
     try {
       const auto t0 = Clock::now();
+      const double c0 = process_cpu_s();
       LaplaceBasis dst = compute_laplace_basis(mesh, k, options.eigen);
-      const double basis_s = since(t0);
+      const double basis_s = since(t0), basis_cpu_s = process_cpu_s() - c0;
+      const bool aligned = match_options.init == "aligned";
+      // The aligned init replaces the descriptor map's point map: only the fit
+      // at k0 (the paper's score R(C_fit)) is needed from the descriptor
+      // pipeline, not its ZoomOut to k_final (~1/3 of the map stage's CPU;
+      // R(C_fit) is taken before ZoomOut, so it is the same number).
+      MapPipelineOptions fit_options = options;
+      if (aligned) fit_options.k_final = options.k0;
       MapPipelineResult r =
-          estimate_map_from_bases(skill.basis.truncated(k), std::move(dst), options, &skill.mesh_W, &mesh);
+          estimate_map_from_bases(skill.basis.truncated(k), std::move(dst), fit_options, &skill.mesh_W, &mesh);
       m.score = r.score;
       m.dst_to_src = std::move(r.dst_to_src);
-      if (match_options.init == "aligned") {
+      m.timings = r.timings;
+      m.timings.basis_s = basis_s;
+      m.timings.basis_cpu_s = basis_cpu_s;
+      m.timings.total_s += basis_s;
+      m.timings.total_cpu_s += basis_cpu_s;
+      if (aligned) {
         AlignedMapOptions ao = match_options.aligned;
         ao.zoomout.k_final = options.k_final;
         const auto ta = Clock::now();
+        const double ca = process_cpu_s();
         AlignedMapResult a = aligned_point_map(skill.mesh_W, r.src_basis, mesh, r.dst_basis, ao);
         m.dst_to_src = std::move(a.dst_to_src);
         m.chamfer_m = a.chamfer_m[size_t(a.chosen)];
         // R(C) of the aligned map's own functional map at k0.
         m.aligned_score = selection_score(
             functional_map_from_point_map(m.dst_to_src, r.src_basis, r.dst_basis, options.k0, options.k0), options.score);
-        m.timings.zoomout_s += since(ta);
-        m.timings.total_s += since(ta);
+        m.aligned_s = since(ta);
+        m.aligned_cpu_s = process_cpu_s() - ca;
+        m.timings.total_s += m.aligned_s;
+        m.timings.total_cpu_s += m.aligned_cpu_s;
       }
-      m.timings = r.timings;
-      m.timings.basis_s = basis_s;
-      m.timings.total_s += basis_s;
     } catch (const InputError& e) {
       m.error = e.what();
       m.score = -std::numeric_limits<double>::infinity();

@@ -149,7 +149,8 @@ struct ObjectMatch {
   int object = -1;                  // index in the scan
   double score = 0.0;               // R(C) at k0
   std::vector<int> dst_to_src;      // object vertex -> demo vertex
-  MapTimings timings;
+  MapTimings timings;               // the descriptor fit's stages; total_s / total_cpu_s include aligned_s
+  double aligned_s = 0.0, aligned_cpu_s = 0.0;  // "aligned": wall / process CPU s of the aligned map (ZoomOut to k_final)
   std::string error;                // non-empty: no map (e.g. mesh too small)
   double chamfer_m = 0.0;           // "aligned": chamfer of the chosen initial alignment
   double aligned_score = 0.0;       // "aligned": R(C) of the aligned point map's functional map at k0

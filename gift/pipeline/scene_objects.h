@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,6 +28,11 @@ struct SceneObjects {
   std::vector<SceneObject> objects;
   Eigen::Vector4d table_plane_W = Eigen::Vector4d(0, 0, 1, 0);  // n·p + d = 0, n up
   std::vector<std::string> warnings;
+  // Where the scan's time went (benchmarks, trial profiles; camera only,
+  // empty for the oracle): "render" (moving to the views and capturing, wall
+  // s), "process" (wall s), "process_cpu" (CPU s, all threads), then the
+  // perception's steps (gift::SceneScan::step_s: "fuse", ..., "mesh.remesh", wall s).
+  std::vector<std::pair<std::string, double>> timing_s;
 };
 
 }  // namespace gift

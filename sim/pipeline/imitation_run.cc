@@ -1,6 +1,7 @@
 #include "sim/pipeline/imitation_run.h"
 
 #include <chrono>
+#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <memory>
@@ -21,6 +22,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double process_cpu_s() { return double(std::clock()) / CLOCKS_PER_SEC; }  // all threads of the process
 
 nlohmann::json pose_json(const gift::DualQuaternion& X) {
   const Eigen::Vector3d p = X.translation();
@@ -100,8 +102,12 @@ ImitationResult run_imitation_in(TrialWorld& world, const ImitationRequest& req,
     const double t_start = world.time_s();
     PipelineScanOptions camera;
     camera.kinematics = bench_arm_kinematics(req.scenario.demo_scene);
+    const double scan_c0 = process_cpu_s();
     const gift::SceneObjects scan = scan_for_pipeline(world, req.perception, req.objects_dir, camera);
     res.stage_s["scan"] = since(t0);
+    res.details["scan_cpu_s"] = process_cpu_s() - scan_c0;
+    res.details["scan_timing_s"] = nlohmann::json::object();
+    for (const auto& [name, seconds] : scan.timing_s) res.details["scan_timing_s"][name] = seconds;
     res.details["scan_objects"] = scan.objects.size();
     res.details["scan_warnings"] = scan.warnings;
     // Which placed object each scanned one is, from the poses at the scan (they move later).
@@ -136,7 +142,9 @@ ImitationResult run_imitation_in(TrialWorld& world, const ImitationRequest& req,
     res.details["select"] = req.select;
     res.details["map_init"] = req.map_init;
     res.details["task_rebuild"] = req.task_rebuild;
+    const double imitate_c0 = process_cpu_s();
     const gift::ImitationOutcome out = gift::imitate(robot, skill, scan, opt);
+    res.details["imitate_cpu_s"] = process_cpu_s() - imitate_c0;  // map + grasp + plan + execute
     if (req.observer) req.observer->imitated(skill, scan, out);
     for (const auto& [name, s_wall] : out.stage_s) res.stage_s[name] = s_wall;
     res.imitation_time_sim_s = world.time_s() - t_start;
@@ -145,8 +153,22 @@ ImitationResult run_imitation_in(TrialWorld& world, const ImitationRequest& req,
       nlohmann::json j = {{"label", scan.objects[size_t(m.object)].label},
                           {"placed", placed_name[size_t(m.object)]},
                           {"map_s", m.timings.total_s}, {"chamfer_m", m.chamfer_m},
-                          {"aligned_score", m.aligned_score}};
+                          {"aligned_score", m.aligned_score},
+                          // process CPU s (all threads) of this object's map: basis, descriptor fit
+                          // (+ its point map or ZoomOut), aligned map; total
+                          {"map_cpu_s", {{"basis", m.timings.basis_cpu_s},
+                                         {"fit", m.timings.descriptors_cpu_s + m.timings.fit_cpu_s},
+                                         {"fit_point_map", m.timings.zoomout_cpu_s},
+                                         {"aligned", m.aligned_cpu_s},
+                                         {"total", m.timings.total_cpu_s}}}};
       if (m.error.empty()) j["score"] = m.score; else j["error"] = m.error;
+      if (scan.objects[size_t(m.object)].mesh_W.V.rows() > 0) {  // the scanned mesh's extents along its pose frame's axes (m): selection studies
+        const gift::SceneObject& so = scan.objects[size_t(m.object)];
+        const Eigen::Matrix3d R = so.X_WO.rotation().toRotationMatrix();
+        const Eigen::MatrixXd V_O = (so.mesh_W.V.rowwise() - so.X_WO.translation().transpose()) * R;  // nV x 3
+        const Eigen::Vector3d size = V_O.colwise().maxCoeff() - V_O.colwise().minCoeff();
+        j["size_m"] = {size.x(), size.y(), size.z()};
+      }
       matches.push_back(j);
     }
     res.details["matches"] = matches;

@@ -46,6 +46,8 @@ gift::SceneObjects camera_scan(TrialWorld& world, const PipelineScanOptions& cam
   out.table_plane_W = scan.table_plane_W;
   if (scan.table_plane_W.head<3>().norm() == 0.0) out.table_plane_W = Eigen::Vector4d(0, 0, 1, 0);
   out.warnings = scan.warnings;
+  out.timing_s = {{"render", scan.render_s}, {"process", scan.process_s}, {"process_cpu", scan.process_cpu_s}};
+  out.timing_s.insert(out.timing_s.end(), scan.step_s.begin(), scan.step_s.end());
   if (!released.ok()) out.warnings.push_back("scan: releasing the objects failed: " + released.message());
   for (gift::PerceivedObject& p : scan.objects) {
     gift::SceneObject o;

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -29,6 +30,8 @@ namespace sim {
 namespace fs = std::filesystem;
 using nlohmann::json;
 namespace {
+
+double process_cpu_s() { return double(std::clock()) / CLOCKS_PER_SEC; }  // all threads
 
 double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -170,6 +173,7 @@ json run_trial(const TrialPlan& t, const std::string& skill_path, const std::str
                const std::string& artifacts_dir) {
   json r = {{"scenario", t.scenario}, {"skill", t.skill}, {"object", t.object}, {"seed", t.seed}};
   const double t0 = now_s();
+  const double c0 = process_cpu_s();
   try {
     ImitationRequest req;
     req.skill_path = skill_path;
@@ -203,11 +207,32 @@ json run_trial(const TrialPlan& t, const std::string& skill_path, const std::str
     json matches = json::array();
     for (const json& m : res.details.value("matches", json::array())) {
       json s = {{"placed", m.value("placed", "")}};
-      for (const char* k : {"score", "aligned_score", "chamfer_m", "error"})
+      for (const char* k : {"score", "aligned_score", "chamfer_m", "size_m", "error"})
         if (m.contains(k)) s[k] = m[k];
       matches.push_back(s);
     }
     r["matches"] = matches;
+    // Where the trial's CPU went (process CPU s, all threads; with --jobs > 1
+    // each trial is its own process): scan, map (every scanned object), the
+    // rest of the imitation (grasp, plan, execute), and the whole trial.
+    // Load-independent where wall times are not.
+    {
+      double map_cpu = 0.0;
+      json map_parts = json::object();
+      const json all = res.details.value("matches", json::array());
+      for (const json& m : all) {
+        const json parts = m.value("map_cpu_s", json::object());  // a named copy: items() of a temporary dangles
+        for (const auto& [k, v] : parts.items()) {
+          if (k == "total") map_cpu += v.get<double>();
+          else map_parts[k] = map_parts.value(k, 0.0) + v.get<double>();
+        }
+      }
+      const double imitate_cpu = res.details.value("imitate_cpu_s", 0.0);
+      r["scan_timing_s"] = res.details.value("scan_timing_s", json::object());
+      r["cpu_s"] = {{"scan", res.details.value("scan_cpu_s", 0.0)}, {"map", map_cpu},
+                    {"after_map", std::max(0.0, imitate_cpu - map_cpu)}, {"map_parts", map_parts},
+                    {"trial", process_cpu_s() - c0}};
+    }
     const double wall = now_s() - t0;
     if (wall > req.scenario.budgets.total_s && res.verdict.success) {
       r["success"] = false;

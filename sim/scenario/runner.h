@@ -13,7 +13,13 @@
 //    "seed": 1, "success": true, "failure_reason": null,
 //    "selected_object": "blocks_01", "selection_correct": true,
 //    "stage_s": {...}, "imitation_time_sim_s": 41.2, "wall_s": 63.0,
-//    "figures": {...}, "matches": [{"placed", "score", "aligned_score", "chamfer_m"}, ...]}
+//    "figures": {...}, "matches": [{"placed", "score", "aligned_score", "chamfer_m", "size_m"}, ...],
+//    "cpu_s": {"scan", "map", "after_map", "map_parts": {"basis", "fit", "fit_point_map", "aligned"}, "trial"},
+//    "scan_timing_s": {"render", "process", "process_cpu", "fuse", ..., "mesh.remesh"}}
+// (matches: the selection's figures per scanned object, size_m the scanned
+// mesh's extents along its pose frame; cpu_s: process CPU seconds, all
+// threads, where the trial's time went on a loaded machine; scan_timing_s:
+// gift::SceneObjects::timing_s, camera only).
 // --resume DIR reads DIR/trials.jsonl and skips trials whose key is there.
 // Budgets: with --jobs > 1 a trial process running past the scenario's
 // budgets_s.total is killed and recorded as a timeout; in one process a
