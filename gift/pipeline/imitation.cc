@@ -209,6 +209,29 @@ std::vector<ObjectMatch> match_objects(const Skill& skill, const SceneObjects& s
   return out;
 }
 
+double selection_key(const ObjectMatch& m, const std::string& rule) {
+  if (rule == "aligned_score") return m.aligned_score;
+  if (rule == "chamfer") return -m.chamfer_m;
+  if (rule == "score") return m.score;
+  throw InputError("selection '" + rule + "'", "is not score, aligned_score or chamfer");
+}
+
+int select_match(const std::vector<ObjectMatch>& matches, const std::string& rule) {
+  selection_key(ObjectMatch{}, rule);  // an unknown rule throws even with no match
+  int best = -1;
+  for (size_t i = 0; i < matches.size(); ++i) {
+    const ObjectMatch& m = matches[i];
+    if (!m.error.empty()) continue;
+    const double k = selection_key(m, rule);
+    if (std::isnan(k)) continue;
+    // Ties: the lower scan index (the scan's order is deterministic: by x, then y).
+    if (best < 0 || k > selection_key(matches[size_t(best)], rule) ||
+        (k == selection_key(matches[size_t(best)], rule) && m.object < matches[size_t(best)].object))
+      best = int(i);
+  }
+  return best;
+}
+
 ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneObjects& scan,
                          const ImitationOptions& o) {
   check_skill(skill, "skill '" + skill.name + "'");
@@ -228,18 +251,11 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   out.matches = match_objects(skill, scan, o.match);
   out.stage_s.push_back({"map", since(t0)});
   t0 = Clock::now();
-  const auto key = [&](const ObjectMatch& m) {
-    if (o.select == "aligned_score") return m.aligned_score;
-    if (o.select == "chamfer") return -m.chamfer_m;
-    return m.score;
-  };
-  if (o.select != "score" && o.select != "aligned_score" && o.select != "chamfer")
-    throw InputError("selection '" + o.select + "'", "is not score, aligned_score or chamfer");
+  selection_key(ObjectMatch{}, o.select);  // an unknown rule is named first
   if (o.select != "score" && o.match.init != "aligned")
     throw InputError("selection '" + o.select + "'", "needs the aligned map init");
-  for (const ObjectMatch& m : out.matches)
-    if (m.error.empty() && (out.selected < 0 || key(m) > key(out.matches[size_t(out.selected)])))
-      out.selected = m.object;
+  const int chosen = select_match(out.matches, o.select);
+  out.selected = chosen < 0 ? -1 : out.matches[size_t(chosen)].object;
   if (out.selected < 0) return fail("map", Status::Error(StatusCode::kInvalidArgument, "no scanned object could be mapped"));
   for (ObjectMatch& m : out.matches)
     if (m.object != out.selected) m.dst_to_src.clear();

@@ -178,6 +178,18 @@ struct ImitationOutcome {
 std::vector<ObjectMatch> match_objects(const Skill& skill, const SceneObjects& scan,
                                        const MatchOptions& options = {});
 
+// The selection (ImitationOptions::select): the key of a match under a rule,
+// higher is better ("aligned_score" -> aligned_score, "score" -> score,
+// "chamfer" -> -chamfer_m); throws InputError naming an unknown rule.
+double selection_key(const ObjectMatch& match, const std::string& rule);
+// The index into `matches` of the selected one: the highest key among the
+// matches without an error (NaN keys skipped; a tie goes to the lower
+// ObjectMatch::object, so the order of `matches` does not matter); -1 when
+// none is left. Measured this session (camera, matches in the trial records:
+// /work/runs/select): aligned_score picks the test object in D1 19/20, D2
+// 19/20, D4 19/20 trials, score 13/20, 7/20, 16/20, chamfer 17/20, 19/20, 17/20.
+int select_match(const std::vector<ObjectMatch>& matches, const std::string& rule);
+
 ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneObjects& scan,
                          const ImitationOptions& options = {});
 
