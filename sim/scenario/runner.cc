@@ -465,6 +465,62 @@ json run_sweep(const RunOptions& o) {
 }
 
 namespace {
+double median_of(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+}  // namespace
+
+std::string trial_profile_markdown(const std::vector<json>& records, int cores) {
+  if (cores < 1) throw gift::InputError("cores", "must be >= 1");
+  std::map<std::string, json> unique;
+  for (const json& r : records) unique[key_of(r)] = r;
+  std::map<std::string, std::vector<const json*>> by_skill;
+  for (const auto& kv : unique) by_skill[kv.second.value("skill", "?")].push_back(&kv.second);
+  std::ostringstream m;
+  m << "| skill | trials | wall s | CPU s: trial | scan | map | after map | with cpu_s | CPU s sum | "
+       "stage wall s: scan | map | plan | execute |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  char buf[400];
+  double total_cpu = 0.0;
+  int total = 0, with_cpu = 0;
+  for (const auto& [skill, rs] : by_skill) {
+    std::vector<double> wall, trial, scan, map, after, st_scan, st_map, st_plan, st_exec;
+    double sum = 0.0;
+    for (const json* r : rs) {
+      wall.push_back(r->value("wall_s", 0.0));
+      const json st = r->value("stage_s", json::object());
+      const auto stage = [&](const char* k, std::vector<double>& v) {
+        if (st.contains(k) && st[k].is_number()) v.push_back(st[k].get<double>());
+      };
+      stage("scan", st_scan), stage("map", st_map), stage("plan", st_plan), stage("execute", st_exec);
+      const json c = r->value("cpu_s", json::object());
+      if (!c.contains("trial")) continue;
+      trial.push_back(c.value("trial", 0.0));
+      scan.push_back(c.value("scan", 0.0));
+      map.push_back(c.value("map", 0.0));
+      after.push_back(c.value("after_map", 0.0));
+      sum += c.value("trial", 0.0);
+    }
+    total += int(rs.size());
+    with_cpu += int(trial.size());
+    total_cpu += sum;
+    std::snprintf(buf, sizeof buf, "| %s | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %zu | %.0f | %.1f | %.1f | %.1f | %.1f |\n",
+                  skill.c_str(), rs.size(), median_of(wall), median_of(trial), median_of(scan), median_of(map),
+                  median_of(after), trial.size(), sum, median_of(st_scan), median_of(st_map), median_of(st_plan),
+                  median_of(st_exec));
+    m << buf;
+  }
+  std::snprintf(buf, sizeof buf,
+                "\n%d trials, %d with cpu_s: %.0f CPU s in all, %.1f min of wall on %d quiet cores with --jobs %d "
+                "(the skill recordings before the trials not included)\n",
+                total, with_cpu, total_cpu, total_cpu / cores / 60.0, cores, cores);
+  m << buf;
+  return m.str();
+}
+
+namespace {
 // Paper Table II (real robot, 4 trials each; NOTES.md).
 struct PaperRow { const char* skill; const char* what; double success; double mean_s, std_s; };
 const PaperRow kPaper[] = {{"D1", "wiping", 0.75, 166.8, 4.7}, {"D2", "drawing a box", 1.0, 115.0, 4.2},

@@ -111,6 +111,15 @@ nlohmann::json summarise(const std::vector<nlohmann::json>& records);
 // Runs the sweep: returns the summary (written to json_path if set).
 nlohmann::json run_sweep(const RunOptions& options);
 
+// Where the trials' time goes (the records' stage_s and cpu_s, the last
+// record of each key counting once): per skill the trial count, median wall
+// s, median CPU s of the trial, scan, map and the rest, median stage wall s,
+// and the sum of trial CPU s; then the sweep's total and the wall it needs
+// on `cores` quiet cores with as many jobs (sum CPU / cores: trials are
+// single-process CPU work, so a loaded machine inflates wall, not this).
+// Records without cpu_s (older runs) count in the wall medians only.
+std::string trial_profile_markdown(const std::vector<nlohmann::json>& records, int cores = 2);
+
 // Markdown Table II (ours next to the paper's) and CSV rows of a summary.
 std::string table2_markdown(const nlohmann::json& summary);
 std::string table2_csv(const nlohmann::json& summary);

@@ -18,6 +18,8 @@ namespace fs = std::filesystem;
 struct ReportArgs {
   std::vector<std::string> dirs;
   std::string csv, json;
+  bool profile = false;
+  int cores = 2;
 };
 
 void run_report(const ReportArgs& a) {
@@ -36,6 +38,9 @@ void run_report(const ReportArgs& a) {
       std::cout << "\n" << skill << " failures: " << n.get<int>() << " x " << reason;
   }
   std::cout << "\n";
+  if (a.profile)
+    std::cout << "\nWhere the trials' time goes (medians; CPU: process CPU s, all threads; wall inflated by load)\n\n"
+              << sim::trial_profile_markdown(records, a.cores);
   const std::string csv = a.csv.empty() ? (fs::path(a.dirs.front()) / "table2.csv").string() : a.csv;
   std::ofstream out(csv);
   if (!out) throw gift::InputError("--csv '" + csv + "'", "cannot be written");
@@ -57,6 +62,10 @@ void add_report_command(CLI::App& root) {
   cmd->add_option("dirs", a->dirs, "run directories (each with trials.jsonl)")->required();
   cmd->add_option("--csv", a->csv, "CSV file (default DIR/table2.csv of the first directory)");
   cmd->add_option("--json", a->json, "the merged summary and records as JSON");
+  cmd->add_flag("--profile", a->profile,
+                "also print where the trials' time goes: per skill median wall, CPU (trial, scan, map, rest) and "
+                "stage seconds, the sum of CPU and the sweep's wall on --cores quiet cores");
+  cmd->add_option("--cores", a->cores, "cores (= --jobs) of the --profile projection")->default_val(2)->check(CLI::PositiveNumber);
   cmd->callback([a] { run_report(*a); });
 }
 

@@ -101,6 +101,27 @@ TEST(Runner, SummaryCountsOncePerKey) {
   EXPECT_NE(table2_csv(s).find("D4,1,1,1,1,3,0,1,35.2,3.9"), std::string::npos) << table2_csv(s);
 }
 
+// The time profile: medians per skill, duplicates once, the sum of trial CPU
+// and its wall on N cores; records without cpu_s count in the wall only.
+TEST(Runner, TrialProfileSumsCpuOncePerKey) {
+  auto timed = [](const std::string& skill, const std::string& object, unsigned seed, double wall, double cpu) {
+    json r = record(skill, object, seed, true, 10);
+    r["wall_s"] = wall;
+    r["stage_s"] = {{"scan", wall / 2}, {"map", wall / 4}};
+    if (cpu > 0) r["cpu_s"] = {{"trial", cpu}, {"scan", cpu / 2}, {"map", cpu / 4}, {"after_map", cpu / 4}};
+    return r;
+  };
+  const std::vector<json> r = {timed("D1", "a", 1, 20, 12), timed("D1", "b", 2, 40, 18),
+                               timed("D1", "a", 1, 20, 12),  // resumed twice: once
+                               timed("D4", "x", 5, 30, 0)};  // an older record without cpu_s
+  const std::string md = trial_profile_markdown(r, 2);
+  EXPECT_NE(md.find("| D1 | 2 | 30.0 | 15.0 | 7.5 | 3.8 | 3.8 | 2 | 30 | 15.0 | 7.5 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| D4 | 1 | 30.0 | nan"), std::string::npos) << md;
+  EXPECT_NE(md.find("3 trials, 2 with cpu_s: 30 CPU s in all, 0.2 min of wall on 2 quiet cores"), std::string::npos) << md;
+  EXPECT_NE(trial_profile_markdown(r, 1).find("0.5 min of wall on 1 quiet cores"), std::string::npos);
+  EXPECT_THROW(trial_profile_markdown(r, 0), gift::InputError);
+}
+
 TEST(Runner, RecordsFile) {
   const std::string f = ::testing::TempDir() + "/records.jsonl";
   std::ofstream(f) << record("D1", "a", 1, true, 1).dump() << "\n\n" << record("D1", "b", 2, true, 1).dump()
