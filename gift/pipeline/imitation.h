@@ -185,9 +185,16 @@ double selection_key(const ObjectMatch& match, const std::string& rule);
 // The index into `matches` of the selected one: the highest key among the
 // matches without an error (NaN keys skipped; a tie goes to the lower
 // ObjectMatch::object, so the order of `matches` does not matter); -1 when
-// none is left. Measured this session (camera, matches in the trial records:
-// /work/runs/select): aligned_score picks the test object in D1 19/20, D2
-// 19/20, D4 19/20 trials, score 13/20, 7/20, 16/20, chamfer 17/20, 19/20, 17/20.
+// none is left. Measured on 80 camera trials (5 per test object of
+// D1-D4, the records' matches; session 7): aligned_score picks the test
+// object in D1 19/20, D2 19/20, D3 20/20, D4 19/20; score 13, 7, 0, 16 of
+// 20; chamfer 17, 19, 13, 17 of 20; no weighted sum of aligned_score with
+// score or with chamfer / object size did better. Two of the three misses
+// are perception's (a marker the scan did not find; a button box
+// reconstructed with a corner cut off, chamfer 5.5 mm against its usual
+// 2.4); the third is a block whose aligned map came out less diagonal than
+// in its other 4 trials (R -0.75 against -0.50) although its initial
+// alignment was the best of the scene (chamfer 1.98 mm).
 int select_match(const std::vector<ObjectMatch>& matches, const std::string& rule);
 
 ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneObjects& scan,
