@@ -238,6 +238,9 @@ struct ScanOptions {
   // elevations, aimed at the object's middle, from the distance at which its
   // bounding sphere (+ rescan_margin_m) fits the narrower field of view;
   // then all views are processed together (process_s counts both passes).
+  // The first pass only clusters (steps 1-5 of process_views; the box of an
+  // object is its measured points plus the mirrored far side): it is meshed
+  // only when no object is looked at again.
   // At most this many objects (0 = off).
   int rescan_cut_objects = 2;
   double rescan_margin_m = 0.02;
