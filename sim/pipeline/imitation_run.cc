@@ -105,9 +105,11 @@ ImitationResult run_imitation_in(TrialWorld& world, const ImitationRequest& req,
     const double scan_c0 = process_cpu_s();
     const gift::SceneObjects scan = scan_for_pipeline(world, req.perception, req.objects_dir, camera);
     res.stage_s["scan"] = since(t0);
-    res.details["scan_cpu_s"] = process_cpu_s() - scan_c0;
-    res.details["scan_timing_s"] = nlohmann::json::object();
-    for (const auto& [name, seconds] : scan.timing_s) res.details["scan_timing_s"][name] = seconds;
+    // Timings apart from the deterministic details (one key to drop when
+    // comparing runs): process CPU s of the scan and of the imitation, the
+    // scan's own times (SceneObjects::timing_s), each object's map CPU s.
+    nlohmann::json profile = {{"scan_cpu_s", process_cpu_s() - scan_c0}, {"scan_s", nlohmann::json::object()}};
+    for (const auto& [name, seconds] : scan.timing_s) profile["scan_s"][name] = seconds;
     res.details["scan_objects"] = scan.objects.size();
     res.details["scan_warnings"] = scan.warnings;
     // Which placed object each scanned one is, from the poses at the scan (they move later).
@@ -144,7 +146,7 @@ ImitationResult run_imitation_in(TrialWorld& world, const ImitationRequest& req,
     res.details["task_rebuild"] = req.task_rebuild;
     const double imitate_c0 = process_cpu_s();
     const gift::ImitationOutcome out = gift::imitate(robot, skill, scan, opt);
-    res.details["imitate_cpu_s"] = process_cpu_s() - imitate_c0;  // map + grasp + plan + execute
+    profile["imitate_cpu_s"] = process_cpu_s() - imitate_c0;  // map + grasp + plan + execute
     if (req.observer) req.observer->imitated(skill, scan, out);
     for (const auto& [name, s_wall] : out.stage_s) res.stage_s[name] = s_wall;
     res.imitation_time_sim_s = world.time_s() - t_start;
@@ -153,14 +155,14 @@ ImitationResult run_imitation_in(TrialWorld& world, const ImitationRequest& req,
       nlohmann::json j = {{"label", scan.objects[size_t(m.object)].label},
                           {"placed", placed_name[size_t(m.object)]},
                           {"map_s", m.timings.total_s}, {"chamfer_m", m.chamfer_m},
-                          {"aligned_score", m.aligned_score},
-                          // process CPU s (all threads) of this object's map: basis, descriptor fit
-                          // (+ its point map or ZoomOut), aligned map; total
-                          {"map_cpu_s", {{"basis", m.timings.basis_cpu_s},
-                                         {"fit", m.timings.descriptors_cpu_s + m.timings.fit_cpu_s},
-                                         {"fit_point_map", m.timings.zoomout_cpu_s},
-                                         {"aligned", m.aligned_cpu_s},
-                                         {"total", m.timings.total_cpu_s}}}};
+                          {"aligned_score", m.aligned_score}};
+      // process CPU s (all threads) of this object's map: basis, descriptor fit
+      // (+ its point map or ZoomOut), aligned map; total
+      profile["map_cpu_s"].push_back({{"basis", m.timings.basis_cpu_s},
+                                      {"fit", m.timings.descriptors_cpu_s + m.timings.fit_cpu_s},
+                                      {"fit_point_map", m.timings.zoomout_cpu_s},
+                                      {"aligned", m.aligned_cpu_s},
+                                      {"total", m.timings.total_cpu_s}});
       if (m.error.empty()) j["score"] = m.score; else j["error"] = m.error;
       if (scan.objects[size_t(m.object)].mesh_W.V.rows() > 0) {  // the scanned mesh's extents along its pose frame's axes (m): selection studies
         const gift::SceneObject& so = scan.objects[size_t(m.object)];
@@ -172,6 +174,7 @@ ImitationResult run_imitation_in(TrialWorld& world, const ImitationRequest& req,
       matches.push_back(j);
     }
     res.details["matches"] = matches;
+    res.details["profile"] = profile;
     if (out.selected >= 0)
       res.selected_object = placed_name[size_t(out.selected)];
     res.details["goal_X_WG"] = pose_json(out.X_WG_goal);

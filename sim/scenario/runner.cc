@@ -212,26 +212,25 @@ json run_trial(const TrialPlan& t, const std::string& skill_path, const std::str
       matches.push_back(s);
     }
     r["matches"] = matches;
-    // Where the trial's CPU went (process CPU s, all threads; with --jobs > 1
-    // each trial is its own process): scan, map (every scanned object), the
-    // rest of the imitation (grasp, plan, execute), and the whole trial.
-    // Load-independent where wall times are not.
+    // Where the trial's time went, apart from the deterministic keys:
+    // process CPU s (all threads; with --jobs > 1 each trial is its own
+    // process) of the scan, the maps (every scanned object), the rest of the
+    // imitation (grasp, plan, execute) and the whole trial; the scan's own
+    // times. Load-independent where wall times are not.
     {
+      const json p = res.details.value("profile", json::object());
       double map_cpu = 0.0;
       json map_parts = json::object();
-      const json all = res.details.value("matches", json::array());
-      for (const json& m : all) {
-        const json parts = m.value("map_cpu_s", json::object());  // a named copy: items() of a temporary dangles
-        for (const auto& [k, v] : parts.items()) {
+      for (const json& m : p.value("map_cpu_s", json::array()))
+        for (const auto& [k, v] : m.items()) {
           if (k == "total") map_cpu += v.get<double>();
           else map_parts[k] = map_parts.value(k, 0.0) + v.get<double>();
         }
-      }
-      const double imitate_cpu = res.details.value("imitate_cpu_s", 0.0);
-      r["scan_timing_s"] = res.details.value("scan_timing_s", json::object());
-      r["cpu_s"] = {{"scan", res.details.value("scan_cpu_s", 0.0)}, {"map", map_cpu},
-                    {"after_map", std::max(0.0, imitate_cpu - map_cpu)}, {"map_parts", map_parts},
-                    {"trial", process_cpu_s() - c0}};
+      const double imitate_cpu = p.value("imitate_cpu_s", 0.0);
+      r["profile"] = {{"cpu_s", {{"scan", p.value("scan_cpu_s", 0.0)}, {"map", map_cpu},
+                                 {"after_map", std::max(0.0, imitate_cpu - map_cpu)}, {"map_parts", map_parts},
+                                 {"trial", process_cpu_s() - c0}}},
+                      {"scan_s", p.value("scan_s", json::object())}};
     }
     const double wall = now_s() - t0;
     if (wall > req.scenario.budgets.total_s && res.verdict.success) {
@@ -495,7 +494,9 @@ std::string trial_profile_markdown(const std::vector<json>& records, int cores) 
         if (st.contains(k) && st[k].is_number()) v.push_back(st[k].get<double>());
       };
       stage("scan", st_scan), stage("map", st_map), stage("plan", st_plan), stage("execute", st_exec);
-      const json c = r->value("cpu_s", json::object());
+      // profile.cpu_s (older records of this session: cpu_s at the top)
+      const json c = r->contains("profile") ? (*r)["profile"].value("cpu_s", json::object())
+                                             : r->value("cpu_s", json::object());
       if (!c.contains("trial")) continue;
       trial.push_back(c.value("trial", 0.0));
       scan.push_back(c.value("scan", 0.0));

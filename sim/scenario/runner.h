@@ -14,12 +14,13 @@
 //    "selected_object": "blocks_01", "selection_correct": true,
 //    "stage_s": {...}, "imitation_time_sim_s": 41.2, "wall_s": 63.0,
 //    "figures": {...}, "matches": [{"placed", "score", "aligned_score", "chamfer_m", "size_m"}, ...],
-//    "cpu_s": {"scan", "map", "after_map", "map_parts": {"basis", "fit", "fit_point_map", "aligned"}, "trial"},
-//    "scan_timing_s": {"render", "process", "process_cpu", "fuse", ..., "mesh.remesh"}}
+//    "profile": {"cpu_s": {"scan", "map", "after_map", "trial",
+//                          "map_parts": {"basis", "fit", "fit_point_map", "aligned"}},
+//                "scan_s": {"render", "process", "process_cpu", "fuse", ..., "mesh.remesh"}}}
 // (matches: the selection's figures per scanned object, size_m the scanned
-// mesh's extents along its pose frame; cpu_s: process CPU seconds, all
-// threads, where the trial's time went on a loaded machine; scan_timing_s:
-// gift::SceneObjects::timing_s, camera only).
+// mesh's extents along its pose frame; profile: timings only, like stage_s
+// and wall_s: cpu_s process CPU seconds, all threads, where the trial's time
+// went even on a loaded machine; scan_s gift::SceneObjects::timing_s, camera only).
 // --resume DIR reads DIR/trials.jsonl and skips trials whose key is there.
 // Budgets: with --jobs > 1 a trial process running past the scenario's
 // budgets_s.total is killed and recorded as a timeout; in one process a
@@ -111,13 +112,13 @@ nlohmann::json summarise(const std::vector<nlohmann::json>& records);
 // Runs the sweep: returns the summary (written to json_path if set).
 nlohmann::json run_sweep(const RunOptions& options);
 
-// Where the trials' time goes (the records' stage_s and cpu_s, the last
+// Where the trials' time goes (the records' stage_s and profile.cpu_s, the last
 // record of each key counting once): per skill the trial count, median wall
 // s, median CPU s of the trial, scan, map and the rest, median stage wall s,
 // and the sum of trial CPU s; then the sweep's total and the wall it needs
 // on `cores` quiet cores with as many jobs (sum CPU / cores: trials are
 // single-process CPU work, so a loaded machine inflates wall, not this).
-// Records without cpu_s (older runs) count in the wall medians only.
+// Records without it (older runs) count in the wall medians only.
 std::string trial_profile_markdown(const std::vector<nlohmann::json>& records, int cores = 2);
 
 // Markdown Table II (ours next to the paper's) and CSV rows of a summary.

@@ -54,6 +54,7 @@ std::string d4_skill() {
 json comparable(json j) {
   j.erase("stage_s");
   j["details"].erase("backend");
+  j["details"].erase("profile");  // CPU and scan timings
   for (json& m : j["details"]["matches"]) m.erase("map_s");
   return j;
 }

@@ -108,7 +108,7 @@ TEST(Runner, TrialProfileSumsCpuOncePerKey) {
     json r = record(skill, object, seed, true, 10);
     r["wall_s"] = wall;
     r["stage_s"] = {{"scan", wall / 2}, {"map", wall / 4}};
-    if (cpu > 0) r["cpu_s"] = {{"trial", cpu}, {"scan", cpu / 2}, {"map", cpu / 4}, {"after_map", cpu / 4}};
+    if (cpu > 0) r["profile"]["cpu_s"] = {{"trial", cpu}, {"scan", cpu / 2}, {"map", cpu / 4}, {"after_map", cpu / 4}};
     return r;
   };
   const std::vector<json> r = {timed("D1", "a", 1, 20, 12), timed("D1", "b", 2, 40, 18),

@@ -30,6 +30,7 @@ json comparable(json r) {
   r.erase("artifacts");
   r.erase("wall_s");
   r.erase("stage_s");
+  r.erase("profile");  // CPU and scan timings
   return r;
 }
 
