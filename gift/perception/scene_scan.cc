@@ -568,49 +568,57 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   // Objects cut by the image border (a tall bottle): look again at each
   // from farther away, aimed at its middle, so all of it fits in the image
   // (its bounding sphere inside the narrower field of view), then process
-  // every view together. The first look clusters the views without meshing
-  // them: when there is a second look, every view is meshed together after
-  // it, so meshes of the first views alone would be thrown away (~40 % of a
-  // scan's CPU in the D2 and D4 trials). Its object boxes are the measured
-  // points plus the mirrored far side (mirror_completion.h), the surface
-  // the meshes would have put there.
+  // every view together. Which objects and where they are: from the first
+  // views' objects (mesh_first_look, their completed clouds), or from the
+  // first views' clusters, measured points plus the mirrored far side
+  // (mirror_completion.h), without meshing views that are meshed again
+  // with the second look.
   const PerceptionOptions& po = options.perception;
   ClusteredViews look = cluster_views(images, po);
-  struct CutCluster {
-    Eigen::Vector3d lo, hi, mean;  // box and mean of the measured (+ mirrored) points, W
+  struct CutObject {
+    Eigen::Vector3d lo, hi, mean;  // box and mean of its points, W
   };
-  std::vector<CutCluster> cut_clusters;
-  const Eigen::Vector3d up_W = look.plane_found ? Eigen::Vector3d(look.scan.table_plane_W.head<3>())
-                                                : po.table_normal_hint_W.normalized();
-  for (size_t i = 0; !look.done && i < look.kept.size(); ++i) {
-    int seeing = 0, cut = 0;
-    count_views(look, look.kept[i], images.size(), &seeing, &cut);
-    if (!(cut >= 2 && 2 * cut >= seeing)) continue;
-    Eigen::Matrix3Xd P = select(look.object_points, look.kept[i].index);
-    if (po.mirror_complete) {
-      const MirrorCompletion mc = mirror_completion(P, select(look.object_normals, look.kept[i].index),
-                                                    select(look.object_viewpoints, look.kept[i].index), up_W,
-                                                    images, po.mirror);
-      if (mc.applied) {
-        const Eigen::Index n0 = P.cols();
-        P.conservativeResize(3, n0 + mc.points_W.cols());
-        P.rightCols(mc.points_W.cols()) = mc.points_W;
+  std::vector<CutObject> cut_objects;  // in the objects' order (x, then y)
+  SceneScan first_scan;
+  const bool have_first = options.mesh_first_look;
+  if (have_first) {
+    first_scan = mesh_clusters(std::move(look), images, po);
+    for (const PerceivedObject& o : first_scan.objects)
+      if (o.views_cut >= 2 && 2 * o.views_cut >= o.views_seeing)
+        cut_objects.push_back({o.points_W.rowwise().minCoeff(), o.points_W.rowwise().maxCoeff(), o.X_WO.translation()});
+  } else {
+    const Eigen::Vector3d up_W = look.plane_found ? Eigen::Vector3d(look.scan.table_plane_W.head<3>())
+                                                  : po.table_normal_hint_W.normalized();
+    for (size_t i = 0; !look.done && i < look.kept.size(); ++i) {
+      int seeing = 0, cut = 0;
+      count_views(look, look.kept[i], images.size(), &seeing, &cut);
+      if (!(cut >= 2 && 2 * cut >= seeing)) continue;
+      Eigen::Matrix3Xd P = select(look.object_points, look.kept[i].index);
+      if (po.mirror_complete) {
+        const MirrorCompletion mc = mirror_completion(P, select(look.object_normals, look.kept[i].index),
+                                                      select(look.object_viewpoints, look.kept[i].index), up_W,
+                                                      images, po.mirror);
+        if (mc.applied) {
+          const Eigen::Index n0 = P.cols();
+          P.conservativeResize(3, n0 + mc.points_W.cols());
+          P.rightCols(mc.points_W.cols()) = mc.points_W;
+        }
       }
+      cut_objects.push_back({P.rowwise().minCoeff(), P.rowwise().maxCoeff(), P.rowwise().mean()});
     }
-    cut_clusters.push_back({P.rowwise().minCoeff(), P.rowwise().maxCoeff(), P.rowwise().mean()});
+    std::sort(cut_objects.begin(), cut_objects.end(), [](const CutObject& a, const CutObject& b) {
+      return a.mean.x() < b.mean.x() - 1e-9 || (std::abs(a.mean.x() - b.mean.x()) <= 1e-9 && a.mean.y() < b.mean.y());
+    });
   }
-  // In the objects' order (x, then y, as process_views sorts them).
-  std::sort(cut_clusters.begin(), cut_clusters.end(), [](const CutCluster& a, const CutCluster& b) {
-    return a.mean.x() < b.mean.x() - 1e-9 || (std::abs(a.mean.x() - b.mean.x()) <= 1e-9 && a.mean.y() < b.mean.y());
-  });
+  const Eigen::Vector4d table_plane_W = have_first ? first_scan.table_plane_W : look.scan.table_plane_W;
   std::vector<DualQuaternion> more;
   std::string rescanned;
   int cut_seen = 0;
-  for (const CutCluster& o : cut_clusters) {
+  for (const CutObject& o : cut_objects) {
     if (cut_seen >= options.rescan_cut_objects) continue;
     ++cut_seen;
     const Eigen::Vector3d lo = o.lo, hi = o.hi;
-    const double table_z = look.scan.table_plane_W.head<3>().norm() > 0.5 ? -look.scan.table_plane_W[3] : lo.z();
+    const double table_z = table_plane_W.head<3>().norm() > 0.5 ? -table_plane_W[3] : lo.z();
     const Eigen::Vector3d centre(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.5 * (table_z + hi.z()));
     const double sphere_m = 0.5 * (hi - Eigen::Vector3d(lo.x(), lo.y(), table_z)).norm() + options.rescan_margin_m;
     const CameraIntrinsics& in = first.intrinsics;
@@ -626,12 +634,17 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
                   again.radius_m);
     rescanned += buf;
   }
+  // The first views' objects, when there is no second look to mesh with them.
+  const auto first_views_objects = [&]() {
+    return have_first ? std::move(first_scan) : mesh_clusters(std::move(look), images, po);
+  };
   SceneScan scan;
   if (more.empty()) {
-    scan = mesh_clusters(std::move(look), images, po);
+    scan = first_views_objects();
   } else {
-    const double first_process_s = seconds_since(look.t0);
-    const double first_cpu_s = double(std::clock() - look.c0) / CLOCKS_PER_SEC;
+    const double first_process_s = have_first ? first_scan.process_s : seconds_since(look.t0);
+    const double first_cpu_s =
+        have_first ? first_scan.process_cpu_s : double(std::clock() - look.c0) / CLOCKS_PER_SEC;
     const size_t before = images.size();
     const auto t1 = Clock::now();
     RobotState now;
@@ -652,7 +665,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
       scan.process_s += first_process_s;  // both passes are the pipeline's time
       scan.process_cpu_s += first_cpu_s;
     } else {
-      scan = mesh_clusters(std::move(look), images, po);  // no second view: the first look's clusters
+      scan = first_views_objects();  // no second view was reachable
     }
   }
   scan.render_s = render_s;

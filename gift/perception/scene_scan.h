@@ -238,11 +238,20 @@ struct ScanOptions {
   // elevations, aimed at the object's middle, from the distance at which its
   // bounding sphere (+ rescan_margin_m) fits the narrower field of view;
   // then all views are processed together (process_s counts both passes).
-  // The first pass only clusters (steps 1-5 of process_views; the box of an
-  // object is its measured points plus the mirrored far side): it is meshed
-  // only when no object is looked at again.
   // At most this many objects (0 = off).
   int rescan_cut_objects = 2;
+  // How the second look is decided. true: from the objects of the first
+  // views, meshed (the box of an object: its cloud completed with the mesh,
+  // PerceptionOptions::complete_cloud); those meshes are thrown away when
+  // there is a second look. false: from the first views' clusters only
+  // (steps 1-5 of process_views; the box: measured points plus the mirrored
+  // far side), the first views meshed only when there is no second look.
+  // Measured (session 7, camera trials): false cuts a trial's scan CPU by
+  // ~2.7 s (process CPU 10.3 -> 7.6 s, D4 button_boxes_01 s4) but aims the
+  // second look slightly elsewhere: in the 80-trial paper sweep 8 verdicts
+  // changed (6 to failure, 2 to success; D4 19 -> 17 of 20), so the default
+  // keeps the first views' meshes until that is understood.
+  bool mesh_first_look = true;
   double rescan_margin_m = 0.02;
   bool keep_views = false;              // return the captured images in SceneScan::views
 };

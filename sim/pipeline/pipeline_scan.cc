@@ -26,11 +26,12 @@ gift::SceneObjects camera_scan(TrialWorld& world, const PipelineScanOptions& cam
   try {
     gift::ScanOptions options;
     options.kinematics = camera.kinematics;
+    options.mesh_first_look = camera.mesh_first_look;
     // The cloud is replaced by mesh samples below: the perception's completed
-    // cloud (measured points + unseen mesh vertices) would be thrown away. (Its
-    // cost is small, a k-d tree query per mesh vertex; since scan_scene decides
-    // its second look from the clusters, nothing else reads it.)
-    if (camera.cloud_spacing_m > 0.0) options.perception.complete_cloud = false;
+    // cloud (measured points + unseen mesh vertices) is then only read by
+    // scan_scene's choice of a second look from meshed first views; without
+    // those it is not made. (Its cost is small: a k-d tree query per mesh vertex.)
+    if (camera.cloud_spacing_m > 0.0 && !camera.mesh_first_look) options.perception.complete_cloud = false;
     if (const std::optional<Eigen::Vector3d>& look_at_W = camera.look_at_W) {
       // The views and the workspace crop box move together: the box stays the
       // table area around what the camera looks at.

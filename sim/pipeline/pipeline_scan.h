@@ -43,6 +43,9 @@ struct PipelineScanOptions {
   double cloud_spacing_m = 0.0015;
   int cloud_min_points = 3000;
   std::uint64_t cloud_seed = 1;  // same seed, same cloud
+  // gift::ScanOptions::mesh_first_look (false: the second look decided from
+  // clusters, less CPU, slightly different scans; true: as before).
+  bool mesh_first_look = true;
 };
 gift::SceneObjects scan_for_pipeline(TrialWorld& world, const std::string& perception,
                                      const std::string& objects_dir, const PipelineScanOptions& camera = {});

@@ -158,6 +158,18 @@ TEST(ReconstructFromRenders, ATallBottleCutByTheImageIsLookedAtAgainWhole) {
     const double height_once = once.mesh_O.V.col(2).maxCoeff() - once.mesh_O.V.col(2).minCoeff();
     EXPECT_LT(height_once, height - 0.01);
   }
+  // Deciding the second look from the first views' clusters (no meshes of
+  // the first views) finds the same cut object and brings it back whole too.
+  sim::ObjectReconstructionOptions from_clusters = options;
+  from_clusters.scan.mesh_first_look = false;
+  const sim::ObjectReconstruction c = sim::reconstruct_from_renders(*wine, from_clusters);
+  ASSERT_TRUE(c.ok()) << (c.scan.warnings.empty() ? "" : c.scan.warnings.back());
+  int again = 0;
+  for (const std::string& w : c.scan.warnings) again += w.find("looked at again") != std::string::npos;
+  EXPECT_EQ(again, 1);
+  EXPECT_EQ(c.scan.views_used, r.scan.views_used);
+  EXPECT_NEAR(c.mesh_O.V.col(2).maxCoeff() - c.mesh_O.V.col(2).minCoeff(), true_height, 0.01);
+  EXPECT_LT(gift::symmetric_surface_distances(c.mesh_O, wine->mesh, 3000).mean(), 0.002);
 }
 
 }  // namespace
