@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 
 #include "gift/core/error.h"
@@ -24,6 +25,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double process_cpu_s() { return double(std::clock()) / CLOCKS_PER_SEC; }  // all threads
 
 // A per-pose field of segments [first, last) of the skill (poses, contact
 // forces), from `from_index` of the first; empty when a segment's field does
@@ -165,28 +167,41 @@ std::vector<ObjectMatch> match_objects(const Skill& skill, const SceneObjects& s
     const TriangleMesh& mesh = scan.objects[i].mesh_W;
     try {
       const auto t0 = Clock::now();
+      const double c0 = process_cpu_s();
       LaplaceBasis dst = compute_laplace_basis(mesh, k, options.eigen);
-      const double basis_s = since(t0);
+      const double basis_s = since(t0), basis_cpu_s = process_cpu_s() - c0;
+      const bool aligned = match_options.init == "aligned";
+      // The aligned init replaces the descriptor map's point map: only the fit
+      // at k0 (the paper's score R(C_fit)) is needed from the descriptor
+      // pipeline, not its ZoomOut to k_final (~1/3 of the map stage's CPU;
+      // R(C_fit) is taken before ZoomOut, so it is the same number).
+      MapPipelineOptions fit_options = options;
+      if (aligned) fit_options.k_final = options.k0;
       MapPipelineResult r =
-          estimate_map_from_bases(skill.basis.truncated(k), std::move(dst), options, &skill.mesh_W, &mesh);
+          estimate_map_from_bases(skill.basis.truncated(k), std::move(dst), fit_options, &skill.mesh_W, &mesh);
       m.score = r.score;
       m.dst_to_src = std::move(r.dst_to_src);
-      if (match_options.init == "aligned") {
+      m.timings = r.timings;
+      m.timings.basis_s = basis_s;
+      m.timings.basis_cpu_s = basis_cpu_s;
+      m.timings.total_s += basis_s;
+      m.timings.total_cpu_s += basis_cpu_s;
+      if (aligned) {
         AlignedMapOptions ao = match_options.aligned;
         ao.zoomout.k_final = options.k_final;
         const auto ta = Clock::now();
+        const double ca = process_cpu_s();
         AlignedMapResult a = aligned_point_map(skill.mesh_W, r.src_basis, mesh, r.dst_basis, ao);
         m.dst_to_src = std::move(a.dst_to_src);
         m.chamfer_m = a.chamfer_m[size_t(a.chosen)];
         // R(C) of the aligned map's own functional map at k0.
         m.aligned_score = selection_score(
             functional_map_from_point_map(m.dst_to_src, r.src_basis, r.dst_basis, options.k0, options.k0), options.score);
-        m.timings.zoomout_s += since(ta);
-        m.timings.total_s += since(ta);
+        m.aligned_s = since(ta);
+        m.aligned_cpu_s = process_cpu_s() - ca;
+        m.timings.total_s += m.aligned_s;
+        m.timings.total_cpu_s += m.aligned_cpu_s;
       }
-      m.timings = r.timings;
-      m.timings.basis_s = basis_s;
-      m.timings.total_s += basis_s;
     } catch (const InputError& e) {
       m.error = e.what();
       m.score = -std::numeric_limits<double>::infinity();
@@ -194,6 +209,29 @@ std::vector<ObjectMatch> match_objects(const Skill& skill, const SceneObjects& s
     out.push_back(std::move(m));
   }
   return out;
+}
+
+double selection_key(const ObjectMatch& m, const std::string& rule) {
+  if (rule == "aligned_score") return m.aligned_score;
+  if (rule == "chamfer") return -m.chamfer_m;
+  if (rule == "score") return m.score;
+  throw InputError("selection '" + rule + "'", "is not score, aligned_score or chamfer");
+}
+
+int select_match(const std::vector<ObjectMatch>& matches, const std::string& rule) {
+  selection_key(ObjectMatch{}, rule);  // an unknown rule throws even with no match
+  int best = -1;
+  for (size_t i = 0; i < matches.size(); ++i) {
+    const ObjectMatch& m = matches[i];
+    if (!m.error.empty()) continue;
+    const double k = selection_key(m, rule);
+    if (std::isnan(k)) continue;
+    // Ties: the lower scan index (the scan's order is deterministic: by x, then y).
+    if (best < 0 || k > selection_key(matches[size_t(best)], rule) ||
+        (k == selection_key(matches[size_t(best)], rule) && m.object < matches[size_t(best)].object))
+      best = int(i);
+  }
+  return best;
 }
 
 ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneObjects& scan,
@@ -215,18 +253,11 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   out.matches = match_objects(skill, scan, o.match);
   out.stage_s.push_back({"map", since(t0)});
   t0 = Clock::now();
-  const auto key = [&](const ObjectMatch& m) {
-    if (o.select == "aligned_score") return m.aligned_score;
-    if (o.select == "chamfer") return -m.chamfer_m;
-    return m.score;
-  };
-  if (o.select != "score" && o.select != "aligned_score" && o.select != "chamfer")
-    throw InputError("selection '" + o.select + "'", "is not score, aligned_score or chamfer");
+  selection_key(ObjectMatch{}, o.select);  // an unknown rule is named first
   if (o.select != "score" && o.match.init != "aligned")
     throw InputError("selection '" + o.select + "'", "needs the aligned map init");
-  for (const ObjectMatch& m : out.matches)
-    if (m.error.empty() && (out.selected < 0 || key(m) > key(out.matches[size_t(out.selected)])))
-      out.selected = m.object;
+  const int chosen = select_match(out.matches, o.select);
+  out.selected = chosen < 0 ? -1 : out.matches[size_t(chosen)].object;
   if (out.selected < 0) return fail("map", Status::Error(StatusCode::kInvalidArgument, "no scanned object could be mapped"));
   for (ObjectMatch& m : out.matches)
     if (m.object != out.selected) m.dst_to_src.clear();

@@ -149,7 +149,8 @@ struct ObjectMatch {
   int object = -1;                  // index in the scan
   double score = 0.0;               // R(C) at k0
   std::vector<int> dst_to_src;      // object vertex -> demo vertex
-  MapTimings timings;
+  MapTimings timings;               // the descriptor fit's stages; total_s / total_cpu_s include aligned_s
+  double aligned_s = 0.0, aligned_cpu_s = 0.0;  // "aligned": wall / process CPU s of the aligned map (ZoomOut to k_final)
   std::string error;                // non-empty: no map (e.g. mesh too small)
   double chamfer_m = 0.0;           // "aligned": chamfer of the chosen initial alignment
   double aligned_score = 0.0;       // "aligned": R(C) of the aligned point map's functional map at k0
@@ -176,6 +177,25 @@ struct ImitationOutcome {
 // Throws InputError for an unknown init.
 std::vector<ObjectMatch> match_objects(const Skill& skill, const SceneObjects& scan,
                                        const MatchOptions& options = {});
+
+// The selection (ImitationOptions::select): the key of a match under a rule,
+// higher is better ("aligned_score" -> aligned_score, "score" -> score,
+// "chamfer" -> -chamfer_m); throws InputError naming an unknown rule.
+double selection_key(const ObjectMatch& match, const std::string& rule);
+// The index into `matches` of the selected one: the highest key among the
+// matches without an error (NaN keys skipped; a tie goes to the lower
+// ObjectMatch::object, so the order of `matches` does not matter); -1 when
+// none is left. Measured on 80 camera trials (5 per test object of
+// D1-D4, the records' matches; session 7): aligned_score picks the test
+// object in D1 19/20, D2 19/20, D3 20/20, D4 19/20; score 13, 7, 0, 16 of
+// 20; chamfer 17, 19, 13, 17 of 20; no weighted sum of aligned_score with
+// score or with chamfer / object size did better. Two of the three misses
+// are perception's (a marker the scan did not find; a button box
+// reconstructed with a corner cut off, chamfer 5.5 mm against its usual
+// 2.4); the third is a block whose aligned map came out less diagonal than
+// in its other 4 trials (R -0.75 against -0.50) although its initial
+// alignment was the best of the scene (chamfer 1.98 mm).
+int select_match(const std::vector<ObjectMatch>& matches, const std::string& rule);
 
 ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneObjects& scan,
                          const ImitationOptions& options = {});

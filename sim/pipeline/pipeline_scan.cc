@@ -26,6 +26,12 @@ gift::SceneObjects camera_scan(TrialWorld& world, const PipelineScanOptions& cam
   try {
     gift::ScanOptions options;
     options.kinematics = camera.kinematics;
+    options.mesh_first_look = camera.mesh_first_look;
+    // The cloud is replaced by mesh samples below: the perception's completed
+    // cloud (measured points + unseen mesh vertices) is then only read by
+    // scan_scene's choice of a second look from meshed first views; without
+    // those it is not made. (Its cost is small: a k-d tree query per mesh vertex.)
+    if (camera.cloud_spacing_m > 0.0 && !camera.mesh_first_look) options.perception.complete_cloud = false;
     if (const std::optional<Eigen::Vector3d>& look_at_W = camera.look_at_W) {
       // The views and the workspace crop box move together: the box stays the
       // table area around what the camera looks at.
@@ -46,6 +52,8 @@ gift::SceneObjects camera_scan(TrialWorld& world, const PipelineScanOptions& cam
   out.table_plane_W = scan.table_plane_W;
   if (scan.table_plane_W.head<3>().norm() == 0.0) out.table_plane_W = Eigen::Vector4d(0, 0, 1, 0);
   out.warnings = scan.warnings;
+  out.timing_s = {{"render", scan.render_s}, {"process", scan.process_s}, {"process_cpu", scan.process_cpu_s}};
+  out.timing_s.insert(out.timing_s.end(), scan.step_s.begin(), scan.step_s.end());
   if (!released.ok()) out.warnings.push_back("scan: releasing the objects failed: " + released.message());
   for (gift::PerceivedObject& p : scan.objects) {
     gift::SceneObject o;

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -29,6 +30,8 @@ namespace sim {
 namespace fs = std::filesystem;
 using nlohmann::json;
 namespace {
+
+double process_cpu_s() { return double(std::clock()) / CLOCKS_PER_SEC; }  // all threads
 
 double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -170,6 +173,7 @@ json run_trial(const TrialPlan& t, const std::string& skill_path, const std::str
                const std::string& artifacts_dir) {
   json r = {{"scenario", t.scenario}, {"skill", t.skill}, {"object", t.object}, {"seed", t.seed}};
   const double t0 = now_s();
+  const double c0 = process_cpu_s();
   try {
     ImitationRequest req;
     req.skill_path = skill_path;
@@ -203,11 +207,31 @@ json run_trial(const TrialPlan& t, const std::string& skill_path, const std::str
     json matches = json::array();
     for (const json& m : res.details.value("matches", json::array())) {
       json s = {{"placed", m.value("placed", "")}};
-      for (const char* k : {"score", "aligned_score", "chamfer_m", "error"})
+      for (const char* k : {"score", "aligned_score", "chamfer_m", "size_m", "error"})
         if (m.contains(k)) s[k] = m[k];
       matches.push_back(s);
     }
     r["matches"] = matches;
+    // Where the trial's time went, apart from the deterministic keys:
+    // process CPU s (all threads; with --jobs > 1 each trial is its own
+    // process) of the scan, the maps (every scanned object), the rest of the
+    // imitation (grasp, plan, execute) and the whole trial; the scan's own
+    // times. Load-independent where wall times are not.
+    {
+      const json p = res.details.value("profile", json::object());
+      double map_cpu = 0.0;
+      json map_parts = json::object();
+      for (const json& m : p.value("map_cpu_s", json::array()))
+        for (const auto& [k, v] : m.items()) {
+          if (k == "total") map_cpu += v.get<double>();
+          else map_parts[k] = map_parts.value(k, 0.0) + v.get<double>();
+        }
+      const double imitate_cpu = p.value("imitate_cpu_s", 0.0);
+      r["profile"] = {{"cpu_s", {{"scan", p.value("scan_cpu_s", 0.0)}, {"map", map_cpu},
+                                 {"after_map", std::max(0.0, imitate_cpu - map_cpu)}, {"map_parts", map_parts},
+                                 {"trial", process_cpu_s() - c0}}},
+                      {"scan_s", p.value("scan_s", json::object())}};
+    }
     const double wall = now_s() - t0;
     if (wall > req.scenario.budgets.total_s && res.verdict.success) {
       r["success"] = false;
@@ -437,6 +461,64 @@ json run_sweep(const RunOptions& o) {
     out << summary.dump(2) << '\n';
   }
   return summary;
+}
+
+namespace {
+double median_of(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+}  // namespace
+
+std::string trial_profile_markdown(const std::vector<json>& records, int cores) {
+  if (cores < 1) throw gift::InputError("cores", "must be >= 1");
+  std::map<std::string, json> unique;
+  for (const json& r : records) unique[key_of(r)] = r;
+  std::map<std::string, std::vector<const json*>> by_skill;
+  for (const auto& kv : unique) by_skill[kv.second.value("skill", "?")].push_back(&kv.second);
+  std::ostringstream m;
+  m << "| skill | trials | wall s | CPU s: trial | scan | map | after map | with cpu_s | CPU s sum | "
+       "stage wall s: scan | map | plan | execute |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  char buf[400];
+  double total_cpu = 0.0;
+  int total = 0, with_cpu = 0;
+  for (const auto& [skill, rs] : by_skill) {
+    std::vector<double> wall, trial, scan, map, after, st_scan, st_map, st_plan, st_exec;
+    double sum = 0.0;
+    for (const json* r : rs) {
+      wall.push_back(r->value("wall_s", 0.0));
+      const json st = r->value("stage_s", json::object());
+      const auto stage = [&](const char* k, std::vector<double>& v) {
+        if (st.contains(k) && st[k].is_number()) v.push_back(st[k].get<double>());
+      };
+      stage("scan", st_scan), stage("map", st_map), stage("plan", st_plan), stage("execute", st_exec);
+      // profile.cpu_s (older records of this session: cpu_s at the top)
+      const json c = r->contains("profile") ? (*r)["profile"].value("cpu_s", json::object())
+                                             : r->value("cpu_s", json::object());
+      if (!c.contains("trial")) continue;
+      trial.push_back(c.value("trial", 0.0));
+      scan.push_back(c.value("scan", 0.0));
+      map.push_back(c.value("map", 0.0));
+      after.push_back(c.value("after_map", 0.0));
+      sum += c.value("trial", 0.0);
+    }
+    total += int(rs.size());
+    with_cpu += int(trial.size());
+    total_cpu += sum;
+    std::snprintf(buf, sizeof buf, "| %s | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %zu | %.0f | %.1f | %.1f | %.1f | %.1f |\n",
+                  skill.c_str(), rs.size(), median_of(wall), median_of(trial), median_of(scan), median_of(map),
+                  median_of(after), trial.size(), sum, median_of(st_scan), median_of(st_map), median_of(st_plan),
+                  median_of(st_exec));
+    m << buf;
+  }
+  std::snprintf(buf, sizeof buf,
+                "\n%d trials, %d with cpu_s: %.0f CPU s in all, %.1f min of wall on %d quiet cores with --jobs %d "
+                "(the skill recordings before the trials not included)\n",
+                total, with_cpu, total_cpu, total_cpu / cores / 60.0, cores, cores);
+  m << buf;
+  return m.str();
 }
 
 namespace {
