@@ -257,7 +257,13 @@ std::string ensure_skill(const std::string& scenario_path, const std::string& ou
   const fs::path dir = fs::path(out_dir) / "skills";
   fs::create_directories(dir);
   const std::string path = (dir / (fs::path(scenario_path).stem().string() + ".skill.json")).string();
-  if (fs::exists(path)) return path;
+  if (fs::exists(path)) {
+    // --resume (and a re-run into the same --out) must use the skill the
+    // recorded trials used; say so, a changed scenario's demo is not re-recorded.
+    std::fprintf(stderr, "note: using the skill recorded earlier, %s (delete it to record the demonstration again)\n",
+                 path.c_str());
+    return path;
+  }
   DemoRecordRequest req;
   req.scenario = scenario_path;
   req.objects_dir = objects_dir;
