@@ -187,6 +187,14 @@ void finish_scan(ClusteredViews& c) {
   c.scan.process_cpu_s = double(std::clock() - c.c0) / CLOCKS_PER_SEC;
 }
 
+// Deterministic object order: by position, x then y (ties within 1e-9 m).
+bool before_in_scan_order(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return a.x() < b.x() - 1e-9 || (std::abs(a.x() - b.x()) <= 1e-9 && a.y() < b.y());
+}
+
+// Cut by the image border in most of the views that see it: worth a second look.
+bool mostly_cut(int views_cut, int views_seeing) { return views_cut >= 2 && 2 * views_cut >= views_seeing; }
+
 // Image border: seen in a view = >= 2 % of the cluster's points (and >= 10);
 // cut in that view = >= 3 of its points on the border band.
 void count_views(const ClusteredViews& c, const Cluster& cluster, size_t views, int* seeing, int* cut) {
@@ -425,8 +433,7 @@ SceneScan mesh_clusters(ClusteredViews in, const std::vector<DepthImage>& views,
   }
   // Deterministic order: by the pose origin, x then y.
   std::sort(scan.objects.begin(), scan.objects.end(), [](const PerceivedObject& a, const PerceivedObject& b) {
-    const Eigen::Vector3d pa = a.X_WO.translation(), pb = b.X_WO.translation();
-    return pa.x() < pb.x() - 1e-9 || (std::abs(pa.x() - pb.x()) <= 1e-9 && pa.y() < pb.y());
+    return before_in_scan_order(a.X_WO.translation(), b.X_WO.translation());
   });
   for (size_t i = 0; i < scan.objects.size(); ++i) {
     scan.objects[i].label = "object_" + std::to_string(i);
@@ -584,7 +591,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   if (have_first) {
     first_scan = mesh_clusters(std::move(look), images, po);
     for (const PerceivedObject& o : first_scan.objects)
-      if (o.views_cut >= 2 && 2 * o.views_cut >= o.views_seeing)
+      if (mostly_cut(o.views_cut, o.views_seeing))
         cut_objects.push_back({o.points_W.rowwise().minCoeff(), o.points_W.rowwise().maxCoeff(), o.X_WO.translation()});
   } else {
     const Eigen::Vector3d up_W = look.plane_found ? Eigen::Vector3d(look.scan.table_plane_W.head<3>())
@@ -592,7 +599,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
     for (size_t i = 0; !look.done && i < look.kept.size(); ++i) {
       int seeing = 0, cut = 0;
       count_views(look, look.kept[i], images.size(), &seeing, &cut);
-      if (!(cut >= 2 && 2 * cut >= seeing)) continue;
+      if (!mostly_cut(cut, seeing)) continue;
       Eigen::Matrix3Xd P = select(look.object_points, look.kept[i].index);
       if (po.mirror_complete) {
         const MirrorCompletion mc = mirror_completion(P, select(look.object_normals, look.kept[i].index),
@@ -606,9 +613,8 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
       }
       cut_objects.push_back({P.rowwise().minCoeff(), P.rowwise().maxCoeff(), P.rowwise().mean()});
     }
-    std::sort(cut_objects.begin(), cut_objects.end(), [](const CutObject& a, const CutObject& b) {
-      return a.mean.x() < b.mean.x() - 1e-9 || (std::abs(a.mean.x() - b.mean.x()) <= 1e-9 && a.mean.y() < b.mean.y());
-    });
+    std::sort(cut_objects.begin(), cut_objects.end(),
+              [](const CutObject& a, const CutObject& b) { return before_in_scan_order(a.mean, b.mean); });
   }
   const Eigen::Vector4d table_plane_W = have_first ? first_scan.table_plane_W : look.scan.table_plane_W;
   std::vector<DualQuaternion> more;
