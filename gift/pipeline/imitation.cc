@@ -221,15 +221,14 @@ double selection_key(const ObjectMatch& m, const std::string& rule) {
 int select_match(const std::vector<ObjectMatch>& matches, const std::string& rule) {
   selection_key(ObjectMatch{}, rule);  // an unknown rule throws even with no match
   int best = -1;
+  double best_key = 0.0;
   for (size_t i = 0; i < matches.size(); ++i) {
     const ObjectMatch& m = matches[i];
     if (!m.error.empty()) continue;
     const double k = selection_key(m, rule);
     if (std::isnan(k)) continue;
     // Ties: the lower scan index (the scan's order is deterministic: by x, then y).
-    if (best < 0 || k > selection_key(matches[size_t(best)], rule) ||
-        (k == selection_key(matches[size_t(best)], rule) && m.object < matches[size_t(best)].object))
-      best = int(i);
+    if (best < 0 || k > best_key || (k == best_key && m.object < matches[size_t(best)].object)) best = int(i), best_key = k;
   }
   return best;
 }
