@@ -15,9 +15,17 @@ option(GIFT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 # Executables land in <build>/bin (the `gift` command is <build>/bin/gift).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# UndefinedBehaviorSanitizer checks left out of a GIFT_SANITIZE build (a
+# comma-separated -fno-sanitize= list; empty = all of -fsanitize=undefined).
+# scripts/test.sh leaves out the six whose instrumentation costs most to compile
+# (see there).
+set(GIFT_UBSAN_EXCLUDE "" CACHE STRING "UBSan checks not instrumented (e.g. vptr,alignment)")
 if(GIFT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
+  if(GIFT_UBSAN_EXCLUDE)
+    add_compile_options(-fno-sanitize=${GIFT_UBSAN_EXCLUDE})
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)

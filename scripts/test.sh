@@ -37,9 +37,16 @@ phase "fast tests under ASan + UBSan"
 # The command files at -O0 (argument glue: a batch compiles in 27 CPU-s against
 # 39; sim/CMakeLists.txt); CGAL's mesh_repair.cc not instrumented (72 CPU-s
 # against 265; what that gives up: gift/CMakeLists.txt, GIFT_SANITIZE_CGAL).
+# UBSan without vptr, alignment, null, pointer-overflow, nonnull-attribute and
+# returns-nonnull-attribute: together they cost ~40 % of a sanitized compile
+# (laplacian_test.cc 25-26 CPU-s against 15-17, zoomout.cc 16-17 against 9-11,
+# 2026-12-15; leaving any one or three out saves little). What stays: integer
+# overflow, shifts, division by zero, bounds, object size, bool/enum loads,
+# unreachable/return; a null dereference still stops under ASan (SEGV report).
 "$root/scripts/setup.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
-  -DGIFT_SANITIZE=ON -DGIFT_ONLY_FAST_TESTS=ON -DGIFT_CLI_COMPILE_OPTIONS=-O0 -DGIFT_SANITIZE_CGAL=OFF \
+  -DGIFT_SANITIZE=ON -DGIFT_UBSAN_EXCLUDE=vptr,alignment,null,pointer-overflow,nonnull-attribute,returns-nonnull-attribute \
+  -DGIFT_ONLY_FAST_TESTS=ON -DGIFT_CLI_COMPILE_OPTIONS=-O0 -DGIFT_SANITIZE_CGAL=OFF \
   -DGIFT_UNITY_CLI_BATCH=13
 phase "sanitizer tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
