@@ -53,6 +53,7 @@ add_library(gift STATIC
   pipeline/planner_grasps.cc
   pipeline/path_feasibility.cc
   pipeline/grasp_depth.cc
+  pipeline/jaw_alignment.cc
   grasp/point_index.cc
   grasp/gripper_model.cc
   grasp/oriented_cloud.cc

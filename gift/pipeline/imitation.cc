@@ -17,6 +17,7 @@
 #include "gift/perception/poisson_mesher.h"
 #include "gift/pipeline/axial_symmetry.h"
 #include "gift/pipeline/grasp_depth.h"
+#include "gift/pipeline/jaw_alignment.h"
 #include "gift/pipeline/path_feasibility.h"
 #include "gift/spectral/eigenbasis.h"
 
@@ -363,12 +364,14 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
       std::vector<GraspCandidateOption> c;
       bool regions = rl.vertices > 0 && rr.vertices > 0;
       DualQuaternion G_f;
+      Eigen::Vector3d n_left = rl.normal_W, n_right = rr.normal_W;  // the finger faces' normals (jaw_alignment.h)
       if (regions) {
         try {
           // The finger regions turned with the RIF (identity when not turned).
           const Eigen::Matrix3d R_turn = Eigen::AngleAxisd(turn_rad, axis_W.normalized()).toRotationMatrix();
           const Eigen::Vector3d cl = R_turn * (rl.centroid_W - centre_W) + centre_W;
           const Eigen::Vector3d cr = R_turn * (rr.centroid_W - centre_W) + centre_W;
+          n_left = R_turn * rl.normal_W, n_right = R_turn * rr.normal_W;
           G_f = grasp_from_finger_regions(cl, cr, skill.X_WG_contact, skill.finger_contacts_W[0],
                                           skill.finger_contacts_W[1], skill.approach_W);
         } catch (const InputError&) {
@@ -378,6 +381,16 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
       for (size_t k = 0; k < p.grasps.size(); ++k) {
         GraspCandidateOption g;
         g.X_WG = nearer_turn(p.grasps[k].X_WG, skill.X_WG_contact);
+        if (regions) {
+          const JawAlignment j = align_jaw_with_faces(g.X_WG, n_left, n_right);
+          g.X_WG = j.X_WG;
+          if (k == 0) {
+            char buf[200];
+            std::snprintf(buf, sizeof buf, "jaw axis (turn %.0f deg): planner grasp 0 %.1f deg off the finger faces' normal, %s",
+                          turn_rad * 180 / M_PI, j.turn_deg, j.applied ? "turned onto it" : ("kept: " + j.note).c_str());
+            out.notes.push_back(buf);
+          }
+        }
         if (regions && o.demo_depth_max_shift_m > 0.0) {
           const GraspDepthShift d = demo_depth_grasp(g.X_WG, G_f, o.demo_depth_max_shift_m);
           g.X_WG = d.X_WG;
