@@ -23,6 +23,13 @@ demo:
 # area (x 0.49-0.61, y -0.14 to -0.06: stroke ends x 0.515 / 0.585, rows
 # y -0.125 .. -0.060; a block lags ~1-1.7 cm behind the hand across a +y
 # step). The demo sponge (100 x 60 mm) stays inside keep_out.
+# Carry: the sponge is lifted to TCP z 0.14 (its bottom ~11 cm above the
+# table) before it is moved to the area: test objects are carried as the
+# sponge was (imitation.cc, task_rebuild object), and at TCP z 0.08 a held
+# block's bottom passed ~5 cm above the table, into the distractors on the
+# way (cups_03 6.6 cm, cans_06 5.5 cm tall: blocks_04 seed 3003 hit cups_03,
+# 61 % wiped, and blocks_03 seed 2 grazed cans_06 at 12 N). Then down to 0.08 above the
+# first stroke and on down as before (the block touches at ~0.03).
 # Press: the hand goes 2 mm below where the sponge touches and then 3.7 mm
 # further, steadily, through the strokes (~0.4 mm/s): a position-tracked hand
 # pressing a rigid block on a rigid table makes the block slip up the pads

@@ -33,6 +33,7 @@ add_library(sim STATIC
   perception/object_reconstruction.cc
   scenario/scenario_spec.cc
   scenario/object_rest.cc
+  scenario/block_foot.cc
   scenario/scene_builder.cc
   scenario/skill_judge.cc
   scenario/runner.cc

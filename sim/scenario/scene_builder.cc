@@ -15,6 +15,7 @@
 #include "gift/objects/box_mesher.h"
 #include "gift/objects/object_category.h"
 #include "gift/objects/object_files.h"
+#include "sim/scenario/block_foot.h"
 #include "sim/scenario/object_rest.h"
 #include "sim/world/mjcf_compose.h"
 
@@ -191,6 +192,7 @@ ObjectXml object_xml(const gift::GeneratedObject& o, const std::string& stl, con
   const std::string contact = " priority=\"1\" solref=\"0.005 1\" solimp=\"0.95 0.99 0.001\"";
   const std::string geom_tag = "<geom name=\"" + o.name + "_geom\"";
   body.insert(body.find(geom_tag) + geom_tag.size(), contact);
+  if (!lying) body.insert(body.rfind("</body>"), block_foot_geom(o, contact));  // block_foot.h: a block's flat bottom
   x.assets = m.asset;
   if (lying) {
     // A lying body of revolution collides as capsules inscribed in its hull
