@@ -360,6 +360,8 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     // 5 cm per rad) when those regions exist; else in the planner's order.
     const Eigen::Vector3d axis_W = obj.X_WO.rotation() * Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d centre_W = obj.X_WO.translation();
+    const double finger_spread_deg = std::max(normal_spread_deg(obj.mesh_W, transferred_of(left), delta),
+                                              normal_spread_deg(obj.mesh_W, transferred_of(right), delta));
     const auto add_candidates = [&, axis_W, centre_W, nearer_turn](const GraspProposals& p, double turn_rad) {
       std::vector<GraspCandidateOption> c;
       bool regions = rl.vertices > 0 && rr.vertices > 0;
@@ -382,12 +384,12 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
         GraspCandidateOption g;
         g.X_WG = nearer_turn(p.grasps[k].X_WG, skill.X_WG_contact);
         if (regions) {
-          const JawAlignment j = align_jaw_with_faces(g.X_WG, n_left, n_right);
+          const JawAlignment j = align_jaw_with_faces(g.X_WG, n_left, n_right, finger_spread_deg);
           g.X_WG = j.X_WG;
           if (k == 0) {
             char buf[200];
-            std::snprintf(buf, sizeof buf, "jaw axis (turn %.0f deg): planner grasp 0 %.1f deg off the finger faces' normal, %s",
-                          turn_rad * 180 / M_PI, j.turn_deg, j.applied ? "turned onto it" : ("kept: " + j.note).c_str());
+            std::snprintf(buf, sizeof buf, "jaw axis (turn %.0f deg): planner grasp 0 %.1f deg off the finger faces' normal (faces' normals spread %.1f deg), %s",
+                          turn_rad * 180 / M_PI, j.turn_deg, finger_spread_deg, j.applied ? "turned onto it" : ("kept: " + j.note).c_str());
             out.notes.push_back(buf);
           }
         }

@@ -21,7 +21,8 @@
 // only when the two faces are parallel (n_left . -n_right >= cos
 // parallel_max_deg: a box's opposite sides, not a wedge) and the turn is
 // small (<= max_turn_deg: a planner's slack, not a different grasp); else
-// X_WG is returned unchanged with `applied` false and the reason in `note`.
+// X_WG is returned unchanged with `applied` false and the reason in `note`;
+// and only on flat faces (normal_spread_deg <= flat_max_deg on both regions).
 // The TCP, hence the contact pair's centre, stays where the planner put it.
 #pragma once
 
@@ -30,12 +31,25 @@
 #include <Eigen/Core>
 
 #include "gift/core/dual_quaternion.h"
+#include "gift/mesh/triangle_mesh.h"
 
 namespace gift {
 
 struct JawAlignOptions {
-  double parallel_max_deg = 5.0;  // deg: the faces' normals antiparallel within this
+  // deg: the faces' normals antiparallel within this. Measured on the
+  // transferred regions: camera-scanned blocks_03/04 5.3-6.2 deg (noise),
+  // the tapered blocks_01 10.5 deg (its sides lean 5 deg each: pads cannot
+  // lie on both).
+  double parallel_max_deg = 8.0;
   double max_turn_deg = 10.0;     // deg: larger corrections are left to the planner's grasp
+  // deg: both finger regions' normal spread (normal_spread_deg) at most this:
+  // flat faces. Curved ones are left alone: pads on a thin cylinder do not
+  // turn it onto them, and on D2's lying markers_05 the turned grasps lost
+  // the arm's joint margin (oracle seed 5 failed: d2_draw --trials 1 4/4 ->
+  // 3/4 with no bound). Measured: blocks 0-2 deg (oracle), 7.5-11 deg
+  // (camera); D3's bottles_05 9.3 deg (a 60 mm body: kept in, ci unchanged);
+  // D2's markers 34-36 deg.
+  double flat_max_deg = 20.0;
 };
 
 struct JawAlignment {
@@ -45,10 +59,19 @@ struct JawAlignment {
   std::string note;        // why not applied, or empty
 };
 
-// n_left_W, n_right_W: the faces' outward normals (any length > 0). Throws
-// InputError when a normal is zero or not finite, or an option is negative
-// or not finite.
+// n_left_W, n_right_W: the faces' outward normals (any length > 0);
+// spread_deg: the larger of the two regions' normal spreads (deg, 0 = flat).
+// Throws InputError when a normal is zero or not finite, the spread is
+// negative or NaN, or an option is negative or not finite.
 JawAlignment align_jaw_with_faces(const DualQuaternion& X_WG, const Eigen::Vector3d& n_left_W,
-                                  const Eigen::Vector3d& n_right_W, const JawAlignOptions& options = {});
+                                  const Eigen::Vector3d& n_right_W, double spread_deg = 0.0,
+                                  const JawAlignOptions& options = {});
+
+// How curved a region is: the f-weighted RMS angle (deg) between the unit
+// vertex normals of the region (vertices with f >= delta) and their
+// weighted mean; 0 on a flat face, ~w/(r sqrt 3) rad on a cylinder of radius
+// r across a region of half-width w. 0 for an empty region. Throws
+// InputError when f has the wrong size.
+double normal_spread_deg(const TriangleMesh& mesh_W, const Eigen::VectorXd& f, double delta);
 
 }  // namespace gift

@@ -3,6 +3,7 @@
 #include "gift/pipeline/jaw_alignment.h"
 
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -93,7 +94,14 @@ TEST(AlignJawWithFaces, KeepsTheGraspOnAWedgeOrAFarTurnAndRejectsBadInput) {
   EXPECT_NEAR(f.turn_deg, 20.0, 1e-6);
   EXPECT_NE(f.note.find("off the faces' normal"), std::string::npos) << f.note;
   // ... unless the bound allows it.
-  EXPECT_TRUE(align_jaw_with_faces(X, far, -far, JawAlignOptions{5.0, 25.0}).applied);
+  EXPECT_TRUE(align_jaw_with_faces(X, far, -far, 0.0, JawAlignOptions{5.0, 25.0}).applied);
+  // Curved faces (a cylinder's sides): kept, whatever the turn.
+  const Eigen::Vector3d near_n = tilted(rng, y, 3.0);
+  const JawAlignOptions opt;
+  EXPECT_TRUE(align_jaw_with_faces(X, near_n, -near_n, opt.flat_max_deg).applied);
+  const JawAlignment curved = align_jaw_with_faces(X, near_n, -near_n, opt.flat_max_deg + 0.1);
+  EXPECT_FALSE(curved.applied);
+  EXPECT_NE(curved.note.find("curved"), std::string::npos) << curved.note;
   // Bad input names what is wrong.
   EXPECT_NE(testing::input_error_message([&] { align_jaw_with_faces(X, Eigen::Vector3d::Zero(), -y); }).find("left face normal"),
             std::string::npos);
@@ -101,7 +109,51 @@ TEST(AlignJawWithFaces, KeepsTheGraspOnAWedgeOrAFarTurnAndRejectsBadInput) {
               align_jaw_with_faces(X, y, Eigen::Vector3d(std::nan(""), 0, 0));
             }).find("right face normal"),
             std::string::npos);
-  EXPECT_NE(testing::input_error_message([&] { align_jaw_with_faces(X, y, -y, JawAlignOptions{-1.0, 10.0}); }).find("options"),
+  EXPECT_NE(testing::input_error_message([&] { align_jaw_with_faces(X, y, -y, 0.0, JawAlignOptions{-1.0, 10.0}); }).find("options"),
+            std::string::npos);
+  EXPECT_NE(testing::input_error_message([&] { align_jaw_with_faces(X, y, -y, std::nan("")); }).find("spread"),
+            std::string::npos);
+}
+
+// A grid on a plane and on a cylinder of radius r (axis along x), f = 1 on
+// |y| <= w (plane) or |arc| <= w (cylinder), 0 elsewhere.
+TriangleMesh grid(int nx, int ny, const std::function<Eigen::Vector3d(double, double)>& at) {
+  TriangleMesh m;
+  m.V.resize(nx * ny, 3);
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) m.V.row(i * ny + j) = at(double(i) / (nx - 1), double(j) / (ny - 1)).transpose();
+  m.F.resize(2 * (nx - 1) * (ny - 1), 3);
+  int f = 0;
+  for (int i = 0; i + 1 < nx; ++i)
+    for (int j = 0; j + 1 < ny; ++j) {
+      const int a = i * ny + j, b = a + ny;
+      m.F.row(f++) << a, b, a + 1;
+      m.F.row(f++) << a + 1, b, b + 1;
+    }
+  return m;
+}
+
+TEST(NormalSpread, ZeroOnAPlaneAndTheArcOverRootThreeOnACylinder) {
+  const double w = 0.01;
+  // Plane z = 0, 4 x 4 cm, any rigid motion: 0.
+  const TriangleMesh plane = grid(21, 21, [](double u, double v) { return Eigen::Vector3d(0.04 * u - 0.02, 0.04 * v - 0.02, 0.0); });
+  Eigen::VectorXd f(plane.num_vertices());
+  for (int i = 0; i < plane.num_vertices(); ++i) f[i] = std::abs(plane.V(i, 1)) <= w ? 1.0 : 0.0;
+  EXPECT_NEAR(normal_spread_deg(plane, f, 0.5), 0.0, 1e-6);
+  // Cylinder of radius r: a region of half-arc w spreads its normals over
+  // +-w/r rad uniformly, RMS w/(r sqrt 3).
+  for (const double r : {0.006, 0.03}) {
+    const TriangleMesh cyl = grid(11, 181, [r](double u, double v) {
+      const double phi = (v - 0.5) * M_PI;  // half a cylinder, facing +z
+      return Eigen::Vector3d(0.04 * u, r * std::sin(phi), r * std::cos(phi));
+    });
+    Eigen::VectorXd g(cyl.num_vertices());
+    for (int i = 0; i < cyl.num_vertices(); ++i) g[i] = std::abs(r * std::asin(cyl.V(i, 1) / r)) <= std::min(w, 0.45 * M_PI * r) ? 1.0 : 0.0;
+    const double half_arc = std::min(w, 0.45 * M_PI * r) / r;
+    EXPECT_NEAR(normal_spread_deg(cyl, g, 0.5), half_arc / std::sqrt(3.0) * 180 / M_PI, 1.5) << "r " << r;
+  }
+  EXPECT_EQ(normal_spread_deg(plane, Eigen::VectorXd::Zero(plane.num_vertices()), 0.5), 0.0);
+  EXPECT_NE(testing::input_error_message([&] { normal_spread_deg(plane, Eigen::VectorXd::Zero(3), 0.5); }).find("region function"),
             std::string::npos);
 }
 
