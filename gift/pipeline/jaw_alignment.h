@@ -2,14 +2,16 @@
 //
 // The grasp planner accepts a jaw axis y_G anywhere inside the friction cones
 // of its two contact points (a point-contact model), and it takes y_G along
-// the contact normals it sampled: on the pillowed sides of a block (the faces
-// bulge, the contacts lie at different heights on the bulge) that left every
-// planner grasp on blocks_03 with its jaw axis 3.8-5.9 deg off the horizontal
-// faces' normals. Flat pads closing on flat faces turn the object until its
-// faces lie on the pads: the block rolled by the same angle about its long
-// axis when lifted (seed 2: 4.8 deg), so the wipe pressed one long edge on
-// the table and swept a strip 2 cm narrower than the block (84 %), the pose
-// the task path was rebuilt for (the block flat in the jaws) never reached.
+// the contact normals it sampled: on blocks_03 (a two-layer sponge, a groove
+// round its sides at 30 % of its height; contacts near the groove's flanks)
+// every planner grasp had its jaw axis 3.8 deg (oracle) to 4.8-5.9 deg
+// (camera) off the horizontal faces' normals. Flat pads closing on flat
+// faces turn the object until its faces lie on the pads: the block rolled
+// by the same angle about its long axis when lifted (seed 2: 4.8 deg), so
+// the wipe pressed one long edge on the table and swept a strip 2 cm
+// narrower than the block (84 %): the pose the task path was rebuilt for
+// (the block flat in the jaws) was never reached. Aligned: seed 2 100 %
+// (camera and oracle), and blocks_03 1002/2002/3002 pass too.
 //
 // align_jaw_with_faces turns X_WG about its TCP by the smallest rotation that
 // takes y_G onto the faces' common normal
