@@ -23,6 +23,13 @@ demo:
 # area (x 0.49-0.61, y -0.14 to -0.06: stroke ends x 0.515 / 0.585, rows
 # y -0.125 .. -0.060; a block lags ~1-1.7 cm behind the hand across a +y
 # step). The demo sponge (100 x 60 mm) stays inside keep_out.
+# Carry: the sponge is lifted to TCP z 0.14 (its bottom ~11 cm above the
+# table) before it is moved to the area: test objects are carried as the
+# sponge was (imitation.cc, task_rebuild object), and at TCP z 0.08 a held
+# block's bottom passed ~5 cm above the table, into the distractors on the
+# way (cups_03 6.6 cm, cans_06 5.5 cm tall: blocks_04 seed 3003 hit cups_03,
+# 61 % wiped, and blocks_03 seed 2 grazed cans_06 at 12 N). Then down to 0.08 above the
+# first stroke and on down as before (the block touches at ~0.03).
 # Press: the hand goes 2 mm below where the sponge touches and then 3.7 mm
 # further, steadily, through the strokes (~0.4 mm/s): a position-tracked hand
 # pressing a rigid block on a rigid table makes the block slip up the pads
@@ -35,19 +42,20 @@ hand_path:
   - {t: 4.0,  pose: "0.45 0.15 0.032  0 0 1 0"}
   - {t: 4.3,  pose: "0.45 0.15 0.032  0 0 1 0", gripper: close}
   - {t: 5.3,  pose: "0.45 0.15 0.032  0 0 1 0"}
-  - {t: 6.5,  pose: "0.45 0.15 0.08   0 0 1 0"}
-  - {t: 8.5,  pose: "0.515 -0.125 0.08  0 0 1 0"}
-  - {t: 9.7, pose: "0.515 -0.125 0.0300 0 0 1 0"}
-  - {t: 11.2, pose: "0.585 -0.125 0.0294 0 0 1 0"}
-  - {t: 11.8, pose: "0.585 -0.109 0.0292 0 0 1 0"}
-  - {t: 13.3, pose: "0.515 -0.109 0.0287 0 0 1 0"}
-  - {t: 13.9, pose: "0.515 -0.092 0.0284 0 0 1 0"}
-  - {t: 15.4, pose: "0.585 -0.092 0.0279 0 0 1 0"}
-  - {t: 16.0, pose: "0.585 -0.076 0.0276 0 0 1 0"}
-  - {t: 17.5, pose: "0.515 -0.076 0.0271 0 0 1 0"}
-  - {t: 18.1, pose: "0.515 -0.060 0.0269 0 0 1 0"}
-  - {t: 19.6, pose: "0.585 -0.060 0.0263 0 0 1 0"}
-  - {t: 20.8, pose: "0.585 -0.060 0.08  0 0 1 0"}
+  - {t: 7.0,  pose: "0.45 0.15 0.14   0 0 1 0"}
+  - {t: 9.2,  pose: "0.515 -0.125 0.14  0 0 1 0"}
+  - {t: 10.4, pose: "0.515 -0.125 0.08  0 0 1 0"}
+  - {t: 11.6, pose: "0.515 -0.125 0.0300 0 0 1 0"}
+  - {t: 13.1, pose: "0.585 -0.125 0.0294 0 0 1 0"}
+  - {t: 13.7, pose: "0.585 -0.109 0.0292 0 0 1 0"}
+  - {t: 15.2, pose: "0.515 -0.109 0.0287 0 0 1 0"}
+  - {t: 15.8, pose: "0.515 -0.092 0.0284 0 0 1 0"}
+  - {t: 17.3, pose: "0.585 -0.092 0.0279 0 0 1 0"}
+  - {t: 17.9, pose: "0.585 -0.076 0.0276 0 0 1 0"}
+  - {t: 19.4, pose: "0.515 -0.076 0.0271 0 0 1 0"}
+  - {t: 20.0, pose: "0.515 -0.060 0.0269 0 0 1 0"}
+  - {t: 21.5, pose: "0.585 -0.060 0.0263 0 0 1 0"}
+  - {t: 22.7, pose: "0.585 -0.060 0.08  0 0 1 0"}
 test_objects: [blocks_01, blocks_03, blocks_04, blocks_06]
 distractors: [cups_03, cans_06]
 placement: {x: [0.36, 0.64], y: [0.02, 0.32], yaw_deg: [-30, 30]}
