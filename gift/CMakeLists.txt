@@ -72,6 +72,7 @@ add_library(gift STATIC
   perception/poisson_mesher.cc
   perception/cluster_mesher.cc
   perception/mirror_completion.cc
+  perception/revolution_completion.cc
   perception/scene_scan.cc
 )
 target_include_directories(gift PUBLIC ${PROJECT_SOURCE_DIR})

@@ -340,19 +340,30 @@ SceneScan mesh_clusters(ClusteredViews in, const std::vector<DepthImage>& views,
   auto worker = [&]() {
     for (size_t i = next++; i < kept.size(); i = next++) {
       Eigen::Matrix3Xd P = select(object_points, kept[i].index), N = select(object_normals, kept[i].index);
+      const auto append = [&P, &N](const Eigen::Matrix3Xd& p, const Eigen::Matrix3Xd& nr) {
+        const Eigen::Index n0 = P.cols();
+        P.conservativeResize(3, n0 + p.cols());
+        N.conservativeResize(3, n0 + p.cols());
+        P.rightCols(p.cols()) = p;
+        N.rightCols(p.cols()) = nr;
+      };
+      bool mirrored = false, revolved = false;
       if (o.mirror_complete) {
         const MirrorCompletion mc =
             mirror_completion(P, N, select(object_viewpoints, kept[i].index), up_W, views, o.mirror);
         mirror_notes[i] = mc.note;
-        if (mc.applied) {
-          const Eigen::Index n0 = P.cols();
-          P.conservativeResize(3, n0 + mc.points_W.cols());
-          N.conservativeResize(3, n0 + mc.points_W.cols());
-          P.rightCols(mc.points_W.cols()) = mc.points_W;
-          N.rightCols(mc.points_W.cols()) = mc.normals_W;
-        }
+        if (mc.applied) append(mc.points_W, mc.normals_W);
+        mirrored = mc.applied;
       }
-      meshes[i] = mesh_cluster(P, N, scan.table_plane_W, mo);
+      if (o.revolution_complete && !mirrored && plane_found) {
+        const RevolutionCompletion rc = revolution_completion(P, N, scan.table_plane_W, views, o.revolution);
+        mirror_notes[i] += (mirror_notes[i].empty() ? "" : "; ") + rc.note;
+        if (rc.applied) append(rc.points_W, rc.normals_W);
+        revolved = rc.applied;
+      }
+      ClusterMeshOptions mo_i = mo;
+      if (revolved) mo_i.close_bottom = false;  // the round is closed: no flat table bottom under it
+      meshes[i] = mesh_cluster(P, N, scan.table_plane_W, mo_i);
     }
   };
   const int threads = std::max(1, std::min<int>(o.threads, int(kept.size())));

@@ -17,7 +17,10 @@
 //      split into several large parts at eps / 2 are split there (objects
 //      touching each other are kept apart where a narrow gap allows);
 //   6. per cluster: the unseen far side mirrored from the seen side
-//      (mirror_completion.h, mirror_complete); points on the table plane under its footprint (its
+//      (mirror_completion.h, mirror_complete), or, for a low elongated
+//      body of revolution lying on the table, its underside reflected about
+//      the fitted axis (revolution_completion.h, revolution_complete: no
+//      table points are then added under it); otherwise points on the table plane under its footprint (its
 //      whole shadow on the table by default, footprint_band_m) are
 //      added (normal pointing down: the data never see the bottom; this
 //      closes the surface the way the paper's Dirichlet boundary does, and
@@ -51,6 +54,7 @@
 #include "gift/core/dual_quaternion.h"
 #include "gift/mesh/triangle_mesh.h"
 #include "gift/perception/mirror_completion.h"
+#include "gift/perception/revolution_completion.h"
 #include "gift/robot/depth_image.h"
 #include "gift/robot/robot_interface.h"
 #include "gift/robot/urdf_kinematics.h"
@@ -164,6 +168,13 @@ struct PerceptionOptions {
   // measured points (a D3 bottle 52 instead of 62 mm deep).
   bool mirror_complete = true;
   MirrorCompletionOptions mirror;
+  // Objects too low for the mirror (a marker, pen or screwdriver lying on
+  // the table): the underside reflected about the planes through the axis
+  // of a body of revolution fitted to the seen round (revolution_completion.h);
+  // when applied, the round is closed and no table points are added under it
+  // (they flattened the bottom into a loaf as wide as the shadow).
+  bool revolution_complete = true;
+  RevolutionCompletionOptions revolution;
   // Octree depth of the Poisson solve: cells of 1.1 x the object's largest
   // extent / 2^depth (~2.6 mm for a 15 cm bottle). 6 against 7: 40 % less
   // CPU (Poisson and remeshing a 4x smaller surface), the same chamfer on
