@@ -159,16 +159,16 @@ RevolutionCompletion revolution_completion(const Eigen::Matrix3Xd& points_W, con
                    1e3 * width, o.min_elongation);
     return out;
   }
-  // 2. Circle per slice.
+  // 2. Slices; a circle per slice (algebraic + geometric fit) starts the
+  // joint fit below.
   const double s0 = s.minCoeff();
   const int n_slices = std::max(1, int(std::ceil(length / o.slice_m)));
   std::vector<std::vector<Eigen::Index>> slice(static_cast<size_t>(n_slices));
   for (Eigen::Index i = 0; i < n; ++i)
     slice[size_t(std::min(n_slices - 1, int((s(i) - s0) / o.slice_m)))].push_back(i);
   std::vector<double> cs, ct, ch, cw, radii;
-  int fitted_points = 0, accepted_points = 0;
-  std::vector<const std::vector<Eigen::Index>*> members;  // the accepted slices' points
-  int why[5] = {0, 0, 0, 0, 0};  // rejected slices: no fit, radius, RMS, arc, through the table
+  std::vector<const std::vector<Eigen::Index>*> members;  // the fitted slices' points
+  int fitted_points = 0;
   for (const auto& idx : slice) {
     if (int(idx.size()) < o.min_slice_points) continue;
     ++out.slices_fitted;
@@ -182,99 +182,128 @@ RevolutionCompletion revolution_completion(const Eigen::Matrix3Xd& points_W, con
     smean /= double(idx.size());
     Eigen::Vector2d c;
     double r = 0, rms = 0;
-    if (!fit_circle_2d(P, &c, &r, &rms)) {
-      ++why[0];
-      continue;
-    }
-    if (r < o.min_radius_m || r > o.max_radius_m) {
-      ++why[1];
-      continue;
-    }
-    if (rms > std::max(o.max_rms_m, o.max_rms_fraction * r)) {
-      ++why[2];
-      continue;
-    }
-    if (2 * M_PI - largest_gap(P, c) < o.min_arc_deg * M_PI / 180.0) {
-      ++why[3];
-      continue;
-    }
-    if (c.y() - r < -o.table_tolerance_m) {
-      ++why[4];
-      continue;
-    }
+    if (!fit_circle_2d(P, &c, &r, &rms) || r < o.min_radius_m || r > o.max_radius_m) continue;
     cs.push_back(smean);
     ct.push_back(c.x());
     ch.push_back(c.y());
     cw.push_back(double(idx.size()));
     radii.push_back(r);
     members.push_back(&idx);
-    accepted_points += int(idx.size());
   }
-  out.slices_accepted = int(cs.size());
-  if (out.slices_accepted < o.min_accepted_slices || accepted_points < o.min_accepted_fraction * fitted_points) {
-    out.note = "revolution completion: not applied, " + std::to_string(out.slices_accepted) + " of " +
-               std::to_string(out.slices_fitted) + " slices fit a circle (" + std::to_string(accepted_points) +
-               " of " + std::to_string(fitted_points) + " points; rejected: " + std::to_string(why[0]) + " no fit, " +
-               std::to_string(why[1]) + " radius, " + std::to_string(why[2]) + " residual, " + std::to_string(why[3]) +
-               " arc, " + std::to_string(why[4]) + " through the table)";
+  if (int(cs.size()) < o.min_accepted_slices) {
+    out.note = "revolution completion: not applied, " + std::to_string(cs.size()) + " of " +
+               std::to_string(out.slices_fitted) + " slices fit a circle at all";
     return out;
   }
-  // 3. The axis: straight lines through the accepted centres, refitted
-  // once without the centres far from the first fit.
-  Eigen::Vector2d lt = fit_line(cs, ct, cw), lh = fit_line(cs, ch, cw);
-  {
-    std::vector<double> s2, t2, h2, w2, r2;
-    std::vector<const std::vector<Eigen::Index>*> m2;
-    for (size_t k = 0; k < cs.size(); ++k) {
-      const double dt = ct[k] - (lt(0) + lt(1) * cs[k]), dh = ch[k] - (lh(0) + lh(1) * cs[k]);
-      if (std::hypot(dt, dh) <= o.max_axis_residual_m)
-        s2.push_back(cs[k]), t2.push_back(ct[k]), h2.push_back(ch[k]), w2.push_back(cw[k]), r2.push_back(radii[k]),
-            m2.push_back(members[k]);
-    }
-    radii = r2;
-    members = m2;
-    if (int(s2.size()) < o.min_accepted_slices) {
-      out.note = "revolution completion: not applied, the slices' circle centres are not on a line (" +
-                 std::to_string(s2.size()) + " of " + std::to_string(cs.size()) + " within " +
-                 fmt("%.1f mm)", 1e3 * o.max_axis_residual_m);
-      return out;
-    }
-    lt = fit_line(s2, t2, w2);
-    lh = fit_line(s2, h2, w2);
-  }
-  // Joint refinement: one straight axis shared by the accepted slices, a
+  // 3. The axis: straight lines t_c(s), h_c(s) through the slices' centres
+  // (weighted by their points), then the joint fit: one straight axis, a
   // radius per slice, Gauss-Newton on every point's geometric residual
-  // |(t, h) - axis(s)| - r_k (a 140 deg arc fits its own centre loosely;
-  // the shared axis is held by all slices together).
-  {
-    const double s_ref = 0.5 * (s.minCoeff() + s.maxCoeff());
-    const int K = int(members.size());
-    Eigen::VectorXd x(4 + K);  // t_c = x0 + x1 (s - s_ref), h_c = x2 + x3 (s - s_ref), r_k
-    x << lt(0) + lt(1) * s_ref, lt(1), lh(0) + lh(1) * s_ref, lh(1), Eigen::Map<const Eigen::VectorXd>(radii.data(), K);
-    for (int it = 0; it < 15; ++it) {
+  // |(t, h) - axis(s)| - r_k, and the body resting on the table: the
+  // lowest slice's circle touches it (h_c - r = 0 there, a heavily
+  // weighted residual). A 140 deg arc of noisy points fits its own circle
+  // loosely (a fluted 15 mm handle: r 4.7-6.0, its bottom 5 mm above the
+  // table); the shared axis and the table hold it.
+  const double s_ref = 0.5 * (s.minCoeff() + s.maxCoeff());
+  const Eigen::Vector2d lt0 = fit_line(cs, ct, cw), lh0 = fit_line(cs, ch, cw);
+  const auto joint_fit = [&](const std::vector<const std::vector<Eigen::Index>*>& mem, Eigen::VectorXd x) {
+    const int K = int(mem.size());
+    for (int it = 0; it < 20; ++it) {
       Eigen::MatrixXd JtJ = Eigen::MatrixXd::Zero(4 + K, 4 + K);
       Eigen::VectorXd Jtr = Eigen::VectorXd::Zero(4 + K);
-      for (int k = 0; k < K; ++k)
-        for (const Eigen::Index i : *members[size_t(k)]) {
+      Eigen::VectorXd j(4 + K);
+      int lowest = 0;
+      double lowest_bottom = std::numeric_limits<double>::infinity(), lowest_ds = 0.0;
+      for (int k = 0; k < K; ++k) {
+        double sk = 0;
+        for (const Eigen::Index i : *mem[size_t(k)]) sk += s(i);
+        const double ds_k = sk / double(mem[size_t(k)]->size()) - s_ref;
+        const double bottom = x(2) + x(3) * ds_k - x(4 + k);
+        if (bottom < lowest_bottom) lowest_bottom = bottom, lowest = k, lowest_ds = ds_k;
+        for (const Eigen::Index i : *mem[size_t(k)]) {
           const double ds = s(i) - s_ref;
           const double dt = t(i) - (x(0) + x(1) * ds), dh = h(i) - (x(2) + x(3) * ds);
           const double len = std::max(std::hypot(dt, dh), 1e-12);
-          Eigen::VectorXd j = Eigen::VectorXd::Zero(4 + K);
+          j.setZero();
           j(0) = -dt / len, j(1) = -dt / len * ds, j(2) = -dh / len, j(3) = -dh / len * ds, j(4 + k) = -1.0;
           JtJ += j * j.transpose();
           Jtr += j * (len - x(4 + k));
         }
+      }
+      // Rest on the table: w (h_c(s_low) - r_low) = 0, w^2 = 10 x the slice's points.
+      const double w2 = 10.0 * double(mem[size_t(lowest)]->size());
+      j.setZero();
+      j(2) = 1.0, j(3) = lowest_ds, j(4 + lowest) = -1.0;
+      JtJ += w2 * j * j.transpose();
+      Jtr += w2 * j * lowest_bottom;
       const Eigen::VectorXd step = JtJ.ldlt().solve(-Jtr);
-      if (!step.allFinite()) break;
+      if (!step.allFinite()) return Eigen::VectorXd();
       x += step;
       if (step.norm() < 1e-9) break;
     }
-    if (x.allFinite() && x.tail(K).minCoeff() > 0) {
-      lt = Eigen::Vector2d(x(0) - x(1) * s_ref, x(1));
-      lh = Eigen::Vector2d(x(2) - x(3) * s_ref, x(3));
-      for (int k = 0; k < K; ++k) radii[size_t(k)] = x(4 + k);
+    return x;
+  };
+  Eigen::VectorXd x(4 + Eigen::Index(members.size()));
+  x << lt0(0) + lt0(1) * s_ref, lt0(1), lh0(0) + lh0(1) * s_ref, lh0(1),
+      Eigen::Map<const Eigen::VectorXd>(radii.data(), Eigen::Index(radii.size()));
+  x = joint_fit(members, x);
+  // 4. Slices the fitted body explains: RMS residual <= max(max_rms_m,
+  // max_rms_fraction r), >= min_arc_deg of the round seen, radius in range;
+  // the fit is redone on those.
+  int why[3] = {0, 0, 0};  // rejected: radius, residual, arc
+  std::vector<const std::vector<Eigen::Index>*> kept;
+  std::vector<double> r_kept;
+  int accepted_points = 0;
+  if (x.size() > 0) {
+    for (size_t k = 0; k < members.size(); ++k) {
+      const double r = x(4 + Eigen::Index(k));
+      Eigen::Matrix2Xd P(2, Eigen::Index(members[k]->size()));
+      double ss = 0;
+      for (size_t q = 0; q < members[k]->size(); ++q) {
+        const Eigen::Index i = (*members[k])[q];
+        const double ds = s(i) - s_ref;
+        P.col(Eigen::Index(q)) = Eigen::Vector2d(t(i) - (x(0) + x(1) * ds), h(i) - (x(2) + x(3) * ds));
+        const double e_i = P.col(Eigen::Index(q)).norm() - r;
+        ss += e_i * e_i;
+      }
+      const double rms = std::sqrt(ss / double(members[k]->size()));
+      if (r < o.min_radius_m || r > o.max_radius_m) {
+        ++why[0];
+        continue;
+      }
+      if (rms > std::max(o.max_rms_m, o.max_rms_fraction * r)) {
+        ++why[1];
+        continue;
+      }
+      if (2 * M_PI - largest_gap(P, Eigen::Vector2d::Zero()) < o.min_arc_deg * M_PI / 180.0) {
+        ++why[2];
+        continue;
+      }
+      kept.push_back(members[k]);
+      r_kept.push_back(r);
+      accepted_points += int(members[k]->size());
     }
   }
+  out.slices_accepted = int(kept.size());
+  if (out.slices_accepted < o.min_accepted_slices || accepted_points < o.min_accepted_fraction * fitted_points) {
+    out.note = "revolution completion: not applied, " + std::to_string(out.slices_accepted) + " of " +
+               std::to_string(out.slices_fitted) + " slices fit a body of revolution lying on the table (" +
+               std::to_string(accepted_points) + " of " + std::to_string(fitted_points) + " points; rejected: " +
+               std::to_string(why[0]) + " radius, " + std::to_string(why[1]) + " residual, " +
+               std::to_string(why[2]) + " arc" + (x.size() > 0 ? "" : "; the joint fit diverged") + ")";
+    return out;
+  }
+  {
+    Eigen::VectorXd y(4 + Eigen::Index(kept.size()));
+    y << x.head<4>(), Eigen::Map<const Eigen::VectorXd>(r_kept.data(), Eigen::Index(r_kept.size()));
+    y = joint_fit(kept, y);
+    if (y.size() == 0 || !(y.tail(y.size() - 4).minCoeff() > 0)) {
+      out.note = "revolution completion: not applied, the joint fit diverged";
+      return out;
+    }
+    x = y;
+    radii.assign(x.data() + 4, x.data() + x.size());
+  }
+  const Eigen::Vector2d lt(x(0) - x(1) * s_ref, x(1)), lh(x(2) - x(3) * s_ref, x(3));
   std::vector<double> rs = radii;
   std::nth_element(rs.begin(), rs.begin() + long(rs.size() / 2), rs.end());
   out.radius_m = rs[rs.size() / 2];

@@ -11,21 +11,20 @@
 //      projected on the table), e = n x a across it (n the table normal);
 //      elongated (length >= min_elongation x width) and low
 //      (h_max <= max_height_m), else nothing is done;
-//   2. slices slice_m long along a; in each, a circle fitted to the points'
+//   2. slices slice_m long along a, a circle fitted to each slice's
 //      (t = e.p, h) (algebraic fit, then Gauss-Newton on the geometric
-//      distances): accepted when the RMS residual <= max(max_rms_m,
-//      max_rms_fraction x r), the points cover >= min_arc_deg of its round,
-//      and its bottom h_c - r is not below the table by more than
-//      table_tolerance_m (the table bounds a lying body);
-//   3. the axis: straight lines t_c(a), h_c(a) fitted to the accepted
-//      slices' centres (least squares weighted by the slice's points),
-//      then refined with the slices' radii on all their points at once
-//      (Gauss-Newton on the geometric residuals);
-//      a body of revolution is symmetric about every plane through its
-//      axis, so each measured point is reflected about the vertical and the
-//      horizontal plane through the axis and through the axis itself
-//      (v = (t - t_c, h - h_c) -> (-v_t, v_h), (v_t, -v_h), (-v_t, -v_h);
-//      normals alike);
+//      distances) to start:
+//   3. the joint fit: one straight axis t_c(s), h_c(s) and a radius per
+//      slice, Gauss-Newton on all points' geometric residuals, with the
+//      body resting on the table (the lowest slice's circle touches it);
+//      slices it explains (RMS residual <= max(max_rms_m,
+//      max_rms_fraction x r), >= min_arc_deg of the round seen) are kept
+//      and the fit redone on them (at least min_accepted_fraction of the
+//      points, else nothing is done). A body of revolution is symmetric
+//      about every plane through its axis, so each measured point is
+//      reflected about the vertical and the horizontal plane through the
+//      axis and through the axis itself (v = (t - t_c, h - h_c) ->
+//      (-v_t, v_h), (v_t, -v_h), (-v_t, -v_h); normals alike);
 //   4. a reflected point is added when it is above the table (h >= 0), in
 //      no space a view saw empty (seen_empty, free_space_margin_m), and
 //      farther than min_distance_m from every measured point and every
@@ -46,15 +45,13 @@ struct RevolutionCompletionOptions {
   double min_elongation = 3.0;     // length / width along / across the principal horizontal axis
   double slice_m = 0.01;           // slice length along the axis (m)
   int min_slice_points = 20;       // fewer points: the slice is not fitted
-  double max_rms_m = 0.0006;       // circle fit RMS residual accepted (m) ...
-  double max_rms_fraction = 0.08;  // ... or this fraction of its radius, whichever is larger
-  double min_arc_deg = 120.0;      // of the round the slice's points must cover (the demo marker's: 140-160)
+  double max_rms_m = 0.0008;       // a slice's RMS residual to the fitted body accepted (m) ...
+  double max_rms_fraction = 0.12;  // ... or this fraction of its radius, whichever is larger (noise ~0.5 mm, flutes)
+  double min_arc_deg = 100.0;      // of the round the slice's points must cover about the fitted axis (the top only on a fluted 15 mm handle)
   double min_radius_m = 0.002;     // fitted radii outside [min, max] reject the slice (m)
   double max_radius_m = 0.03;
-  double table_tolerance_m = 0.002;  // circle bottom allowed this far below the table (m)
   double min_accepted_fraction = 0.6;  // of the fitted slices' points, in accepted slices
   int min_accepted_slices = 3;
-  double max_axis_residual_m = 0.002;  // accepted slice centres farther from the axis lines are dropped (m)
   double free_space_margin_m = 0.004;  // as mirror_completion.h (m)
   double min_distance_m = 0.002;       // added points nearer a measured or added point are dropped (m)
 };

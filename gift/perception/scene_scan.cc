@@ -59,6 +59,8 @@ void check_options(const PerceptionOptions& o) {
   if (o.table_clearance_m < 0) throw InputError("perception option table_clearance_m", "must be >= 0");
   if (o.dbscan_min_points < 1) throw InputError("perception option dbscan_min_points", "must be >= 1");
   if (o.min_cluster_points < 10) throw InputError("perception option min_cluster_points", "must be >= 10");
+  if (!(o.attach_small_within_m >= 0) || !std::isfinite(o.attach_small_within_m))
+    throw InputError("perception option attach_small_within_m", "must be >= 0 and finite (0 = drop small clusters)");
   if (o.target_vertices != 0 && o.target_vertices < 12)
     throw InputError("perception option target_vertices", "must be 0 (keep) or >= 12");
   if (o.poisson_depth < 4 || o.poisson_depth > 12)
@@ -293,15 +295,40 @@ ClusteredViews cluster_views(const std::vector<DepthImage>& views, const Percept
   // Clustering.
   std::vector<Cluster> clusters = cluster_points(object_points, o, scan.warnings);
   std::vector<Cluster>& kept = out.kept;
-  for (Cluster& c : clusters) {
-    if (int(c.index.size()) < o.min_cluster_points) {
-      Eigen::Vector3d centre = select(object_points, c.index).rowwise().mean();
-      scan.warnings.push_back("dropped a cluster of " + std::to_string(c.index.size()) +
-                              fmt(" points at (%.3f, %.3f, %.3f) m: too small for an object", centre.x(),
-                                  centre.y(), centre.z()));
-      continue;
+  std::vector<Cluster> small;
+  for (Cluster& c : clusters) (int(c.index.size()) < o.min_cluster_points ? small : kept).push_back(std::move(c));
+  // Small clusters near a kept one are its thin parts fallen apart (a
+  // precision screwdriver's 3.6 mm shaft lying on the table came in
+  // fragments of 10-42 points 15-25 mm apart): joined to the nearest kept
+  // cluster within attach_small_within_m, repeatedly (a chain of fragments).
+  if (o.attach_small_within_m > 0) {
+    const double d2_max = o.attach_small_within_m * o.attach_small_within_m;
+    for (bool merged = true; merged && !small.empty();) {
+      merged = false;
+      for (size_t k = 0; k < small.size(); ++k) {
+        double best = d2_max;
+        int best_c = -1;
+        for (size_t c = 0; c < kept.size(); ++c)
+          for (const int i : small[k].index)
+            for (const int j : kept[c].index) {
+              const double d2 = (object_points.col(i) - object_points.col(j)).squaredNorm();
+              if (d2 < best) best = d2, best_c = int(c);
+            }
+        if (best_c < 0) continue;
+        std::vector<int>& into = kept[size_t(best_c)].index;
+        into.insert(into.end(), small[k].index.begin(), small[k].index.end());
+        std::sort(into.begin(), into.end());
+        small.erase(small.begin() + long(k));
+        merged = true;
+        break;
+      }
     }
-    kept.push_back(std::move(c));
+  }
+  for (const Cluster& c : small) {
+    Eigen::Vector3d centre = select(object_points, c.index).rowwise().mean();
+    scan.warnings.push_back("dropped a cluster of " + std::to_string(c.index.size()) +
+                            fmt(" points at (%.3f, %.3f, %.3f) m: too small for an object", centre.x(),
+                                centre.y(), centre.z()));
   }
 
   step("cluster");

@@ -146,7 +146,10 @@ struct PerceptionOptions {
   // between objects set close together.
   double dbscan_eps_m = 0.005;
   int dbscan_min_points = 6;
-  int min_cluster_points = 150;        // smaller clusters are dropped (warning)
+  int min_cluster_points = 150;        // smaller clusters are dropped (warning) ...
+  // ... unless within this of a larger cluster's points: then they join the
+  // nearest (thin parts of an object that fell apart; 0 = always dropped).
+  double attach_small_within_m = 0.02;
   bool split_touching = true;          // re-run DBSCAN at eps / 2 on each cluster
   double split_min_fraction = 0.15;    // ... and split if >= 2 parts hold this fraction each
 

@@ -162,6 +162,31 @@ TEST(ProcessViews, ObjectsOneCentimetreApartStaySeparate) {
   EXPECT_NEAR(plus_y.size_m.z(), 0.06, 0.005);
 }
 
+TEST(ProcessViews, ASmallFragmentNearAnObjectJoinsItAFarOneIsDropped) {
+  // A 6 x 6 x 10 mm fragment 12 mm from a box (a thin part of it that fell
+  // apart) and another 80 mm from it: both far below min_cluster_points.
+  World w = table_world();
+  w.boxes.push_back(test_views::box_on_table(w, 0.0, 0.0, 0.0, {0.03, 0.02, 0.04}));
+  w.boxes.push_back(test_views::box_on_table(w, 0.0, 0.035, 0.0, {0.003, 0.003, 0.005}));
+  w.boxes.push_back(test_views::box_on_table(w, 0.0, -0.10, 0.0, {0.003, 0.003, 0.005}));
+  const std::vector<gift::DepthImage> views = scan(w, {0.55, 0, 0.04});
+  const gift::SceneScan joined = gift::process_views(views, quick());
+  ASSERT_EQ(joined.objects.size(), 1u);
+  int dropped_joined = 0;
+  for (const auto& m : joined.warnings) dropped_joined += m.find("dropped a cluster") != std::string::npos;
+  gift::PerceptionOptions never = quick();
+  never.attach_small_within_m = 0.0;
+  const gift::SceneScan apart = gift::process_views(views, never);
+  ASSERT_EQ(apart.objects.size(), 1u);
+  int dropped_apart = 0;
+  for (const auto& m : apart.warnings) dropped_apart += m.find("dropped a cluster") != std::string::npos;
+  EXPECT_EQ(dropped_apart, dropped_joined + 1) << "the near fragment is joined, the far one still dropped";
+  EXPECT_GE(dropped_joined, 1);
+  // Joined, the box's cloud reaches the fragment (y up to ~0.038).
+  EXPECT_GT(joined.objects[0].points_W.row(1).head(joined.objects[0].measured_points).maxCoeff(), 0.032);
+  EXPECT_LT(apart.objects[0].points_W.row(1).head(apart.objects[0].measured_points).maxCoeff(), 0.025);
+}
+
 TEST(ProcessViews, NoImagesOrMalformedImagesAreInputErrors) {
   EXPECT_THROW(gift::process_views({}), gift::InputError);
   World w = table_world();
