@@ -47,10 +47,10 @@ struct RevolutionCompletionOptions {
   int min_slice_points = 20;       // fewer points: the slice is not fitted
   double max_rms_m = 0.0008;       // a slice's RMS residual to the fitted body accepted (m) ...
   double max_rms_fraction = 0.12;  // ... or this fraction of its radius, whichever is larger (noise ~0.5 mm, flutes)
-  double min_arc_deg = 100.0;      // of the round the slice's points must cover about the fitted axis (the top only on a fluted 15 mm handle)
+  double min_arc_deg = 90.0;       // of the round the slice's points must cover about the fitted axis (the top only on a fluted 15 mm handle)
   double min_radius_m = 0.002;     // fitted radii outside [min, max] reject the slice (m)
   double max_radius_m = 0.03;
-  double min_accepted_fraction = 0.6;  // of the fitted slices' points, in accepted slices
+  double min_accepted_fraction = 0.45;  // of the fitted slices' points, in accepted slices (a rescanned 22 mm highlighter: 0.49)
   int min_accepted_slices = 3;
   double free_space_margin_m = 0.004;  // as mirror_completion.h (m)
   double min_distance_m = 0.002;       // added points nearer a measured or added point are dropped (m)
