@@ -2,6 +2,8 @@
 // (gift/perception/revolution_completion.h) on exact ray-cast depth images of
 // a cylinder lying on a table, seen from the robot's side and above.
 #include <cmath>
+#include <fstream>
+#include <string>
 #include <limits>
 #include <random>
 #include <vector>
@@ -9,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "gift/core/error.h"
+#include "gift/perception/cluster_mesher.h"
 #include "gift/perception/mirror_completion.h"
 #include "gift/perception/point_tree.h"
 #include "gift/perception/revolution_completion.h"
@@ -215,6 +218,54 @@ TEST(RevolutionCompletion, MovingTheSceneMovesTheResultAlong) {
   EXPECT_LT((dq - dq.dot(rb.axis_dir_W) * rb.axis_dir_W).norm(), 1e-6);
   // Within a voxel of each other: the same number of points, give or take the dedup grid.
   EXPECT_NEAR(double(rb.points_W.cols()), double(ra.points_W.cols()), 0.1 * double(ra.points_W.cols()));
+}
+
+TEST(RevolutionCompletion, ARealLyingMarkerScanComesOutRoundAndMeshesNearTheTruth) {
+  // markers_03 (r 5 mm) lying along x, as `gift perceive` fused it from the
+  // wrist camera, noise on (tests/data/clouds/markers_03_lying_scan.ply:
+  // x y z nx ny nz after the header); the table plane that scan measured.
+  std::ifstream in(std::string(GIFT_SOURCE_DIR) + "/tests/data/clouds/markers_03_lying_scan.ply");
+  std::string line;
+  while (std::getline(in, line) && line != "end_header") {
+  }
+  std::vector<Eigen::Vector3d> p, nr;
+  double x, y, z, nx, ny, nz;
+  while (in >> x >> y >> z >> nx >> ny >> nz) p.emplace_back(x, y, z), nr.emplace_back(nx, ny, nz);
+  ASSERT_EQ(p.size(), 761u);
+  Eigen::Matrix3Xd P(3, Eigen::Index(p.size())), N(3, Eigen::Index(p.size()));
+  for (size_t i = 0; i < p.size(); ++i) P.col(Eigen::Index(i)) = p[i], N.col(Eigen::Index(i)) = nr[i];
+  const Eigen::Vector4d plane(3.437e-06, -5.343e-05, 1.0, 1.518e-05);
+  const gift::RevolutionCompletion rc = gift::revolution_completion(P, N, plane, {});
+  ASSERT_TRUE(rc.applied) << rc.note;
+  EXPECT_NEAR(rc.radius_m, 0.005, 0.001) << rc.note;
+  EXPECT_NEAR(rc.axis_point_W.z(), 0.005, 0.001) << rc.note;  // resting on the table
+  EXPECT_NEAR(rc.axis_dir_W.z(), 0.0, 1e-3);  // in the table plane (the scan's marker lies ~10 deg off y_W)
+  // Meshed as scene_scan does with the completion (no table points under
+  // it): the middle of the mesh within 1.5 mm of the true cylinder (the
+  // mesher alone, with the table bottom, is held to 3 mm:
+  // cluster_mesher_test ThinLyingMarkerIsRetriedFinerNotTakenAsItsHull).
+  Eigen::Matrix3Xd PP(3, P.cols() + rc.points_W.cols()), NN(3, P.cols() + rc.points_W.cols());
+  PP << P, rc.points_W;
+  NN << N, rc.normals_W;
+  gift::ClusterMeshOptions mo;
+  mo.close_bottom = false;
+  mo.poisson.depth = 6;
+  mo.target_vertices = 800;
+  const gift::ClusterMesh m = gift::mesh_cluster(PP, NN, plane, mo);
+  ASSERT_TRUE(m.ok());
+  EXPECT_FALSE(m.used_convex_hull);
+  // The true cylinder: r 5 mm about a horizontal axis 5 mm up, through the
+  // fitted axis' horizontal line (checked above); the middle 100 mm.
+  const Eigen::Vector3d a = rc.axis_dir_W, c(rc.axis_point_W.x(), rc.axis_point_W.y(), 0.005);
+  double worst = 0, lowest = 1.0;
+  for (int v = 0; v < m.mesh.num_vertices(); ++v) {
+    const Eigen::Vector3d q = m.mesh.V.row(v).transpose() - c;
+    if (std::abs(q.dot(a)) > 0.05) continue;
+    worst = std::max(worst, std::abs((q - q.dot(a) * a).norm() - 0.005));
+    lowest = std::min(lowest, q.z() + 0.005);
+  }
+  EXPECT_LT(worst, 0.0015) << rc.note;
+  EXPECT_LT(lowest, 0.0015) << "the underside reaches down to the table";
 }
 
 TEST(RevolutionCompletion, LeavesAloneTallShortAndNonRoundObjects) {
