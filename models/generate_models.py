@@ -46,7 +46,10 @@ ARMATURE = [0.4, 0.4, 0.2, 0.2, 0.1, 0.05, 0.05]
 DAMPING = [1.0, 1.0, 0.8, 0.8, 0.5, 0.3, 0.3]
 BASE_MASS, BASE_R, BASE_H = 5.0, 0.09, OFFSETS[0]
 
-# Home: TCP 0.45 m above the table at x = 0.55 m, approach axis straight down.
+# Home: flange 0.62 m above the table at x = 0.55 m, approach axis straight down
+# (TCP at z 0.45 with the 60 mm fingers of sessions 1-7, 0.41 with 100 mm; the
+# joint values, and so the wrist camera's home view, are kept: every scene
+# carries them in its keyframe).
 HOME_Q = [0.0, 0.3718, 0.0, -1.3124, 0.0, 1.4574, 0.0]
 
 # --- PG70 facts ---------------------------------------------------------------
@@ -54,9 +57,18 @@ PALM = (0.08, 0.10, 0.09)        # x, y, z size (m); z along the approach axis
 PALM_MASS = 0.8                  # + 2 x 0.1 kg fingers = about 1 kg
 FINGER_MASS = 0.1
 STROKE = 0.035                   # per jaw, m
-FINGER_LEN = 0.06                # beyond the palm face
+# Long custom jaws (session 8): a PG70 is normally fitted with application
+# jaws, and 100 mm ones are within its rating (the finger load torque limits
+# of its data sheet). Why 100 and not the 60 of session 1-7: the TCP (pad
+# centre) was only 40 mm ahead of the palm face, so a side grasp tilted alpha
+# down about the jaw axis put either the wrist (link 6, r 60 mm, 175-256 mm
+# behind the TCP) on the table for alpha < ~9 deg or the camera housing's
+# front-top corner (x_F 0.08, 40 mm behind the TCP) into a bottle of radius
+# 30 mm for alpha > ~6 deg: no tilt fitted (D3, scenarios/d3_stir.yaml).
+# With 100 mm the housing is 80 mm behind the TCP and allows ~35 deg.
+FINGER_LEN = 0.10                # beyond the palm face
 PAD = (0.03, 0.006, 0.04)        # x, y (thickness), z size of a pad
-TCP_Z = PALM[2] + FINGER_LEN - PAD[2] / 2   # pad centre: 0.13 m from the flange
+TCP_Z = PALM[2] + FINGER_LEN - PAD[2] / 2   # pad centre: 0.17 m from the flange
 JAW_KP, JAW_KV, JAW_FORCE = 3000.0, 40.0, 100.0   # N/m, N s/m, N per jaw
 # Wrist camera: on the +x side of the palm, looking along the approach axis.
 CAM_POS = (0.06, 0.0, PALM[2] + 0.002)

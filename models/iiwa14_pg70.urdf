@@ -207,24 +207,24 @@
   <joint name="pg70_tcp_joint" type="fixed">
     <parent link="pg70_palm"/>
     <child link="pg70_tcp"/>
-    <origin xyz="0 0 0.13" rpy="0 0 0"/>
+    <origin xyz="0 0 0.17" rpy="0 0 0"/>
   </joint>
   <link name="pg70_finger_left">
     <inertial>
-      <origin xyz="0 0.011 0.12" rpy="0 0 0"/>
+      <origin xyz="0 0.011 0.14" rpy="0 0 0"/>
       <mass value="0.1"/>
-      <inertia ixx="3.083333333e-05" ixy="0" ixz="0" iyy="3.083333333e-05" iyz="0" izz="8.333333333e-06"/>
+      <inertia ixx="8.416666667e-05" ixy="0" ixz="0" iyy="8.416666667e-05" iyz="0" izz="8.333333333e-06"/>
     </inertial>
     <visual>
-      <origin xyz="0 0.011 0.12" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.01 0.06"/></geometry>
+      <origin xyz="0 0.011 0.14" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.01 0.1"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 0.011 0.12" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.01 0.06"/></geometry>
+      <origin xyz="0 0.011 0.14" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.01 0.1"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0.003 0.13" rpy="0 0 0"/>
+      <origin xyz="0 0.003 0.17" rpy="0 0 0"/>
       <geometry><box size="0.03 0.006 0.04"/></geometry>
     </collision>
   </link>
@@ -237,20 +237,20 @@
   </joint>
   <link name="pg70_finger_right">
     <inertial>
-      <origin xyz="0 -0.011 0.12" rpy="0 0 0"/>
+      <origin xyz="0 -0.011 0.14" rpy="0 0 0"/>
       <mass value="0.1"/>
-      <inertia ixx="3.083333333e-05" ixy="0" ixz="0" iyy="3.083333333e-05" iyz="0" izz="8.333333333e-06"/>
+      <inertia ixx="8.416666667e-05" ixy="0" ixz="0" iyy="8.416666667e-05" iyz="0" izz="8.333333333e-06"/>
     </inertial>
     <visual>
-      <origin xyz="0 -0.011 0.12" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.01 0.06"/></geometry>
+      <origin xyz="0 -0.011 0.14" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.01 0.1"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 -0.011 0.12" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.01 0.06"/></geometry>
+      <origin xyz="0 -0.011 0.14" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.01 0.1"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 -0.003 0.13" rpy="0 0 0"/>
+      <origin xyz="0 -0.003 0.17" rpy="0 0 0"/>
       <geometry><box size="0.03 0.006 0.04"/></geometry>
     </collision>
   </link>

@@ -9,7 +9,7 @@ demo:
   xy: [0.45, 0.15]
   yaw_deg: 0                   # long side along x_W: the jaws (along y_W) close on the long sides
 # The demonstrator's hand (= TCP, world frame; "x y z qw qx qy qz"; the home TCP
-# is (0.55, 0, 0.45), approach down, quaternion 0 0 1 0). Pads span TCP +- 20 mm
+# is (0.55, 0, 0.41), approach down, quaternion 0 0 1 0). Pads span TCP +- 20 mm
 # along the approach: the grasp high on the sponge (TCP 32 mm above the table,
 # 3 mm below its top) keeps the finger tips 12 mm clear, so that a test block
 # grasped at the same relative height (30 mm blocks_03: TCP ~27 mm) keeps them

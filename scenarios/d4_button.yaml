@@ -10,7 +10,7 @@ demo:
   yaw_deg: 0
 # Closed gripper: the finger tips are 20 mm beyond the TCP along the approach.
 hand_path:
-  - {t: 0.5,  pose: "0.55 0 0.45     0 0 1 0", gripper: close}
+  - {t: 0.5,  pose: "0.55 0 0.41     0 0 1 0", gripper: close}   # home TCP (100 mm jaws, models/README.md)
   - {t: 3.0,  pose: "0.55 0.05 0.15  0 0 1 0"}
   - {t: 4.5,  pose: "0.55 0.05 0.085 0 0 1 0"}
   # press: tips 10 mm below the button top (travel 8-10 mm; switching point 6 mm)

@@ -19,9 +19,9 @@ struct GripperModel {
   double pad_thickness_m = 0.006;     // pad size along y_G
   double pad_length_m = 0.040;        // pad size along z_G
   double finger_thickness_m = 0.010;  // finger plate behind the pad, along y_G
-  double finger_length_m = 0.06;      // fingers reach beyond the palm face (z_G)
+  double finger_length_m = 0.10;      // fingers reach beyond the palm face (z_G): long custom jaws (models/README.md)
   Eigen::Vector3d palm_size_m{0.08, 0.10, 0.09};  // x, y, z (z along the approach)
-  double tcp_offset_m = 0.13;         // flange -> G along z_G
+  double tcp_offset_m = 0.17;         // flange -> G along z_G (palm 0.09 + fingers 0.10 - half a pad 0.02)
   // Wrist camera housing (box on the +x side of the palm), in the flange frame.
   Eigen::Vector3d camera_center_F{0.06, 0.0, 0.055};
   Eigen::Vector3d camera_half_size_m{0.02, 0.05, 0.035};

@@ -7,21 +7,21 @@
         <inertial pos="0 0 0.045" mass="0.8" diaginertia="0.001206666667 0.0009666666667 0.001093333333"/>
         <geom name="pg70_palm_collision" type="box" size="0.04 0.05 0.045" pos="0 0 0.045" rgba="0.3 0.3 0.35 1"/>
         <geom name="wrist_camera_housing" type="box" size="0.02 0.05 0.035" pos="0.06 0 0.055" rgba="0.1 0.1 0.1 1"/>
-        <site name="tcp" pos="0 0 0.13" size="0.004" rgba="1 0 0 0.5"/>
+        <site name="tcp" pos="0 0 0.17" size="0.004" rgba="1 0 0 0.5"/>
         <site name="pg70_flange" pos="0 0 0" size="0.004" rgba="0 0 1 0.5"/>
         <camera name="wrist_camera" pos="0.06 0 0.092" xyaxes="0 1 0 1 0 0" fovy="45"/>
         <site name="wrist_camera_optical" pos="0.06 0 0.092" xyaxes="0 1 0 -1 0 0" size="0.003" rgba="0 1 0 0.5"/>
         <body name="pg70_finger_left" pos="0 0 0">
           <joint name="pg70_finger_left" type="slide" axis="0 1 0" limited="true" range="0 0.035" armature="0.01" damping="5"/>
-          <inertial pos="0 0.011 0.12" mass="0.1" diaginertia="3.083333333e-05 3.083333333e-05 8.333333333e-06"/>
-          <geom name="pg70_finger_left_collision" type="box" size="0.015 0.005 0.03" pos="0 0.011 0.12" rgba="0.6 0.6 0.65 1"/>
-          <geom name="pg70_pad_left" type="box" size="0.015 0.003 0.02" pos="0 0.003 0.13" condim="4" friction="1.2 0.01 0.0001" solref="0.004 1" solimp="0.99 0.999 0.001" priority="1" rgba="0.15 0.15 0.15 1"/>
+          <inertial pos="0 0.011 0.14" mass="0.1" diaginertia="8.416666667e-05 8.416666667e-05 8.333333333e-06"/>
+          <geom name="pg70_finger_left_collision" type="box" size="0.015 0.005 0.05" pos="0 0.011 0.14" rgba="0.6 0.6 0.65 1"/>
+          <geom name="pg70_pad_left" type="box" size="0.015 0.003 0.02" pos="0 0.003 0.17" condim="4" friction="1.2 0.01 0.0001" solref="0.004 1" solimp="0.99 0.999 0.001" priority="1" rgba="0.15 0.15 0.15 1"/>
         </body>
         <body name="pg70_finger_right" pos="0 0 0">
           <joint name="pg70_finger_right" type="slide" axis="0 -1 0" limited="true" range="0 0.035" armature="0.01" damping="5"/>
-          <inertial pos="0 -0.011 0.12" mass="0.1" diaginertia="3.083333333e-05 3.083333333e-05 8.333333333e-06"/>
-          <geom name="pg70_finger_right_collision" type="box" size="0.015 0.005 0.03" pos="0 -0.011 0.12" rgba="0.6 0.6 0.65 1"/>
-          <geom name="pg70_pad_right" type="box" size="0.015 0.003 0.02" pos="0 -0.003 0.13" condim="4" friction="1.2 0.01 0.0001" solref="0.004 1" solimp="0.99 0.999 0.001" priority="1" rgba="0.15 0.15 0.15 1"/>
+          <inertial pos="0 -0.011 0.14" mass="0.1" diaginertia="8.416666667e-05 8.416666667e-05 8.333333333e-06"/>
+          <geom name="pg70_finger_right_collision" type="box" size="0.015 0.005 0.05" pos="0 -0.011 0.14" rgba="0.6 0.6 0.65 1"/>
+          <geom name="pg70_pad_right" type="box" size="0.015 0.003 0.02" pos="0 -0.003 0.17" condim="4" friction="1.2 0.01 0.0001" solref="0.004 1" solimp="0.99 0.999 0.001" priority="1" rgba="0.15 0.15 0.15 1"/>
         </body>
       </body>
     </body>

@@ -154,7 +154,7 @@ TEST(FkAgreement, HomeKeyframeLooksDownAtTheTable) {
   mj_resetDataKeyframe(m, d.get(), key);
   mj_kinematics(m, d.get());
   const Eigen::Isometry3d X_WG = site_pose(m, d.get(), "tcp");
-  EXPECT_NEAR((X_WG.translation() - Eigen::Vector3d(0.55, 0, 0.45)).norm(), 0.0, 1e-3);
+  EXPECT_NEAR((X_WG.translation() - Eigen::Vector3d(0.55, 0, 0.41)).norm(), 0.0, 1e-3);  // flange 0.62 up, TCP 0.17 ahead
   EXPECT_NEAR(X_WG.linear().col(2).dot(-Eigen::Vector3d::UnitZ()), 1.0, 1e-6);
   // The camera's optical z is the approach axis.
   const Eigen::Isometry3d X_WC = site_pose(m, d.get(), "wrist_camera_optical");

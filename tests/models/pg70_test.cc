@@ -16,7 +16,7 @@ namespace {
 using DataPtr = std::unique_ptr<mjData, void (*)(mjData*)>;
 
 // The gripper plus, optionally, a free 4 x 4 x 6 cm block centred on the TCP
-// (the TCP is at z = 0.5 - 0.13 = 0.37 m). MuJoCo 2.2.2 prefixes includes with
+// (the TCP is at z = 0.5 - 0.17 = 0.33 m). MuJoCo 2.2.2 prefixes includes with
 // the main file's directory: an in-memory main file (no directory) can include
 // the model by its absolute path.
 sim::ModelPtr gripper_world(bool with_block) {
@@ -24,7 +24,7 @@ sim::ModelPtr gripper_world(bool with_block) {
   xml << "<mujoco><option timestep='0.002' integrator='implicit' cone='elliptic' "
          "impratio='10'/><include file='"
       << GIFT_SOURCE_DIR << "/models/pg70/pg70.xml'/>"
-      << (with_block ? "<worldbody><body name='block' pos='0 0 0.37'><freejoint/>"
+      << (with_block ? "<worldbody><body name='block' pos='0 0 0.33'><freejoint/>"
                        "<geom type='box' size='0.02 0.02 0.03' mass='0.3' "
                        "friction='0.8 0.005 0.0001'/></body></worldbody>"
                      : "")
@@ -72,7 +72,7 @@ TEST(Pg70, PadsHoldABlockAgainstGravity) {
   EXPECT_NEAR(d->qpos[0], 0.02, 1e-3);    // the pads rest on the 40 mm block
   for (int i = 0; i < 1000; ++i) mj_step(m, d.get());
   EXPECT_NEAR(d->qpos[2 + 2], z_grasped, 5e-4);  // 2 s later: no slip (< 0.5 mm)
-  EXPECT_NEAR(d->qpos[2 + 2], 0.37, 3e-3);
+  EXPECT_NEAR(d->qpos[2 + 2], 0.33, 3e-3);
   for (int w = 0; w < mjNWARNING; ++w) EXPECT_EQ(d->warning[w].number, 0);
 }
 

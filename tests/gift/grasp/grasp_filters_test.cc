@@ -53,7 +53,7 @@ TEST(GraspFilters, SceneCollisionDropsGraspsWithPointsInTheGripper) {
     const DualQuaternion X = testing::random_pose(rng, 0.3);
     const std::vector<GraspCandidate> one{grasp_at(X, 1.0)};
     // In the palm, in a finger (fully open: pad faces at +-0.035), between the pads.
-    for (const Eigen::Vector3d& p_G : {Eigen::Vector3d(0, 0, -0.08), Eigen::Vector3d(0, 0.04, 0.0),
+    for (const Eigen::Vector3d& p_G : {Eigen::Vector3d(0, 0, -0.12), Eigen::Vector3d(0, 0.04, 0.0),
                                        Eigen::Vector3d(0, -0.045, -0.03), Eigen::Vector3d(0.005, 0.0, 0.01)}) {
       Eigen::Matrix3Xd scene(3, 1);
       scene.col(0) = X.transform_point(p_G);
@@ -62,7 +62,7 @@ TEST(GraspFilters, SceneCollisionDropsGraspsWithPointsInTheGripper) {
     }
     // Beyond the finger tips, outside the fingers, beside the palm.
     for (const Eigen::Vector3d& p_G : {Eigen::Vector3d(0, 0, 0.03), Eigen::Vector3d(0, 0.06, 0.0),
-                                       Eigen::Vector3d(0.1, 0, -0.08), Eigen::Vector3d(0.02, 0.0, 0.0)}) {
+                                       Eigen::Vector3d(0.1, 0, -0.12), Eigen::Vector3d(0.02, 0.0, 0.0)}) {
       Eigen::Matrix3Xd scene(3, 1);
       scene.col(0) = X.transform_point(p_G);
       EXPECT_EQ(filter_by_scene_collision(one, scene, o).size(), 1u) << p_G.transpose();
@@ -95,10 +95,11 @@ TEST(GripperModel, BoxesMatchThePg70Facts) {
   const GripperModel g;
   const std::vector<GripperBox> boxes = gripper_boxes(g, 0.07, 0.0);
   ASSERT_EQ(boxes.size(), 4u);
-  // Palm: flange (z_G = -0.13) to the palm face (-0.04).
-  EXPECT_NEAR(boxes[0].min_G.z(), -0.13, 1e-12);
-  EXPECT_NEAR(boxes[0].max_G.z(), -0.04, 1e-12);
-  // Fingers reach 0.06 m beyond the palm face, pads' inner faces at +-0.035.
+  // Palm: flange (z_G = -0.17) to the palm face (-0.08).
+  EXPECT_NEAR(boxes[0].min_G.z(), -0.17, 1e-12);
+  EXPECT_NEAR(boxes[0].max_G.z(), -0.08, 1e-12);
+  // Fingers reach 0.10 m beyond the palm face, pads' inner faces at +-0.035.
+  EXPECT_NEAR(boxes[2].min_G.z(), -0.08, 1e-12);
   EXPECT_NEAR(boxes[2].max_G.z(), 0.02, 1e-12);
   EXPECT_NEAR(boxes[2].min_G.y(), 0.035, 1e-12);
   EXPECT_NEAR(boxes[3].max_G.y(), -0.035, 1e-12);

@@ -59,7 +59,7 @@ TEST_F(ScanScene, FindsTheTableBlockWithNoiseOn) {
   // Back at the start pose.
   gift::RobotState state;
   ASSERT_TRUE(robot_->read_state(state).ok());
-  EXPECT_LT((state.X_WG.translation() - Eigen::Vector3d(0.55, 0, 0.45)).norm(), 0.003);
+  EXPECT_LT((state.X_WG.translation() - Eigen::Vector3d(0.55, 0, 0.41)).norm(), 0.003);  // home TCP (models/README.md)
 }
 
 TEST_F(ScanScene, UnreachableViewsAreSkippedWithAWarning) {
