@@ -21,30 +21,34 @@ demo:
 # placement area were reachable only in its far part (ci: 0/2, sweep 0/4).
 # Now:
 # - the approach runs along +y_W, across the robot's reach (the wrist stays
-#   as far from the base as the TCP), tilted 15 deg down about the jaw axis
-#   (x_W) so that the wrist clears the table by ~4 cm at z = 0.055 (2 cm at the
-#   test bottles' lower grasps); camera on top (x_G ~ +z_W). Orientation
-#   q_g = R_z(90) R_y(15) (0 0.7071068 0 0.7071068) = -0.4304593 0.5609855
-#   0.5609855 0.4304593 (w x y z). Pre-grasp 10 cm back along the approach,
-#   reached from above, after a first waypoint (t = 1.5 s) 0.40 m above the
-#   table, 5 cm short of the demo spot, in the home orientation (session 7;
-#   at 0.42 m the whole-path joint margin fell to 0.28 rad, d3_reach_test):
-#   the imitation moves the approach rigidly to the test grasp (x'_i = g x_i),
-#   so this waypoint lands above the test bottle, near the arm's home, and the
-#   1.5 s blend-in from home stays short. The old one (0.52, 0.18, 0.27),
-#   34 cm back along -y_W, landed at y ~ -0.3 for test bottles and the blend
-#   towards it ran joint 6 into its limit (bottles_06 seed 6).
-#   Why not steeper (session 7, measured): the palm face is only 40 mm behind
-#   the TCP and the wrist camera sits on top (x_G up) up to 80 mm from the
-#   jaw axis, so a hand tilted alpha about the jaw axis leans its top edge
-#   0.08 sin(alpha) - 0.04 cos(alpha) towards the bottle: already at 15 deg
-#   the housing touches the demo bottle (1.2 N, tilts it ~5 deg), at 25-55 deg
-#   it knocks the bottle over (also with the camera below: then the palm's
-#   upper edge does it, and below 45 deg the housing reaches the table). The
-#   planner drops the test grasps whose housing meets the bottle's cloud, so
-#   the grasps it keeps are tilted only ~5 deg, where link 6 passes the table
-#   by tenths of a millimetre (tilt 8 in the demo: the forearm, link 5, then
-#   meets the table or the distractors instead: 0/9).
+#   as far from the base as the TCP), tilted 20 deg down about the jaw axis
+#   (x_W), camera on top (x_G ~ +z_W). Orientation q_g = R_x(-20) q_h with
+#   q_h = -0.5 0.5 0.5 0.5 (hand horizontal, approach +y_W, jaws along x_W):
+#   q_g = -0.4055798 0.5792280 0.5792280 0.4055798 (w x y z). Pre-grasp 10 cm
+#   back along the approach, reached from above, after a first waypoint
+#   (t = 1.5 s) 0.30 m above the table, 5 cm short of the demo spot, in the
+#   home orientation (whole-path joint margin 0.40 rad, d3_reach_test; at
+#   (0.51, 0.36) 0.15: joint 6, the flange 40 mm higher than the TCP's old
+#   place): the imitation moves the approach rigidly to the test grasp
+#   (x'_i = g x_i), so this waypoint lands above the test bottle, near the
+#   arm's home, and the 1.5 s blend-in from home stays short. (Session 5's
+#   (0.52, 0.18, 0.27), 34 cm back along -y_W, landed at y ~ -0.3 for test
+#   bottles and the blend towards it ran joint 6 into its limit.)
+#   Why 20 deg (session 8, with the 100 mm jaws, models/README.md "Long
+#   jaws"): the TCP is 80 mm ahead of the palm face and the camera housing
+#   (40 mm with the 60 mm fingers of sessions 1-7). For a hand tilted alpha
+#   about the jaw axis, link 6 (r 60 mm, 215-296 mm behind the TCP) clears
+#   the table at TCP z 0.035 for alpha > ~7 deg (0.035 + 0.215 sin a -
+#   0.06 cos a > 0: 5 cm at 20 deg), and the housing's front-top corner
+#   (x_G 0.08, z_G -0.08) stays out of a bottle of radius r while
+#   0.08 (cos a - sin a) > r: alpha < 28 deg for the demo bottle (32.5 mm),
+#   15 mm clear at 20 deg, ~18 mm for the test bottles (27-31 mm). With the
+#   60 mm fingers the window was empty (link 6 wanted > 9 deg, the housing
+#   < 6-7 deg): at 15 deg the housing touched the demo bottle (1.2 N), the
+#   test grasps the planner kept were tilted ~5 deg and link 6 passed the
+#   table by tenths of a millimetre (session 7: D3 1/8). Now the demo
+#   drifts 2.3 mm in the hand (6.1 mm in session 7) and the arm check
+#   passes the first or second planned grasp on bottles_04/05.
 # - the bottle is grasped where the ground-truth RIF puts the pads (mid-body,
 #   z = 58 mm), lifted (a gentle first 4 mm, then) to TCP z = 0.21 (its bottom 15 cm up: above the
 #   distractors, <= 12 cm, when an imitation carries a test bottle here),
@@ -52,7 +56,8 @@ demo:
 #   grasp to x_eff^n over these 1.5 s), swirled R_z(psi) R_x(15 deg)
 #   R_z(-psi) q_g about the TCP, psi in 45 deg steps of 0.25 s, three turns
 #   (the bottle creeps in the pads about the jaw axis with time: 0.35 s steps
-#   and a 1.5 s hold gave 9-10.5 mm of drift in the demo, these 6.5 mm), then put back on its spot, the TCP 1 mm
+#   and a 1.5 s hold gave 9-10.5 mm of drift in the demo, these 6.5 mm with
+#   the 60 mm fingers, 2.3 mm with the 100 mm ones), then put back on its spot, the TCP 1 mm
 #   below the grasp's height (4 mm before session 7; the bottle turns in the pads about the jaw axis
 #   while swirled, ~6-10 deg: pressed on the table it stands flat again;
 #   released above the table, tilted, it fell over), held there 0.8 s before
@@ -72,13 +77,18 @@ demo:
 #   Now the EIF pose is the release (segment 2 pose 0), the lift is replayed
 #   at the grasp and the carry runs at z 0.21. Still fragile: the hold gap is
 #   chaotic (one of four variants of this touchdown still had it).
-# - the demonstration spot (0.58, 0.52) lies outside the test placement area
+# - the demonstration spot (0.58, 0.56) lies outside the test placement area
 #   below: the imitation puts each test bottle down where the demo bottle
-#   ended (its EIF end pose), and the arm's wrist, which reaches 0.3 m back
-#   along -y_W from there (link 6's capsule down to y = 0.21), stays clear
-#   of the placed objects (y <= 0.16 + footprint <= 4.5 cm). Whole-path IK of this hand path from home: feasible, joint
-#   margin > 0.3 rad (0.58 before session 7; tests/sim/scenario/d3_reach_test.cc); test placements in
-#   x 0.45-0.64, y -0.06-0.16 are reachable for grasps at z 0.035.
+#   ended (its EIF end pose), and the arm's wrist behind it (link 6's
+#   capsule, 296 mm behind the TCP with the 100 mm jaws, r 60 mm: down to
+#   y ~ 0.22 at 20 deg) stays clear of the placed objects (y <= 0.16 + footprint
+#   <= 4.5 cm). At (0.58, 0.52), the session 5-7 spot, the longer hand put
+#   link 5 0.1-0.7 mm into a distractor on the put-down and the retreat for
+#   the low grasps (bottles_04 seed 1004: the fifth planned grasp, 8 mm high,
+#   ran and missed the region). Whole-path IK of this hand path from home:
+#   feasible, joint margin > 0.3 rad (tests/sim/scenario/d3_reach_test.cc);
+#   test placements in x 0.45-0.64, y -0.06-0.16 are reachable for grasps at
+#   z 0.035.
 # - test objects (and distractors) are placed with yaw 90 +- 30 deg, the demo
 #   bottle's yaw +- 30: the judge wants the pads on the ground-truth RIF, at
 #   the canonical azimuths phi = pi/2, 3 pi/2 (+-y_O) of each bottle, and the
