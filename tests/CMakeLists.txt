@@ -107,6 +107,7 @@ gift_test(gift/pipeline/axial_symmetry_test.cc LABELS fast)
 gift_test(gift/pipeline/aligned_map_test.cc LABELS fast)
 gift_test(gift/pipeline/object_selection_test.cc LABELS fast)
 gift_test(gift/pipeline/path_feasibility_test.cc LABELS fast)
+gift_test(gift/pipeline/planner_grasps_test.cc LABELS fast)
 gift_test(gift/pipeline/grasp_depth_test.cc LABELS fast)
 gift_test(sim/pipeline/d4_smoke_test.cc LIBS sim nlohmann_json::nlohmann_json)
 # Scenario layer (sim/scenario): spec, scene builder, judges; the demo tests
