@@ -145,7 +145,7 @@ TEST(FkAgreement, LimitsAndTorquesAgree) {
 }
 
 TEST(FkAgreement, HomeKeyframeLooksDownAtTheTable) {
-  // scenes/table.xml's `home`: TCP 0.45 m above the table at x = 0.55, approach -z_W.
+  // scenes/table.xml's `home`: TCP 0.41 m above the table at x = 0.55 (flange 0.62), approach -z_W.
   const sim::ModelPtr model = sim::load_mjcf_file(source("scenes/table.xml"));
   const mjModel* m = model.get();
   std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);

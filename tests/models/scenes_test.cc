@@ -58,7 +58,7 @@ TEST_P(SceneTest, LoadsHasNamesAndStepsCleanly) {
   const int tcp = mj_name2id(m, mjOBJ_SITE, "tcp");
   EXPECT_NEAR(d->site_xpos[3 * tcp + 0], 0.55, 1e-3) << GetParam();
   EXPECT_NEAR(d->site_xpos[3 * tcp + 1], 0.0, 1e-3) << GetParam();
-  EXPECT_NEAR(d->site_xpos[3 * tcp + 2], 0.45, 1e-3) << GetParam();
+  EXPECT_NEAR(d->site_xpos[3 * tcp + 2], 0.41, 1e-3) << GetParam();  // home TCP with the 100 mm jaws (models/README.md)
   for (int i = 0; i < m->nq; ++i) ASSERT_TRUE(std::isfinite(d->qpos[i])) << GetParam();
   // Nothing fell through the table or flew off.
   for (int b = 1; b < m->nbody; ++b) {
