@@ -3,6 +3,11 @@
 // transferred RIF >= δ, approach within θ of the demonstrated one, then the
 // filters in order: region, approach cone, collision with the other scanned
 // objects, the table plane, and (when a URDF chain is given) reachability.
+// The filter counts (GraspProposals::filter_counts) say after "scene
+// collision" which gripper part met the scene for the dropped grasps (palm,
+// camera housing, fingers, between the pads: the first part hit); with
+// GIFT_GRASP_DEBUG set in the environment each dropped grasp's pose and the
+// scene point it met go to stderr.
 #pragma once
 
 #include <memory>
