@@ -2,9 +2,14 @@
 // path_feasibility.h): the demonstrated hand path runs from home inside the
 // joint limits with the arm clear of the table, and the test placement area
 // is reachable with the demonstrated grasp; the first design's pre-grasp
-// (hand horizontal, pointing away from the base at x = 0.43) was not.
+// (hand horizontal, pointing away from the base at x = 0.43) was not; the
+// 20 deg side grasp keeps the palm and camera housing out of the bottle with
+// the 100 mm jaws (not with the 60 mm ones).
+#include <cmath>
+
 #include <gtest/gtest.h>
 
+#include "gift/grasp/gripper_model.h"
 #include "gift/pipeline/path_feasibility.h"
 #include "sim/scenario/scenario_spec.h"
 #include "tests/support/bench_arm.h"
@@ -61,6 +66,42 @@ TEST(D3Reach, TheDemonstratedGraspIsReachableOverThePlacementArea) {
                 0.005)
           << "at " << T.translation().transpose();
     }
+}
+
+// Points of the palm and camera-housing boxes (gripper_model.h) that lie in
+// a vertical cylinder of radius r_m about the TCP's vertical line, from the
+// table up to 0.185 m (the demo bottle's body), the hand at the demonstrated
+// grasp orientation: the side grasp's body parts must stay out of the bottle.
+int hand_points_in_bottle(const gift::GripperModel& g, const Eigen::Matrix3d& R_WG, double r_m) {
+  const std::vector<gift::GripperBox> boxes = gift::gripper_boxes(g, g.max_opening_m, 0.0);
+  int inside = 0;
+  for (int b = 0; b < 2; ++b)  // palm, camera housing
+    for (double u = 0; u <= 1.0; u += 0.05)
+      for (double v = 0; v <= 1.0; v += 0.05)
+        for (double w = 0; w <= 1.0; w += 0.05) {
+          const Eigen::Vector3d d = boxes[b].max_G - boxes[b].min_G;
+          const Eigen::Vector3d p_G = boxes[b].min_G + Eigen::Vector3d(u * d.x(), v * d.y(), w * d.z());
+          const Eigen::Vector3d p = R_WG * p_G;  // relative to the TCP, W axes
+          const double z = 0.058 + p.z();         // the demo's grasp height
+          if (std::hypot(p.x(), p.y()) < r_m && z > 0.0 && z < 0.185) ++inside;
+        }
+  return inside;
+}
+
+TEST(D3Reach, TheSideGraspsPalmAndCameraStayOutOfTheBottle) {
+  Eigen::Matrix3d R_WG = Eigen::Matrix3d::Identity();
+  for (const Waypoint& w : d3().hand_path)
+    if (w.gripper == GripperAction::kClose) R_WG = w.X_WG.isometry().linear();
+  // Tilted down about the jaw axis (x_W) by 20 deg, camera (x_G) up.
+  EXPECT_NEAR(std::asin(-R_WG(2, 2)) * 180.0 / M_PI, 20.0, 0.5);
+  EXPECT_GT(R_WG(2, 0), 0.9);
+  const gift::GripperModel g;  // 100 mm jaws
+  EXPECT_EQ(hand_points_in_bottle(g, R_WG, 0.0325 + 0.010), 0);  // the demo bottle, 10 mm to spare
+  // The 60 mm fingers of sessions 1-7 put the housing into the bottle at this tilt.
+  gift::GripperModel short_jaws;
+  short_jaws.finger_length_m = 0.06;
+  short_jaws.tcp_offset_m = 0.13;
+  EXPECT_GT(hand_points_in_bottle(short_jaws, R_WG, 0.0325), 0);
 }
 
 TEST(D3Reach, TheFirstDesignsPreGraspHadNoIkSolution) {
