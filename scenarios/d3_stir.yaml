@@ -7,7 +7,7 @@ skill: D3
 demo:
   scene: ../scenes/skill_table.xml
   object: bottles_demo         # wine bottle, body r 32.5 mm up to z = 185 mm, 300 mm tall
-  xy: [0.58, 0.52]
+  xy: [0.58, 0.56]
   yaw_deg: 90                  # the ground-truth RIF's pads (phi = pi/2, 3 pi/2: +-y_O) face the jaws (+-x_W)
 # Redesigned in session 5 (the judge is unchanged). The first demonstration
 # (bottle at (0.55, 0.12), approach +x_W, i.e. away from the robot base, the
@@ -21,30 +21,34 @@ demo:
 # placement area were reachable only in its far part (ci: 0/2, sweep 0/4).
 # Now:
 # - the approach runs along +y_W, across the robot's reach (the wrist stays
-#   as far from the base as the TCP), tilted 15 deg down about the jaw axis
-#   (x_W) so that the wrist clears the table by ~4 cm at z = 0.055 (2 cm at the
-#   test bottles' lower grasps); camera on top (x_G ~ +z_W). Orientation
-#   q_g = R_z(90) R_y(15) (0 0.7071068 0 0.7071068) = -0.4304593 0.5609855
-#   0.5609855 0.4304593 (w x y z). Pre-grasp 10 cm back along the approach,
-#   reached from above, after a first waypoint (t = 1.5 s) 0.40 m above the
-#   table, 5 cm short of the demo spot, in the home orientation (session 7;
-#   at 0.42 m the whole-path joint margin fell to 0.28 rad, d3_reach_test):
-#   the imitation moves the approach rigidly to the test grasp (x'_i = g x_i),
-#   so this waypoint lands above the test bottle, near the arm's home, and the
-#   1.5 s blend-in from home stays short. The old one (0.52, 0.18, 0.27),
-#   34 cm back along -y_W, landed at y ~ -0.3 for test bottles and the blend
-#   towards it ran joint 6 into its limit (bottles_06 seed 6).
-#   Why not steeper (session 7, measured): the palm face is only 40 mm behind
-#   the TCP and the wrist camera sits on top (x_G up) up to 80 mm from the
-#   jaw axis, so a hand tilted alpha about the jaw axis leans its top edge
-#   0.08 sin(alpha) - 0.04 cos(alpha) towards the bottle: already at 15 deg
-#   the housing touches the demo bottle (1.2 N, tilts it ~5 deg), at 25-55 deg
-#   it knocks the bottle over (also with the camera below: then the palm's
-#   upper edge does it, and below 45 deg the housing reaches the table). The
-#   planner drops the test grasps whose housing meets the bottle's cloud, so
-#   the grasps it keeps are tilted only ~5 deg, where link 6 passes the table
-#   by tenths of a millimetre (tilt 8 in the demo: the forearm, link 5, then
-#   meets the table or the distractors instead: 0/9).
+#   as far from the base as the TCP), tilted 20 deg down about the jaw axis
+#   (x_W), camera on top (x_G ~ +z_W). Orientation q_g = R_x(-20) q_h with
+#   q_h = -0.5 0.5 0.5 0.5 (hand horizontal, approach +y_W, jaws along x_W):
+#   q_g = -0.4055798 0.5792280 0.5792280 0.4055798 (w x y z). Pre-grasp 10 cm
+#   back along the approach, reached from above, after a first waypoint
+#   (t = 1.5 s) 0.30 m above the table, 5 cm short of the demo spot, in the
+#   home orientation (whole-path joint margin 0.40 rad, d3_reach_test; at
+#   (0.51, 0.36) 0.15: joint 6, the flange 40 mm higher than the TCP's old
+#   place): the imitation moves the approach rigidly to the test grasp
+#   (x'_i = g x_i), so this waypoint lands above the test bottle, near the
+#   arm's home, and the 1.5 s blend-in from home stays short. (Session 5's
+#   (0.52, 0.18, 0.27), 34 cm back along -y_W, landed at y ~ -0.3 for test
+#   bottles and the blend towards it ran joint 6 into its limit.)
+#   Why 20 deg (session 8, with the 100 mm jaws, models/README.md "Long
+#   jaws"): the TCP is 80 mm ahead of the palm face and the camera housing
+#   (40 mm with the 60 mm fingers of sessions 1-7). For a hand tilted alpha
+#   about the jaw axis, link 6 (r 60 mm, 215-296 mm behind the TCP) clears
+#   the table at TCP z 0.035 for alpha > ~7 deg (0.035 + 0.215 sin a -
+#   0.06 cos a > 0: 5 cm at 20 deg), and the housing's front-top corner
+#   (x_G 0.08, z_G -0.08) stays out of a bottle of radius r while
+#   0.08 (cos a - sin a) > r: alpha < 28 deg for the demo bottle (32.5 mm),
+#   15 mm clear at 20 deg, ~18 mm for the test bottles (27-31 mm). With the
+#   60 mm fingers the window was empty (link 6 wanted > 9 deg, the housing
+#   < 6-7 deg): at 15 deg the housing touched the demo bottle (1.2 N), the
+#   test grasps the planner kept were tilted ~5 deg and link 6 passed the
+#   table by tenths of a millimetre (session 7: D3 1/8). Now the demo
+#   drifts 2.3 mm in the hand (6.1 mm in session 7) and the arm check
+#   passes the first or second planned grasp on bottles_04/05.
 # - the bottle is grasped where the ground-truth RIF puts the pads (mid-body,
 #   z = 58 mm), lifted (a gentle first 4 mm, then) to TCP z = 0.21 (its bottom 15 cm up: above the
 #   distractors, <= 12 cm, when an imitation carries a test bottle here),
@@ -52,7 +56,8 @@ demo:
 #   grasp to x_eff^n over these 1.5 s), swirled R_z(psi) R_x(15 deg)
 #   R_z(-psi) q_g about the TCP, psi in 45 deg steps of 0.25 s, three turns
 #   (the bottle creeps in the pads about the jaw axis with time: 0.35 s steps
-#   and a 1.5 s hold gave 9-10.5 mm of drift in the demo, these 6.5 mm), then put back on its spot, the TCP 1 mm
+#   and a 1.5 s hold gave 9-10.5 mm of drift in the demo, these 6.5 mm with
+#   the 60 mm fingers, 2.3 mm with the 100 mm ones), then put back on its spot, the TCP 1 mm
 #   below the grasp's height (4 mm before session 7; the bottle turns in the pads about the jaw axis
 #   while swirled, ~6-10 deg: pressed on the table it stands flat again;
 #   released above the table, tilted, it fell over), held there 0.8 s before
@@ -72,13 +77,18 @@ demo:
 #   Now the EIF pose is the release (segment 2 pose 0), the lift is replayed
 #   at the grasp and the carry runs at z 0.21. Still fragile: the hold gap is
 #   chaotic (one of four variants of this touchdown still had it).
-# - the demonstration spot (0.58, 0.52) lies outside the test placement area
+# - the demonstration spot (0.58, 0.56) lies outside the test placement area
 #   below: the imitation puts each test bottle down where the demo bottle
-#   ended (its EIF end pose), and the arm's wrist, which reaches 0.3 m back
-#   along -y_W from there (link 6's capsule down to y = 0.21), stays clear
-#   of the placed objects (y <= 0.16 + footprint <= 4.5 cm). Whole-path IK of this hand path from home: feasible, joint
-#   margin > 0.3 rad (0.58 before session 7; tests/sim/scenario/d3_reach_test.cc); test placements in
-#   x 0.45-0.64, y -0.06-0.16 are reachable for grasps at z 0.035.
+#   ended (its EIF end pose), and the arm's wrist behind it (link 6's
+#   capsule, 296 mm behind the TCP with the 100 mm jaws, r 60 mm: down to
+#   y ~ 0.22 at 20 deg) stays clear of the placed objects (y <= 0.16 + footprint
+#   <= 4.5 cm). At (0.58, 0.52), the session 5-7 spot, the longer hand put
+#   link 5 0.1-0.7 mm into a distractor on the put-down and the retreat for
+#   the low grasps (bottles_04 seed 1004: the fifth planned grasp, 8 mm high,
+#   ran and missed the region). Whole-path IK of this hand path from home:
+#   feasible, joint margin > 0.3 rad (tests/sim/scenario/d3_reach_test.cc);
+#   test placements in x 0.45-0.64, y -0.06-0.16 are reachable for grasps at
+#   z 0.035.
 # - test objects (and distractors) are placed with yaw 90 +- 30 deg, the demo
 #   bottle's yaw +- 30: the judge wants the pads on the ground-truth RIF, at
 #   the canonical azimuths phi = pi/2, 3 pi/2 (+-y_O) of each bottle, and the
@@ -86,49 +96,49 @@ demo:
 #   any yaw, +-y_O faced the approach cone only by chance (a RIF turned about
 #   the axis, axial_symmetry.h, is reachable but off that region).
 hand_path:
-  - {t: 1.50, pose: "0.5800 0.4700 0.4000  0.0000000 0.0000000 1.0000000 0.0000000"}
-  - {t: 3.00, pose: "0.5800 0.4234 0.2000  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 4.50, pose: "0.5800 0.4234 0.0839  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 6.00, pose: "0.5800 0.5200 0.0580  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 6.30, pose: "0.5800 0.5200 0.0580  -0.4304593 0.5609855 0.5609855 0.4304593", gripper: close}
-  - {t: 7.30, pose: "0.5800 0.5200 0.0580  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 7.80, pose: "0.5800 0.5200 0.0620  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 9.00, pose: "0.5800 0.5200 0.2100  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 9.50, pose: "0.5800 0.5200 0.2100  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 10.50, pose: "0.5800 0.5200 0.2100  -0.5000000 0.5000000 0.5000000 0.5000000"}
-  - {t: 10.75, pose: "0.5800 0.5200 0.2100  -0.5303301 0.5561862 0.4767269 0.4267767"}
-  - {t: 11.00, pose: "0.5800 0.5200 0.2100  -0.5000000 0.6123724 0.5000000 0.3535534"}
-  - {t: 11.25, pose: "0.5800 0.5200 0.2100  -0.4267767 0.6356455 0.5561862 0.3232233"}
-  - {t: 11.50, pose: "0.5800 0.5200 0.2100  -0.3535534 0.6123724 0.6123724 0.3535534"}
-  - {t: 11.75, pose: "0.5800 0.5200 0.2100  -0.3232233 0.5561862 0.6356455 0.4267767"}
-  - {t: 12.00, pose: "0.5800 0.5200 0.2100  -0.3535534 0.5000000 0.6123724 0.5000000"}
-  - {t: 12.25, pose: "0.5800 0.5200 0.2100  -0.4267767 0.4767269 0.5561862 0.5303301"}
-  - {t: 12.50, pose: "0.5800 0.5200 0.2100  -0.5000000 0.5000000 0.5000000 0.5000000"}
-  - {t: 12.75, pose: "0.5800 0.5200 0.2100  -0.5303301 0.5561862 0.4767269 0.4267767"}
-  - {t: 13.00, pose: "0.5800 0.5200 0.2100  -0.5000000 0.6123724 0.5000000 0.3535534"}
-  - {t: 13.25, pose: "0.5800 0.5200 0.2100  -0.4267767 0.6356455 0.5561862 0.3232233"}
-  - {t: 13.50, pose: "0.5800 0.5200 0.2100  -0.3535534 0.6123724 0.6123724 0.3535534"}
-  - {t: 13.75, pose: "0.5800 0.5200 0.2100  -0.3232233 0.5561862 0.6356455 0.4267767"}
-  - {t: 14.00, pose: "0.5800 0.5200 0.2100  -0.3535534 0.5000000 0.6123724 0.5000000"}
-  - {t: 14.25, pose: "0.5800 0.5200 0.2100  -0.4267767 0.4767269 0.5561862 0.5303301"}
-  - {t: 14.50, pose: "0.5800 0.5200 0.2100  -0.5000000 0.5000000 0.5000000 0.5000000"}
-  - {t: 14.75, pose: "0.5800 0.5200 0.2100  -0.5303301 0.5561862 0.4767269 0.4267767"}
-  - {t: 15.00, pose: "0.5800 0.5200 0.2100  -0.5000000 0.6123724 0.5000000 0.3535534"}
-  - {t: 15.25, pose: "0.5800 0.5200 0.2100  -0.4267767 0.6356455 0.5561862 0.3232233"}
-  - {t: 15.50, pose: "0.5800 0.5200 0.2100  -0.3535534 0.6123724 0.6123724 0.3535534"}
-  - {t: 15.75, pose: "0.5800 0.5200 0.2100  -0.3232233 0.5561862 0.6356455 0.4267767"}
-  - {t: 16.00, pose: "0.5800 0.5200 0.2100  -0.3535534 0.5000000 0.6123724 0.5000000"}
-  - {t: 16.25, pose: "0.5800 0.5200 0.2100  -0.4267767 0.4767269 0.5561862 0.5303301"}
-  - {t: 16.50, pose: "0.5800 0.5200 0.2100  -0.5000000 0.5000000 0.5000000 0.5000000"}
-  - {t: 17.50, pose: "0.5800 0.5200 0.2100  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 19.00, pose: "0.5800 0.5200 0.0780  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 19.90, pose: "0.5800 0.5200 0.0640  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 20.80, pose: "0.5800 0.5200 0.0570  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 21.30, pose: "0.5800 0.5200 0.0570  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 21.60, pose: "0.5800 0.5200 0.0570  -0.4304593 0.5609855 0.5609855 0.4304593", gripper: open}
-  - {t: 22.60, pose: "0.5800 0.5200 0.0570  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 23.80, pose: "0.5800 0.4427 0.0777  -0.4304593 0.5609855 0.5609855 0.4304593"}
-  - {t: 24.80, pose: "0.5800 0.4427 0.2200  -0.4304593 0.5609855 0.5609855 0.4304593"}
+  - {t: 1.50, pose: "0.5800 0.5100 0.3000  0.0000000 0.0000000 1.0000000 0.0000000"}
+  - {t: 3.00, pose: "0.5800 0.4660 0.2000  -0.4055798 0.5792280 0.5792280 0.4055798"}
+  - {t: 4.50, pose: "0.5800 0.4660 0.0922  -0.4055798 0.5792280 0.5792280 0.4055798"}
+  - {t: 6.00, pose: "0.5800 0.5600 0.0580  -0.4055798 0.5792280 0.5792280 0.4055798"}
+  - {t: 6.30, pose: "0.5800 0.5600 0.0580  -0.4055798 0.5792280 0.5792280 0.4055798", gripper: close}
+  - {t: 7.30, pose: "0.5800 0.5600 0.0580  -0.4055798 0.5792280 0.5792280 0.4055798"}
+  - {t: 7.80, pose: "0.5800 0.5600 0.0620  -0.4055798 0.5792280 0.5792280 0.4055798"}
+  - {t: 9.00, pose: "0.5800 0.5600 0.2100  -0.4055798 0.5792280 0.5792280 0.4055798"}
+  - {t: 9.50, pose: "0.5800 0.5600 0.2100  -0.4055798 0.5792280 0.5792280 0.4055798"}
+  - {t: 10.50, pose: "0.5800 0.5600 0.2100  -0.4777144 0.5213338 0.5213338 0.4777144"}
+  - {t: 10.75, pose: "0.5800 0.5600 0.2100  -0.5090308 0.5742726 0.4994058 0.4021100"}
+  - {t: 11.00, pose: "0.5800 0.5600 0.2100  -0.4777144 0.6272114 0.5213338 0.3265056"}
+  - {t: 11.25, pose: "0.5800 0.5600 0.2100  -0.4021100 0.6491393 0.5742726 0.2951892"}
+  - {t: 11.50, pose: "0.5800 0.5600 0.2100  -0.3265056 0.6272114 0.6272114 0.3265056"}
+  - {t: 11.75, pose: "0.5800 0.5600 0.2100  -0.2951892 0.5742726 0.6491393 0.4021100"}
+  - {t: 12.00, pose: "0.5800 0.5600 0.2100  -0.3265056 0.5213338 0.6272114 0.4777144"}
+  - {t: 12.25, pose: "0.5800 0.5600 0.2100  -0.4021100 0.4994058 0.5742726 0.5090308"}
+  - {t: 12.50, pose: "0.5800 0.5600 0.2100  -0.4777144 0.5213338 0.5213338 0.4777144"}
+  - {t: 12.75, pose: "0.5800 0.5600 0.2100  -0.5090308 0.5742726 0.4994058 0.4021100"}
+  - {t: 13.00, pose: "0.5800 0.5600 0.2100  -0.4777144 0.6272114 0.5213338 0.3265056"}
+  - {t: 13.25, pose: "0.5800 0.5600 0.2100  -0.4021100 0.6491393 0.5742726 0.2951892"}
+  - {t: 13.50, pose: "0.5800 0.5600 0.2100  -0.3265056 0.6272114 0.6272114 0.3265056"}
+  - {t: 13.75, pose: "0.5800 0.5600 0.2100  -0.2951892 0.5742726 0.6491393 0.4021100"}
+  - {t: 14.00, pose: "0.5800 0.5600 0.2100  -0.3265056 0.5213338 0.6272114 0.4777144"}
+  - {t: 14.25, pose: "0.5800 0.5600 0.2100  -0.4021100 0.4994058 0.5742726 0.5090308"}
+  - {t: 14.50, pose: "0.5800 0.5600 0.2100  -0.4777144 0.5213338 0.5213338 0.4777144"}
+  - {t: 14.75, pose: "0.5800 0.5600 0.2100  -0.5090308 0.5742726 0.4994058 0.4021100"}
+  - {t: 15.00, pose: "0.5800 0.5600 0.2100  -0.4777144 0.6272114 0.5213338 0.3265056"}
+  - {t: 15.25, pose: "0.5800 0.5600 0.2100  -0.4021100 0.6491393 0.5742726 0.2951892"}
+  - {t: 15.50, pose: "0.5800 0.5600 0.2100  -0.3265056 0.6272114 0.6272114 0.3265056"}
+  - {t: 15.75, pose: "0.5800 0.5600 0.2100  -0.2951892 0.5742726 0.6491393 0.4021100"}
+  - {t: 16.00, pose: "0.5800 0.5600 0.2100  -0.3265056 0.5213338 0.6272114 0.4777144"}
+  - {t: 16.25, pose: "0.5800 0.5600 0.2100  -0.4021100 0.4994058 0.5742726 0.5090308"}
+  - {t: 16.50, pose: "0.5800 0.5600 0.2100  -0.4777144 0.5213338 0.5213338 0.4777144"}
+  - {t: 17.50, pose: "0.5800 0.5600 0.2100  -0.4055798 0.5792280 0.5792280 0.4055798"}
+  - {t: 19.00, pose: "0.5800 0.5600 0.0780  -0.4055798 0.5792280 0.5792280 0.4055798"}
+  - {t: 19.90, pose: "0.5800 0.5600 0.0640  -0.4055798 0.5792280 0.5792280 0.4055798"}
+  - {t: 20.80, pose: "0.5800 0.5600 0.0570  -0.4055798 0.5792280 0.5792280 0.4055798"}
+  - {t: 21.30, pose: "0.5800 0.5600 0.0570  -0.4055798 0.5792280 0.5792280 0.4055798"}
+  - {t: 21.60, pose: "0.5800 0.5600 0.0570  -0.4055798 0.5792280 0.5792280 0.4055798", gripper: open}
+  - {t: 22.60, pose: "0.5800 0.5600 0.0570  -0.4055798 0.5792280 0.5792280 0.4055798"}
+  - {t: 23.80, pose: "0.5800 0.4848 0.0844  -0.4055798 0.5792280 0.5792280 0.4055798"}
+  - {t: 24.80, pose: "0.5800 0.4848 0.2200  -0.4055798 0.5792280 0.5792280 0.4055798"}
 test_objects: [bottles_01, bottles_04, bottles_05, bottles_06]
 distractors: [cups_02, boxes_01]
 placement: {x: [0.45, 0.64], y: [-0.06, 0.16], yaw_deg: [60, 120]}
