@@ -16,22 +16,26 @@ rest: lying
 # then rotated 90 deg about x_W (0.5 -0.5 -0.5 -0.5: approach +y_W, tip down).
 # Measured in the demo: tip = TCP + 16.5 mm y_W - 90.5 mm z_W (the hand 3 mm lower presses); the square's corners (0.52..0.58, -0.13..-0.07).
 # The demonstrator records the board's push on the tool per pose (66 N at the touchdown, ~5 N median while
-# drawing); the imitation replays the press as that force, capped at 3 N (gift/pipeline/contact_task.h:
+# drawing); the imitation replays the press as that force, capped at 1.5 N (gift/pipeline/contact_task.h:
 # force-limited tracking along the table normal, searching up to 12 mm for the board), not as the
 # demonstrated depth: a stiff arm replaying the depth pressed 80-100 N or stopped 4 mm above the board.
+# Session 8 (100 mm jaws): the drawing hand is turned -15 deg about the vertical through the tip
+# (0.4304593 -0.5609855 -0.4304593 -0.5609855; the square's waypoints moved with it, the tip's square unchanged):
+# with the jaws 40 mm longer the wrist sat 40 mm further along -y_W and joint 6 ran at 111-114 deg of its
+# 120 while drawing (markers_01 traced 74 %); turned, 100 % (-20 and -30 deg: the demo itself failed).
 hand_path:
   - {t: 2.50, pose: "0.45 0.219 0.12  0 0.7071068 0.7071068 0"}
   - {t: 4.00, pose: "0.45 0.219 0.022  0 0.7071068 0.7071068 0"}
   - {t: 4.30, pose: "0.45 0.219 0.022  0 0.7071068 0.7071068 0", gripper: close}
   - {t: 5.30, pose: "0.45 0.219 0.022  0 0.7071068 0.7071068 0"}
   - {t: 6.50, pose: "0.45 0.219 0.16  0 0.7071068 0.7071068 0"}
-  - {t: 9.00, pose: "0.52 -0.1465 0.1365  0.5 -0.5 -0.5 -0.5"}
-  - {t: 10.00, pose: "0.52 -0.1465 0.0965  0.5 -0.5 -0.5 -0.5"}
-  - {t: 13.00, pose: "0.58 -0.1465 0.0965  0.5 -0.5 -0.5 -0.5"}
-  - {t: 16.00, pose: "0.58 -0.0865 0.0965  0.5 -0.5 -0.5 -0.5"}
-  - {t: 19.00, pose: "0.52 -0.0865 0.0965  0.5 -0.5 -0.5 -0.5"}
-  - {t: 22.00, pose: "0.52 -0.1465 0.0965  0.5 -0.5 -0.5 -0.5"}
-  - {t: 23.00, pose: "0.52 -0.1465 0.1465  0.5 -0.5 -0.5 -0.5"}
+  - {t: 9.00, pose: "0.5157 -0.1459 0.1365  0.4304593 -0.5609855 -0.4304593 -0.5609855"}
+  - {t: 10.00, pose: "0.5157 -0.1459 0.0965  0.4304593 -0.5609855 -0.4304593 -0.5609855"}
+  - {t: 13.00, pose: "0.5757 -0.1459 0.0965  0.4304593 -0.5609855 -0.4304593 -0.5609855"}
+  - {t: 16.00, pose: "0.5757 -0.0859 0.0965  0.4304593 -0.5609855 -0.4304593 -0.5609855"}
+  - {t: 19.00, pose: "0.5157 -0.0859 0.0965  0.4304593 -0.5609855 -0.4304593 -0.5609855"}
+  - {t: 22.00, pose: "0.5157 -0.1459 0.0965  0.4304593 -0.5609855 -0.4304593 -0.5609855"}
+  - {t: 23.00, pose: "0.5157 -0.1459 0.1465  0.4304593 -0.5609855 -0.4304593 -0.5609855"}
 test_objects: [markers_01, markers_03, markers_04, markers_05]
 distractors: [cans_02]
 placement: {x: [0.36, 0.62], y: [0.12, 0.40], yaw_deg: [-110, -70]}
