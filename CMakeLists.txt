@@ -26,6 +26,15 @@ if(GIFT_SANITIZE)
   if(GIFT_UBSAN_EXCLUDE)
     add_compile_options(-fno-sanitize=${GIFT_UBSAN_EXCLUDE})
   endif()
+  # Eigen's allocator as in the (uninstrumented) PCL libraries: under
+  # __SANITIZE_ADDRESS__ Eigen switches to its own offset-aligned malloc, and
+  # an out-of-line copy of Eigen::internal::aligned_malloc in a test program
+  # interposed PCL's: libpcl_features allocated a VectorXf with it and
+  # libpcl_sample_consensus freed it with std::free (ASan bad-free in
+  # fit_plane_ransac, process_views_test, 2026-12-15). glibc's and ASan's
+  # malloc align to 16 bytes, all that Eigen's SSE code needs here (PCL's own
+  # Eigen code relies on it under ASan in every test).
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
