@@ -171,9 +171,11 @@ TEST(ObjectCatalog, GraspableByPg70AndPlausibleSizes) {
     EXPECT_GT(o.grasp_width, 0.005) << o.name;
   }
   // Blocks are grasped across y: the y extent is their grasp width.
-  for (const GeneratedObject& o : objects())
-    if (o.category == ObjectCategory::kBlocks)
+  for (const GeneratedObject& o : objects()) {
+    if (o.category == ObjectCategory::kBlocks) {
       EXPECT_NEAR(o.grasp_width, bounding_box(o.mesh).extent().y(), 1e-12);
+    }
+  }
 }
 
 TEST(ObjectCatalog, CanonicalCoordinatesInDomain) {
