@@ -230,6 +230,29 @@ Skill build_skill(const DemoRecording& rec, const SceneObjects& scan, const std:
     std::vector<Eigen::Vector4d> planes = {s.table_plane_W};
     for (Eigen::Vector4d p : opt.extra_planes_W) planes.push_back(p / p.head<3>().norm());
     const DualQuaternion X_cinv = X_c.conjugate();
+    // The hold from the contact pose on ends at its last held pose. A pad
+    // flickering off for a sample (a bottle pressed on the table at its
+    // put-down: 10 ms) with the hold back after it and no open command in
+    // between does not end it; the EIF search below runs through such gaps
+    // (a D3 demo's EIF pose fell on the lift because of one; D2's EIF pose
+    // fell at the grasp (session 7) or at the tip's touchdown on the board
+    // (session 8) because of one, not at the end of the square).
+    int held_end = contact;
+    for (int i = contact; i < n;) {
+      if (holds(i)) {
+        held_end = i++;
+        continue;
+      }
+      int j = i;
+      while (j < n && !holds(j)) ++j;
+      if (j == n || rec.poses[size_t(j)].t_s - rec.poses[size_t(i)].t_s > opt.hold_gap_max_s) break;
+      bool opened = false;
+      for (const auto& e : rec.events)
+        opened |= e.action == SkillGripperEvent::kOpen && e.t_s >= rec.poses[size_t(std::max(i - 1, 0))].t_s &&
+                  e.t_s <= rec.poses[size_t(j)].t_s;
+      if (opened) break;
+      i = j;
+    }
     for (size_t pl = 0; pl < planes.size(); ++pl) {
       const Eigen::Vector3d nrm = planes[pl].head<3>();
       const double d0 = planes[pl][3];
@@ -237,8 +260,7 @@ Skill build_skill(const DemoRecording& rec, const SceneObjects& scan, const std:
       // LAST pose within 1 mm of the deepest approach ("the faces touching the
       // table at the end": a put-down, or the end of a pressed wipe).
       std::vector<double> dmins;
-      for (int i = contact; i < n; ++i) {
-        if (!holds(i)) break;  // released: no longer moved by the hand
+      for (int i = contact; i <= held_end; ++i) {  // after it: released, no longer moved by the hand
         const DualQuaternion M = rec.poses[size_t(i)].X_WG * X_cinv;  // x(t) x_c*
         const Eigen::Matrix3d R = M.rotation().toRotationMatrix();
         const Eigen::Vector3d t = M.translation();

@@ -64,6 +64,7 @@ struct SkillBuildOptions {
   double contact_tolerance_m = 0.004;  // vertices this close to a pad are its contact
   double settle_s = 0.1;               // grasp: pad distance steady (< 0.5 mm) this long
   double min_grasp_width_m = 0.005;    // held with the pads at least this far apart = a grasp
+  double hold_gap_max_s = 0.05;        // s: a shorter loss of the hold, no open command in it, does not end it
   int basis_size = 200;                // eigenpairs cached (ZoomOut's k_final)
   EigenbasisOptions eigen;
   std::vector<Eigen::Vector4d> extra_planes_W;  // n·p + d = 0 besides the table, n to free space

@@ -53,6 +53,39 @@ TEST(SkillBuilder, GraspDemoGivesSegmentsFingersAndTableEif) {
   EXPECT_EQ(s.basis.num_vertices(), s.mesh_W.num_vertices());
 }
 
+// Time of the EIF pose of a skill built from `r` (its last held pose at the
+// deepest approach to the table).
+double eif_time_s(const DemoRecording& r) {
+  const Skill s = build_skill(r, testing::box_scene(), "D3", testing::small_basis());
+  const auto eifs = functions_of_kind(s, FunctionKind::kEif);
+  EXPECT_EQ(eifs.size(), 1u);
+  if (eifs.empty()) return -1.0;
+  return s.segments[size_t(eifs[0]->segment)].poses[size_t(eifs[0]->pose_index)].t_s;
+}
+
+TEST(SkillBuilder, AHoldFlickerBeforeThePutDownDoesNotEndTheHold) {
+  // grasp_demo: held from 1.5 s, put down at 3.0 s, opened from 3.2 s. The box
+  // stands on the table at the grasp too, so the EIF pose (the LAST pose
+  // within 1 mm of the deepest approach) is the put-down only when the hold
+  // runs to it.
+  DemoRecording r = testing::grasp_demo();
+  const double t_put_down = eif_time_s(r);
+  EXPECT_GE(t_put_down, 3.0);
+  EXPECT_LE(t_put_down, 3.3);  // the fixture holds while the jaws open (3.2-3.3 s)
+  // One sample (10 ms) not held at 2.9 s: still the put-down.
+  r.object_held[290] = 0;
+  EXPECT_EQ(eif_time_s(r), t_put_down);
+  // 0.1 s not held: the hold ended there, the EIF pose is at the grasp.
+  for (int i = 290; i < 300; ++i) r.object_held[size_t(i)] = 0;
+  EXPECT_LE(eif_time_s(r), 1.5 + 1e-9);
+  // A flicker with an open command in it ends the hold too.
+  r = testing::grasp_demo();
+  r.object_held[290] = 0;
+  r.events.insert(r.events.begin() + 1, {2.895, SkillGripperEvent::kOpen});
+  r.events.insert(r.events.begin() + 2, {2.905, SkillGripperEvent::kClose});
+  EXPECT_LE(eif_time_s(r), 1.5 + 1e-9);
+}
+
 TEST(SkillBuilder, TouchDemoFindsTheDeepestPress) {
   const Skill s = build_skill(testing::touch_demo(), testing::box_scene(), "D4", testing::small_basis());
   EXPECT_EQ(s.shape, SkillShape::kTouch);
