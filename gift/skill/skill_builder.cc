@@ -237,6 +237,8 @@ Skill build_skill(const DemoRecording& rec, const SceneObjects& scan, const std:
     // (a D3 demo's EIF pose fell on the lift because of one; D2's EIF pose
     // fell at the grasp (session 7) or at the tip's touchdown on the board
     // (session 8) because of one, not at the end of the square).
+    if (!std::isfinite(opt.hold_gap_max_s) || opt.hold_gap_max_s < 0.0)
+      throw InputError("skill build options", "hold_gap_max_s must be finite and >= 0 (s)", "0 ends the hold at the first lost sample");
     int held_end = contact;
     for (int i = contact; i < n;) {
       if (holds(i)) {
