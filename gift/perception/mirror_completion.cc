@@ -8,16 +8,11 @@
 #include <Eigen/Geometry>
 
 #include "gift/core/error.h"
+#include "gift/core/format_number.h"
 #include "gift/perception/point_tree.h"
 
 namespace gift {
 namespace {
-
-std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, f, a, b, c, d);
-  return buf;
-}
 
 // One view's pose inverted once: p_C = R_CW p_W + t_CW.
 struct ViewProjector {
@@ -96,7 +91,7 @@ MirrorCompletion mirror_completion(const Eigen::Matrix3Xd& points_W, const Eigen
   const Eigen::Vector3d z = up_W.normalized();
   const Eigen::VectorXd height = z.transpose() * points_W;  // n
   if (height.maxCoeff() - height.minCoeff() < o.min_height_m) {
-    out.note = fmt("mirror completion: not applied, the object is %.1f mm tall (< %.1f mm: too flat to check a plane)",
+    out.note = format_numbers("mirror completion: not applied, the object is %.1f mm tall (< %.1f mm: too flat to check a plane)",
                    1e3 * (height.maxCoeff() - height.minCoeff()), 1e3 * o.min_height_m);
     return out;
   }
@@ -109,7 +104,7 @@ MirrorCompletion mirror_completion(const Eigen::Matrix3Xd& points_W, const Eigen
   }
   const double agreement = counted > 0 ? sum.norm() / counted : 0.0;
   if (agreement < o.min_view_agreement) {
-    out.note = fmt("mirror completion: not applied, the views surround the object (agreement %.2f < %.2f)",
+    out.note = format_numbers("mirror completion: not applied, the views surround the object (agreement %.2f < %.2f)",
                    agreement, o.min_view_agreement);
     return out;
   }
@@ -171,13 +166,13 @@ MirrorCompletion mirror_completion(const Eigen::Matrix3Xd& points_W, const Eigen
     new_back = std::max(new_back, d.dot(q));
   }
   if (new_back - back > o.max_depth_gain_m) {
-    out.note = fmt("mirror completion: not applied, the plane %.1f mm behind the front would add %.1f mm of depth "
+    out.note = format_numbers("mirror completion: not applied, the plane %.1f mm behind the front would add %.1f mm of depth "
                    "(more than %.1f mm: not a hidden far side)",
                    1e3 * (best_s - front), 1e3 * (new_back - back), 1e3 * o.max_depth_gain_m);
     return out;
   }
   if (new_back - back < o.min_depth_gain_m) {
-    out.note = fmt("mirror completion: not applied, the plane %.1f mm behind the front adds only %.1f mm of depth "
+    out.note = format_numbers("mirror completion: not applied, the plane %.1f mm behind the front adds only %.1f mm of depth "
                    "(the views saw the far side)",
                    1e3 * (best_s - front), 1e3 * (new_back - back));
     return out;
@@ -191,11 +186,11 @@ MirrorCompletion mirror_completion(const Eigen::Matrix3Xd& points_W, const Eigen
   }
   out.applied = !keep.empty();
   out.depth_gain_m = new_back - back;
-  out.note = fmt("mirror completion: plane %.1f mm behind the front (seen depth %.1f mm, width %.1f mm), ",
+  out.note = format_numbers("mirror completion: plane %.1f mm behind the front (seen depth %.1f mm, width %.1f mm), ",
                  1e3 * (best_s - front), 1e3 * (back - front), 1e3 * width) +
              std::to_string(keep.size()) + " points added (" + std::to_string(contradicted) +
              " seen empty, subsample " + std::to_string(best_bad) + "/" + std::to_string(m) + ")" +
-             fmt(", depth +%.1f mm", 1e3 * out.depth_gain_m);
+             format_numbers(", depth +%.1f mm", 1e3 * out.depth_gain_m);
   return out;
 }
 

@@ -10,17 +10,12 @@
 #include <Eigen/Dense>
 
 #include "gift/core/error.h"
+#include "gift/core/format_number.h"
 #include "gift/perception/mirror_completion.h"
 #include "gift/perception/point_tree.h"
 
 namespace gift {
 namespace {
-
-std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, f, a, b, c, d);
-  return buf;
-}
 
 // Largest angular gap (rad) between the points' directions from centre.
 double largest_gap(const Eigen::Matrix2Xd& P, const Eigen::Vector2d& c) {
@@ -125,7 +120,7 @@ RevolutionCompletion revolution_completion(const Eigen::Matrix3Xd& points_W, con
   const double d0 = plane_W[3] / plane_W.head<3>().norm();
   const Eigen::VectorXd h = (up.transpose() * points_W).transpose().array() + d0;  // n, height above the table
   if (h.maxCoeff() > o.max_height_m) {
-    out.note = fmt("revolution completion: not applied, the object is %.1f mm tall (> %.1f mm)", 1e3 * h.maxCoeff(),
+    out.note = format_numbers("revolution completion: not applied, the object is %.1f mm tall (> %.1f mm)", 1e3 * h.maxCoeff(),
                    1e3 * o.max_height_m);
     return out;
   }
@@ -155,7 +150,7 @@ RevolutionCompletion revolution_completion(const Eigen::Matrix3Xd& points_W, con
   const double length = s.maxCoeff() - s.minCoeff(), width = t.maxCoeff() - t.minCoeff();
   out.axis_dir_W = a;
   if (!(length >= o.min_elongation * width)) {
-    out.note = fmt("revolution completion: not applied, %.1f x %.1f mm is not elongated (< %.1f : 1)", 1e3 * length,
+    out.note = format_numbers("revolution completion: not applied, %.1f x %.1f mm is not elongated (< %.1f : 1)", 1e3 * length,
                    1e3 * width, o.min_elongation);
     return out;
   }
@@ -357,7 +352,7 @@ RevolutionCompletion revolution_completion(const Eigen::Matrix3Xd& points_W, con
     out.normals_W.col(Eigen::Index(k)) = add_n[k];
   }
   out.applied = !add_p.empty();
-  out.note = fmt("revolution completion: %.0f of %.0f slices fit a circle (median r %.1f mm, axis %.1f mm above the "
+  out.note = format_numbers("revolution completion: %.0f of %.0f slices fit a circle (median r %.1f mm, axis %.1f mm above the "
                  "table), ",
                  out.slices_accepted, out.slices_fitted, 1e3 * out.radius_m, lh(0) + lh(1) * s_mid > 0
                                                                                   ? 1e3 * (lh(0) + lh(1) * s_mid)

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "gift/core/error.h"
+#include "gift/core/format_number.h"
 #include "gift/core/screw.h"
 #include "gift/robot/contact_offset.h"
 #include "sim/backend/contact_force.h"
@@ -29,12 +30,6 @@ const char* warning_name(int i) {
     case mjWARN_BADCTRL: return "bad number in ctrl";
     default: return "unknown warning";
   }
-}
-
-std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, format, a, b, c);
-  return buf;
 }
 
 // Rotation vector (rad, world frame) taking q to q_ref: log(q_ref q*).
@@ -448,7 +443,7 @@ Status MujocoRobot::check_health() {
       return Status::Error(StatusCode::kDiverged,
                            std::string("MuJoCo warning: ") + warning_name(i) + " (index " +
                                std::to_string(data_->warning[i].lastinfo) + ") at t = " +
-                               fmt("%.3f s", data_->time));
+                               gift::format_numbers("%.3f s", data_->time));
     }
   }
   for (int i = 0; i < m->nq; ++i) {
@@ -468,7 +463,7 @@ Status MujocoRobot::check_health() {
       started_ = false;
       return Status::Error(StatusCode::kDiverged,
                            "arm joint " + std::to_string(i + 1) + " speed " +
-                               fmt("%.1f rad/s exceeds %.1f rad/s", std::abs(data_->qvel[arm_dof_[i]]),
+                               gift::format_numbers("%.1f rad/s exceeds %.1f rad/s", std::abs(data_->qvel[arm_dof_[i]]),
                                    options_.max_joint_speed));
     }
   }
@@ -490,7 +485,7 @@ Status MujocoRobot::check_collision() const {
     return Status::Error(StatusCode::kCollision,
                          std::string("arm body '") + (arm1 ? (n1 ? n1 : "?") : (n2 ? n2 : "?")) +
                              "' touches '" + (arm1 ? (n2 ? n2 : "?") : (n1 ? n1 : "?")) + "' at t = " +
-                             fmt("%.3f s", data_->time));
+                             gift::format_numbers("%.3f s", data_->time));
   }
   return Status::Ok();
 }
@@ -567,7 +562,7 @@ Status MujocoRobot::follow_impl(const gift::PoseTrajectory& trajectory, gift::Tr
   const double dev_rad = gift::rotation_angle_between(X_now, trajectory[0].X_WG);
   if (dev_m > options_.max_start_deviation_m || dev_rad > options_.max_start_deviation_rad) {
     return Status::Error(StatusCode::kInvalidArgument,
-                         fmt("first pose is %.1f mm / %.1f deg from the current TCP pose", 1e3 * dev_m,
+                         gift::format_numbers("first pose is %.1f mm / %.1f deg from the current TCP pose", 1e3 * dev_m,
                              dev_rad * 180.0 / M_PI) +
                              "; blend from the current pose first (gift/motion/blend.h)");
   }
@@ -649,7 +644,7 @@ Status MujocoRobot::follow_impl(const gift::PoseTrajectory& trajectory, gift::Tr
         r.duration_s = data_->time - t_start;
         if (report) *report = r;
         finish_contact();
-        const std::string left = fmt("%.1f mm / %.2f deg from the goal after settling",
+        const std::string left = gift::format_numbers("%.1f mm / %.2f deg from the goal after settling",
                                      1e3 * last_position_error_m_,
                                      last_rotation_error_rad_ * 180.0 / M_PI);
         for (int i = 0; i < num_joints(); ++i) {
@@ -657,7 +652,7 @@ Status MujocoRobot::follow_impl(const gift::PoseTrajectory& trajectory, gift::Tr
             const double q = data_->qpos[arm_qpos_[i]];
             return Status::Error(StatusCode::kJointLimit,
                                  "joint " + std::to_string(i + 1) +
-                                     fmt(" at its limit (q = %.3f rad, range [%.3f, %.3f])", q,
+                                     gift::format_numbers(" at its limit (q = %.3f rad, range [%.3f, %.3f])", q,
                                          lower_[i], upper_[i]) +
                                      ", " + left);
           }
@@ -701,7 +696,7 @@ Status MujocoRobot::follow_joint_trajectory(const gift::JointTrajectory& traject
         return Status::Error(StatusCode::kJointLimit,
                              "joint trajectory point " + std::to_string(k) + ": joint " +
                                  std::to_string(i + 1) +
-                                 fmt(" target %.3f rad is outside [%.3f, %.3f]", q[i], lower_[i], upper_[i]));
+                                 gift::format_numbers(" target %.3f rad is outside [%.3f, %.3f]", q[i], lower_[i], upper_[i]));
       }
     }
   }
@@ -717,7 +712,7 @@ Status MujocoRobot::follow_joint_trajectory(const gift::JointTrajectory& traject
       if (v > qd_max_[i] + 1e-9) {
         return Status::Error(StatusCode::kInvalidArgument,
                              "joint trajectory point " + std::to_string(k) + ": joint " + std::to_string(i + 1) +
-                                 fmt(" would move at %.2f rad/s, above its limit %.2f rad/s", v, qd_max_[i]) +
+                                 gift::format_numbers(" would move at %.2f rad/s, above its limit %.2f rad/s", v, qd_max_[i]) +
                                  "; slow the trajectory down");
       }
     }
@@ -725,7 +720,7 @@ Status MujocoRobot::follow_joint_trajectory(const gift::JointTrajectory& traject
   const double dev = (trajectory[0].q - arm_q()).cwiseAbs().maxCoeff();
   if (dev > 0.05) {
     return Status::Error(StatusCode::kInvalidArgument,
-                         fmt("first point is %.3f rad from the current joints", dev));
+                         gift::format_numbers("first point is %.3f rad from the current joints", dev));
   }
   arm_mode_ = ArmMode::kJointHold;
   const double dt = model_->opt.timestep;
@@ -757,7 +752,7 @@ Status MujocoRobot::follow_joint_trajectory(const gift::JointTrajectory& traject
       if (err < 1e-3 && arm_qd().cwiseAbs().maxCoeff() < 0.02) break;
       if (t > T + options_.settle_timeout_s) {
         return Status::Error(StatusCode::kTimeout,
-                             fmt("joints %.4f rad from the last point after settling", err));
+                             gift::format_numbers("joints %.4f rad from the last point after settling", err));
       }
     }
   }
@@ -777,18 +772,18 @@ Status MujocoRobot::run_gripper_until_stopped(double target_width_m, bool squeez
       if (squeeze) {
         if (object_held()) return Status::Ok();
         return Status::Error(StatusCode::kGraspFailed,
-                             fmt("fingers closed to %.1f mm and hold nothing", 1e3 * gripper_width_m()));
+                             gift::format_numbers("fingers closed to %.1f mm and hold nothing", 1e3 * gripper_width_m()));
       }
       const double w = gripper_width_m();
       if (std::abs(w - target_width_m) <= options_.gripper_width_tolerance_m) return Status::Ok();
       return Status::Error(StatusCode::kTimeout,
-                           fmt("fingers stopped at %.1f mm, commanded %.1f mm (blocked?)", 1e3 * w,
+                           gift::format_numbers("fingers stopped at %.1f mm, commanded %.1f mm (blocked?)", 1e3 * w,
                                1e3 * target_width_m));
     }
   }
   if (squeeze && object_held()) return Status::Ok();
   return Status::Error(StatusCode::kTimeout,
-                       fmt("fingers still moving after %.1f s (width %.1f mm)", options_.gripper_timeout_s,
+                       gift::format_numbers("fingers still moving after %.1f s (width %.1f mm)", options_.gripper_timeout_s,
                            1e3 * gripper_width_m()));
 }
 
@@ -802,7 +797,7 @@ Status MujocoRobot::move_gripper(double width_m) {
                        options_.finger_width_per_m * 2.0 * (options_.finger_width_per_m > 0 ? finger_hi_[0] : finger_lo_[0]);
   if (width_m < w_min - 1e-9 || width_m > w_max + 1e-9) {
     return Status::Error(StatusCode::kInvalidArgument,
-                         fmt("gripper width %.1f mm outside [%.1f, %.1f] mm", 1e3 * width_m, 1e3 * w_min,
+                         gift::format_numbers("gripper width %.1f mm outside [%.1f, %.1f] mm", 1e3 * width_m, 1e3 * w_min,
                              1e3 * w_max));
   }
   gripper_mode_ = GripperMode::kWidth;
