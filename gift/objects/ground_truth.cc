@@ -1,5 +1,6 @@
 #include "gift/objects/ground_truth.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -74,6 +75,18 @@ Eigen::VectorXd carry_function(const GeneratedObject& src, const GeneratedObject
   const Eigen::VectorXi map = ground_truth_map(src, dst, symmetry);
   Eigen::VectorXd g(map.size());
   for (Eigen::Index i = 0; i < map.size(); ++i) g[i] = f[map[i]];
+  return g;
+}
+
+Eigen::VectorXd carry_function_up_to_symmetry(const GeneratedObject& src, const GeneratedObject& dst,
+                                              const Eigen::VectorXd& f, int rotation_samples) {
+  Eigen::VectorXd g = carry_function(src, dst, f);  // checks the pair and f
+  const CanonicalIndex index(src);                  // one tree for every symmetry
+  const Points e = canonical_embedding(dst);
+  for (const Eigen::Matrix3d& S : category_symmetries(src.category, rotation_samples)) {
+    const Eigen::VectorXi map = index.nearest(e * S.transpose());
+    for (Eigen::Index i = 0; i < map.size(); ++i) g[i] = std::max(g[i], f[map[i]]);
+  }
   return g;
 }
 

@@ -33,6 +33,18 @@ Eigen::VectorXd carry_function(const GeneratedObject& src, const GeneratedObject
                                const Eigen::VectorXd& f,
                                const Eigen::Matrix3d& symmetry = Eigen::Matrix3d::Identity());
 
+// The transfer up to the category's symmetries: g(v) = max over S in
+// category_symmetries(src.category, rotation_samples) of
+// carry_function(src, dst, f, S)(v). A function that is a region (values in
+// [0, 1]) becomes the union of its symmetric copies: a bottle's two pads at
+// phi = pi/2, 3 pi/2 become the band at their height (every turn of the pads
+// about the axis is as true to the geometry, and the imitation turns a
+// transferred RIF about the axis: gift/pipeline/axial_symmetry.h), a
+// block's pads on its long sides stay where they are. The skill judge's
+// ground-truth region (sim/scenario/skill_judge.h). Throws as carry_function.
+Eigen::VectorXd carry_function_up_to_symmetry(const GeneratedObject& src, const GeneratedObject& dst,
+                                              const Eigen::VectorXd& f, int rotation_samples = 72);
+
 // Canonical coordinates for another mesh of the same physical object given
 // in the object frame O (a remeshed copy, a mesh reconstructed from depth
 // images and moved into O with the known pose): each vertex takes the canon

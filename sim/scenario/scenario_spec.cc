@@ -157,7 +157,7 @@ void read_judge(const Reader& r, const YAML::Node& n, JudgeParams& j) {
               {"area_centre", "area_size", "area_cell", "coverage_min", "square_centre", "square_side",
                "square_yaw_deg", "surface_z", "trace_tolerance", "stray_max", "trace_coverage_min",
                "contact_height", "turns", "turns_fraction_min", "drift_max", "upright_tilt_max_deg",
-               "stir_tilt_min_deg", "switch_travel", "region_min", "require_region"});
+               "stir_tilt_min_deg", "switch_travel", "region_min", "require_region", "region_symmetric"});
   if (n["area_centre"]) j.area_centre_m = r.vec2(n["area_centre"], "judge.area_centre");
   if (n["area_size"]) {
     j.area_size_m = r.vec2(n["area_size"], "judge.area_size");
@@ -185,6 +185,7 @@ void read_judge(const Reader& r, const YAML::Node& n, JudgeParams& j) {
   if (n["switch_travel"]) j.switch_travel_m = r.positive(n["switch_travel"], "judge.switch_travel");
   if (n["region_min"]) j.region_min = r.fraction(n["region_min"], "judge.region_min");
   if (n["require_region"]) j.require_region = r.boolean(n["require_region"], "judge.require_region");
+  if (n["region_symmetric"]) j.region_up_to_symmetry = r.boolean(n["region_symmetric"], "judge.region_symmetric");
 }
 
 }  // namespace

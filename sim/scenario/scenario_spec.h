@@ -108,6 +108,12 @@ struct JudgeParams {
   // function (carried to the object) at the touched vertex is >= this.
   double region_min = 0.2;
   bool require_region = true;
+  // The region is the demo function carried up to the category's symmetries
+  // (gift/objects/ground_truth.h carry_function_up_to_symmetry: a bottle's
+  // or a marker's pads turned about its axis are the band at their height);
+  // false: the plain carried function (the pads at the canonical azimuths
+  // only). YAML judge.region_symmetric.
+  bool region_up_to_symmetry = true;
 };
 
 struct ScenarioSpec {

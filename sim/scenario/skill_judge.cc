@@ -7,6 +7,7 @@
 
 #include "gift/core/error.h"
 #include "gift/objects/demo_regions.h"
+#include "gift/objects/ground_truth.h"
 #include "gift/objects/object_files.h"
 #include "sim/scenario/object_rest.h"
 
@@ -155,6 +156,8 @@ class JudgeBase : public SkillJudge {
     record(m, d, s);
     last_ = s;
   }
+  // The demo function carried without symmetries, for the plain figure.
+  void set_plain_region(Eigen::VectorXd plain) { region_plain_ = std::move(plain); }
 
  protected:
   struct Sample {
@@ -174,6 +177,16 @@ class JudgeBase : public SkillJudge {
       if (region_(best) >= j_.region_min) ++hits;
     }
     const double frac = touches_O_.empty() ? 0.0 : double(hits) / double(touches_O_.size());
+    // The same touches against the plain carried function (the canonical
+    // pads only), reported beside the verdict's region.
+    int hits_plain = 0;
+    for (const Eigen::Vector3d& p : touches_O_) {
+      Eigen::Index best = 0;
+      (object_.mesh.V.rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&best);
+      if (region_plain_(best) >= j_.region_min) ++hits_plain;
+    }
+    v.figures["region_hit_fraction_plain"] = touches_O_.empty() ? 0.0 : double(hits_plain) / double(touches_O_.size());
+    v.figures["region_symmetric"] = j_.region_up_to_symmetry;
     v.figures["region_touches"] = touches_O_.size();
     v.figures["tcp_min_z_m"] = min_tcp_z_;
     if (!touches_O_.empty()) {
@@ -201,7 +214,8 @@ class JudgeBase : public SkillJudge {
   JudgeParams j_;
   PlacedObject target_;
   gift::GeneratedObject object_;
-  Eigen::VectorXd region_;  // nV, the ground-truth demo function on this object
+  Eigen::VectorXd region_;        // nV, the ground-truth region the verdict uses (see make_judge)
+  Eigen::VectorXd region_plain_;  // nV, the demo function carried without symmetries
   ModelPtr model_;
   int nbody_ = 0;
   std::vector<char> object_body_, finger_body_, robot_body_;
@@ -540,21 +554,33 @@ std::unique_ptr<SkillJudge> make_judge(const ScenarioSpec& spec, const BuiltScen
   if (!target) throw gift::InputError("object '" + object_name + "'", "is not in the scene");
   gift::GeneratedObject object = gift::read_generated_object(objects_dir, target->category, object_name);
   const gift::GeneratedObject demo = gift::read_generated_object(objects_dir, target->category, spec.demo_object);
-  // Ground truth: the demo's primary RIF carried to this object.
-  Eigen::VectorXd region;
-  for (const gift::DemoFunction& f : gift::ground_truth_functions(demo, object))
-    if (f.kind == gift::FunctionKind::kRif && f.primary) region = f.values;
-  if (region.size() != object.mesh.num_vertices())
-    throw gift::InputError("object '" + object_name + "'", "has no primary RIF (not a skill object)");
+  // Ground truth: the demo's primary RIF carried to this object, up to the
+  // category's symmetries unless judge.region_symmetric is false.
+  const gift::DemoFunction* rif = nullptr;
+  const std::vector<gift::DemoFunction> demo_f = gift::demo_functions(demo);
+  for (const gift::DemoFunction& f : demo_f)
+    if (f.kind == gift::FunctionKind::kRif && f.primary) rif = &f;
+  if (!rif) throw gift::InputError("object '" + object_name + "'", "has no primary RIF (not a skill object)");
+  Eigen::VectorXd plain = gift::carry_function(demo, object, rif->values);
+  Eigen::VectorXd region = spec.judge.region_up_to_symmetry
+                               ? gift::carry_function_up_to_symmetry(demo, object, rif->values)
+                               : plain;
+  std::unique_ptr<JudgeBase> j;
   if (spec.skill == "D1") {
-    auto j = std::make_unique<WipeJudge>(spec, scene, *target, std::move(object), std::move(region));
-    j->init();
-    return j;
+    auto w = std::make_unique<WipeJudge>(spec, scene, *target, std::move(object), std::move(region));
+    w->init();
+    j = std::move(w);
+  } else if (spec.skill == "D2") {
+    j = std::make_unique<DrawJudge>(spec, scene, *target, std::move(object), std::move(region));
+  } else if (spec.skill == "D3") {
+    j = std::make_unique<StirJudge>(spec, scene, *target, std::move(object), std::move(region));
+  } else if (spec.skill == "D4") {
+    j = std::make_unique<ButtonJudge>(spec, scene, *target, std::move(object), std::move(region));
+  } else {
+    throw gift::InputError(spec.file + " 'skill'", "unknown skill '" + spec.skill + "'");
   }
-  if (spec.skill == "D2") return std::make_unique<DrawJudge>(spec, scene, *target, std::move(object), std::move(region));
-  if (spec.skill == "D3") return std::make_unique<StirJudge>(spec, scene, *target, std::move(object), std::move(region));
-  if (spec.skill == "D4") return std::make_unique<ButtonJudge>(spec, scene, *target, std::move(object), std::move(region));
-  throw gift::InputError(spec.file + " 'skill'", "unknown skill '" + spec.skill + "'");
+  j->set_plain_region(std::move(plain));
+  return j;
 }
 
 }  // namespace sim

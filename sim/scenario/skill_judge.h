@@ -29,9 +29,15 @@
 //      fingers' pads touched the object (the pad centres while in contact;
 //      D4: the closed gripper's finger-tip centre while any robot geom
 //      touches the box), in the object frame, must carry the demo function
-//      (demo_regions.h, primary RIF carried by ground_truth_functions) >=
+//      (demo_regions.h, the demo's primary RIF carried to the object up to
+//      the category's symmetries, ground_truth.h
+//      carry_function_up_to_symmetry: for a bottle or a marker the band of
+//      the pads' height all round the axis, since every turn of the pads is
+//      as good a grasp and the imitation turns a transferred RIF about the
+//      axis; judge.region_symmetric: false takes the plain carried pads) >=
 //      region_min at the majority of touches; reported in figures
-//      (region_hit_fraction) and part of success when require_region.
+//      (region_hit_fraction; region_hit_fraction_plain against the plain
+//      carried function either way) and part of success when require_region.
 // Debugging: GIFT_JUDGE_DEBUG=1 in the environment prints the TCP, object
 // pose and contact list every 0.5 s (D2 also the tip; D3 also the object's
 // position in the TCP frame, p_GO, and the drift so far, while held) to stderr.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "gift/core/error.h"
@@ -158,6 +159,72 @@ TEST(GroundTruth, CarryConstantAndSymmetryIdentity) {
   }
   EXPECT_EQ(category_symmetries(ObjectCategory::kBlocks).size(), 8u);
   EXPECT_EQ(category_symmetries(ObjectCategory::kButtonBoxes).size(), 4u);
+}
+
+// Of one category's objects: the primary RIF of the first (the demo) carried
+// to the k-th, plain and up to the category's symmetries.
+struct CarriedRif {
+  Eigen::VectorXd plain, symmetric;
+};
+CarriedRif carried_rif(ObjectCategory c, std::size_t k) {
+  const auto& list = category(c);
+  for (const DemoFunction& f : demo_functions(list[0]))
+    if (f.kind == FunctionKind::kRif && f.primary)
+      return {carry_function(list[0], list[k], f.values), carry_function_up_to_symmetry(list[0], list[k], f.values)};
+  ADD_FAILURE() << "no primary RIF";
+  return {};
+}
+
+TEST(GroundTruth, UpToSymmetryABottlesPadsBecomeTheBandAtTheirHeight) {
+  const auto& list = category(ObjectCategory::kBottles);
+  for (std::size_t k = 1; k < list.size(); ++k) {
+    const GeneratedObject& o = list[k];
+    const CarriedRif r = carried_rif(ObjectCategory::kBottles, k);
+    // Contains the plain region, values stay in [0, 1].
+    EXPECT_TRUE((r.symmetric.array() >= r.plain.array()).all()) << o.name;
+    EXPECT_LE(r.symmetric.maxCoeff(), 1.0);
+    // Invariant under turns about the axis (z_O): the vertex nearest a turned
+    // region vertex is in the region too; the plain pads are not.
+    int inside = 0, kept_sym = 0, kept_plain = 0;
+    for (int i = 0; i < o.mesh.num_vertices(); ++i) {
+      if (r.plain[i] < 0.5) continue;
+      ++inside;
+      const Eigen::Vector3d p = Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ()) * o.mesh.V.row(i).transpose();
+      Eigen::Index j = 0;
+      (o.mesh.V.rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&j);
+      kept_sym += r.symmetric[j] >= 0.2;
+      kept_plain += r.plain[j] >= 0.2;
+    }
+    ASSERT_GT(inside, 3) << o.name;
+    EXPECT_GE(kept_sym, inside * 9 / 10) << o.name;
+    EXPECT_LT(kept_plain, inside / 10) << o.name;
+    // Still the part: the band spans the plain pads' heights (within the
+    // vertex spacing), nothing of the neck or the bottom is in it.
+    double zmin = 1e9, zmax = -1e9, bmin = 1e9, bmax = -1e9;
+    for (int i = 0; i < o.mesh.num_vertices(); ++i) {
+      const double z = o.mesh.V(i, 2);
+      if (r.plain[i] >= 0.2) zmin = std::min(zmin, z), zmax = std::max(zmax, z);
+      if (r.symmetric[i] >= 0.2) bmin = std::min(bmin, z), bmax = std::max(bmax, z);
+    }
+    EXPECT_NEAR(bmin, zmin, 0.005) << o.name;
+    EXPECT_NEAR(bmax, zmax, 0.005) << o.name;
+  }
+}
+
+TEST(GroundTruth, UpToSymmetryBlockAndButtonRegionsStayWhereTheyAre) {
+  // The block's pads on both long sides and the button's top are their own
+  // symmetric copies: the symmetric region is the plain one up to the
+  // vertex discretisation (the pad centre is the vertex nearest the
+  // canonical point, a few mm off it, and its mirror copy lies that far on
+  // the other side).
+  for (ObjectCategory c : {ObjectCategory::kBlocks, ObjectCategory::kButtonBoxes})
+    for (std::size_t k = 1; k < category(c).size(); ++k) {
+      const CarriedRif r = carried_rif(c, k);
+      EXPECT_TRUE((r.symmetric.array() >= r.plain.array()).all());
+      const double n_plain = (r.plain.array() >= 0.2).count(), n_sym = (r.symmetric.array() >= 0.2).count();
+      EXPECT_GT(n_plain, 3) << category(c)[k].name;
+      EXPECT_LT(n_sym, 1.4 * n_plain) << category(c)[k].name;
+    }
 }
 
 TEST(GroundTruth, SymmetricErrorFindsAFlip) {

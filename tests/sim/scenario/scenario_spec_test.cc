@@ -40,6 +40,7 @@ TEST(ScenarioSpec, MinimalFileHasDefaults) {
   EXPECT_TRUE(s.sensor_noise);
   EXPECT_EQ(s.trials, 1);
   EXPECT_EQ(s.rest, RestPose::kUpright);
+  EXPECT_TRUE(s.judge.region_up_to_symmetry);
 }
 
 TEST(ScenarioSpec, ReadsEveryKey) {
@@ -57,7 +58,7 @@ seed: 42
 budgets_s: {scan: 10, map: 20, grasp: 30, plan: 40, execute: 50, total: 60}
 judge: {area_centre: [0.5, -0.1], area_size: [0.1, 0.05], area_cell: 0.01, coverage_min: 0.8,
         square_side: 0.05, turns: 2, switch_travel: 0.005, drift_max: 0.02, upright_tilt_max_deg: 20,
-        require_region: false}
+        require_region: false, region_symmetric: false}
 )";
   const ScenarioSpec s = parse_scenario(text, kFile);
   EXPECT_EQ(s.rest, RestPose::kLying);
@@ -80,6 +81,7 @@ judge: {area_centre: [0.5, -0.1], area_size: [0.1, 0.05], area_cell: 0.01, cover
   EXPECT_DOUBLE_EQ(s.judge.switch_travel_m, 0.005);
   EXPECT_NEAR(s.judge.upright_tilt_max_rad, 20 * 3.14159265358979 / 180, 1e-12);
   EXPECT_FALSE(s.judge.require_region);
+  EXPECT_FALSE(s.judge.region_up_to_symmetry);
 }
 
 TEST(ScenarioSpec, ErrorsNameFileAndLine) {
