@@ -49,6 +49,7 @@ add_library(gift STATIC
   pipeline/contact_task.cc
   pipeline/aligned_map.cc
   pipeline/axial_symmetry.cc
+  pipeline/grown_transfer.cc
   pipeline/imitation.cc
   pipeline/planner_grasps.cc
   pipeline/path_feasibility.cc

@@ -17,6 +17,7 @@
 #include "gift/perception/poisson_mesher.h"
 #include "gift/pipeline/axial_symmetry.h"
 #include "gift/pipeline/grasp_depth.h"
+#include "gift/pipeline/grown_transfer.h"
 #include "gift/pipeline/jaw_alignment.h"
 #include "gift/pipeline/path_feasibility.h"
 #include "gift/spectral/eigenbasis.h"
@@ -477,39 +478,63 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     const SkillFunction* eif = functions_of_kind(skill, FunctionKind::kEif).front();
     const DualQuaternion x_e = skill.segments[size_t(eif->segment)].poses[size_t(eif->pose_index)].X_WG;
     const DualQuaternion M_e = (x_e * skill.X_WG_contact.conjugate()).normalized();  // demo object: init -> end
-    const Eigen::VectorXd& g_eif = transferred_of(eif);
-    out.notes.push_back(region_note("demo EIF region", weighted_region(skill.mesh_W, eif->values, 0.5), skill.X_WO));
+    // The EIF pulled back by the point map, its demo region grown until the
+    // pull-back has eif_min_vertices (grown_transfer.h: a nib's 18 demo
+    // vertices were hit by no vertex of markers_04).
+    const GrownTransfer grown = grown_point_map_transfer(skill.mesh_W.V.transpose(), eif->values, match.dst_to_src, 0.5,
+                                                         o.eif_min_vertices, o.eif_grow_radii_m);
+    const Eigen::VectorXd& g_eif = grown.values;
+    const WeightedRegion demo_region = weighted_region(skill.mesh_W, grown.demo_values, 0.5);
+    out.notes.push_back(region_note("demo EIF region", demo_region, skill.X_WO));
     const WeightedRegion eif_region = weighted_region(obj.mesh_W, g_eif, 0.5);  // on the object, at its scan pose
-    out.notes.push_back(region_note("transferred EIF region", eif_region, obj.X_WO));
-    std::vector<int> src_idx;
-    std::vector<int> pair_src, pair_dst;
-    for (int i = 0; i < obj.mesh_W.num_vertices(); ++i) {
-      if (!(g_eif[i] >= 0.5)) continue;
-      src_idx.push_back(i);
-      const int j = match.dst_to_src[size_t(i)];
-      if (eif->values[j] >= 0.5) pair_src.push_back(i), pair_dst.push_back(j);
+    {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, " (demo region grown by %.0f mm: %d demo vertices)", 1e3 * grown.radius_m,
+                    grown.demo_vertices);
+      out.notes.push_back(region_note("transferred EIF region", eif_region, obj.X_WO) + buf);
     }
+    // The pairs: every transferred EIF vertex i with its point-map partner
+    // dst_to_src[i], in the (grown) demo EIF by construction.
+    std::vector<int> src_idx, pair_dst;
+    for (int i = 0; i < obj.mesh_W.num_vertices(); ++i)
+      if (g_eif[i] >= 0.5) src_idx.push_back(i), pair_dst.push_back(match.dst_to_src[size_t(i)]);
     std::vector<int> dst_idx;
     for (int j = 0; j < skill.mesh_W.num_vertices(); ++j)
-      if (eif->values[j] >= 0.5) dst_idx.push_back(j);
-    if (pair_src.size() < 3) return std::string("the transferred EIF and the demo EIF share fewer than 3 point-map pairs");
+      if (grown.demo_values[j] >= 0.5) dst_idx.push_back(j);
+    if (src_idx.empty())
+      return std::string("the transferred EIF has no vertex >= 0.5 (demo region grown up to ") +
+             std::to_string(int(std::lround(1e3 * grown.radius_m))) + " mm)";
     const auto pts_of = [](const TriangleMesh& m, const std::vector<int>& idx, const DualQuaternion& X) {
       Eigen::Matrix3Xd P(3, idx.size());
       for (size_t k = 0; k < idx.size(); ++k) P.col(Eigen::Index(k)) = X.transform_point(m.V.row(idx[k]).transpose());
       return P;
     };
-    const IcpResult icp = align_regions(pts_of(obj.mesh_W, pair_src, DualQuaternion()), pts_of(skill.mesh_W, pair_dst, M_e),
-                                        pts_of(obj.mesh_W, src_idx, DualQuaternion()), pts_of(skill.mesh_W, dst_idx, M_e), o.icp);
+    // A body of revolution with its EIF at an end of its axis (a marker's nib,
+    // a bottle's bottom): the end pose from the axes (axial_symmetry.h).
+    const AxialEndPose axial = o.symmetry_tolerance_m > 0.0
+        ? symmetric_end_pose(skill.mesh_W.V.transpose(), demo_region.centroid_W, M_e, obj.mesh_W.V.transpose(),
+                             eif_region.centroid_W, out.X_WG_goal, x_e, o.symmetry_tolerance_m)
+        : AxialEndPose{};
+    // The pairs needed. ICP (the general alignment) fits a rigid motion to
+    // them: 3 (not collinear) at least. The axial end pose takes nothing from
+    // ICP, only which end of the axis the transferred EIF's centroid lies at
+    // and, in the plane snap below, the region's lowest point: one vertex
+    // does; ICP is then not run.
+    const bool fit_icp = src_idx.size() >= 3;
+    if (!axial.used && !fit_icp)
+      return std::string("the transferred EIF and the demo EIF share fewer than 3 point-map pairs (") +
+             std::to_string(src_idx.size()) + ", demo region grown by " +
+             std::to_string(int(std::lround(1e3 * grown.radius_m))) + " mm)";
+    IcpResult icp;
+    if (fit_icp)
+      icp = align_regions(pts_of(obj.mesh_W, src_idx, DualQuaternion()), pts_of(skill.mesh_W, pair_dst, M_e),
+                          pts_of(obj.mesh_W, src_idx, DualQuaternion()), pts_of(skill.mesh_W, dst_idx, M_e), o.icp);
+    else
+      icp.rms_m = std::numeric_limits<double>::quiet_NaN();  // not fitted: the axial pose needs none
     // The EIF is a contact with a plane: put the aligned region at the demo's
     // height above that plane (its lowest point where the demo's was), which
     // the point-to-point fit of two differently shaped patches leaves loose.
     DualQuaternion T_fit = icp.T;
-    // A body of revolution with its EIF at an end of its axis (a marker's nib,
-    // a bottle's bottom): the end pose from the axes (axial_symmetry.h).
-    const AxialEndPose axial = o.symmetry_tolerance_m > 0.0
-        ? symmetric_end_pose(skill.mesh_W.V.transpose(), weighted_region(skill.mesh_W, eif->values, 0.5).centroid_W, M_e,
-                             obj.mesh_W.V.transpose(), eif_region.centroid_W, out.X_WG_goal, x_e, o.symmetry_tolerance_m)
-        : AxialEndPose{};
     out.notes.push_back(axial.note);
     if (axial.used) T_fit = axial.T;
     if (!axial.used) {

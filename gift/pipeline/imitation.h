@@ -88,6 +88,12 @@ struct ImitationOptions {
   // turns first (axial_symmetry.h: the map cannot fix the azimuth). 0 = off.
   double symmetric_turn_step_deg = 30.0;
   double symmetry_tolerance_m = 0.0025;  // mean turned-cloud distance under which a turn is a symmetry
+  // The EIF's point-map pull-back: when it has fewer than eif_min_vertices,
+  // the demo EIF region is grown by the first of these radii that gives them
+  // (m, ascending; grown_transfer.h: a nib of 18 demo vertices was hit by
+  // no vertex of a marker whose tip end was half seen).
+  int eif_min_vertices = 3;
+  std::vector<double> eif_grow_radii_m = {0.002, 0.004, 0.008, 0.016};
   // Planner grasps are moved back along their approach to the demonstrated
   // depth of the pads on the object, at most this far (m; 0 = off;
   // grasp_depth.h: D1's blocks otherwise pressed the finger tips onto the table).
