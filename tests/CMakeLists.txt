@@ -104,6 +104,7 @@ gift_test(gift/skill/skill_file_test.cc LABELS fast LIBS nlohmann_json::nlohmann
 gift_test(gift/pipeline/goal_pose_test.cc LABELS fast)
 gift_test(gift/pipeline/contact_task_test.cc LABELS fast)
 gift_test(gift/pipeline/axial_symmetry_test.cc LABELS fast)
+gift_test(gift/pipeline/grown_transfer_test.cc LABELS fast)
 gift_test(gift/pipeline/aligned_map_test.cc LABELS fast)
 gift_test(gift/pipeline/object_selection_test.cc LABELS fast)
 gift_test(gift/pipeline/path_feasibility_test.cc LABELS fast)
