@@ -473,6 +473,28 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   const bool in_tool = o.task_rebuild == "object";
   if (!in_tool && o.task_rebuild != "world")
     throw InputError("task_rebuild '" + o.task_rebuild + "'", "is not world or object");
+  // The first candidate whose whole path the arm can run (path_feasibility.h).
+  PathCheckSetup path_check;
+  if (check_paths) {
+    RobotState st0;
+    const Status s0 = robot.read_state(st0);
+    if (!s0.ok()) return fail("plan", s0);
+    path_check.kinematics = o.kinematics.get();
+    path_check.X_WB = o.X_WB;
+    path_check.q_start = st0.joints.q;
+    path_check.table_plane_W = scan.table_plane_W;
+    path_check.obstacles_W = others_W;
+    path_check.target_W = obj.points_W;
+    path_check.options = o.path_check;
+    path_check.options.blend_s = o.blend_s;
+    path_check.options.joint_move_min_m = o.joint_move_min_m;
+    path_check.options.joint_move_min_deg = o.joint_move_min_deg;
+    path_check.options.joint_move_ik = o.ik;
+    if (path_check.options.q_posture.size() == 0) path_check.options.q_posture = st0.joints.q;
+    path_check.max_checked = o.path_check_max_candidates;
+    path_check.preferred_margin_rad = o.path_check_preferred_margin_rad;
+    if (path_check.q_start.size() != o.kinematics->dof()) path_check.kinematics = nullptr;
+  }
   const auto plan_paths = [&]() -> std::string {
     // End pose from the EIF alignment (first EIF: the table).
     const SkillFunction* eif = functions_of_kind(skill, FunctionKind::kEif).front();
@@ -672,6 +694,42 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     departure =
         lift > 0 ? moved(PoseTrajectory(task_all.begin(), task_all.begin() + long(lift) + 1), out.X_WG_goal, skill.X_WG_contact)
                  : PoseTrajectory{};
+    // The departure only as high as the arm reaches. The demo's lift (D2:
+    // 14 cm straight up, at x 0.45 m) replayed at a grasp nearer the base
+    // bends the elbow (joint 4) past its limit near the top: the wrist comes
+    // within the forearm's reach of the shoulder (D2 markers_01 at x 0.36-0.40:
+    // IK lost at 2.4-2.7 s of 2.8 s, joint 4 at the 0.035 rad the tracking
+    // stops at). When the check loses the departure there (not a collision),
+    // it is cut at its last pose the arm reaches with every joint
+    // depart_trim_margin_rad inside its limits, if that still lifts by
+    // depart_min_lift_m; the task then blends in from there (in the air, away
+    // from the base), and the whole-path check decides as before.
+    if (o.depart_trim_margin_rad > 0 && path_check.kinematics && departure.size() >= 3) {
+      PathFeasibilityOptions po = path_check.options;
+      const auto check_up_to = [&](size_t n) {
+        const std::vector<ArmPathPart> parts = {{"approach", approach, true, true},
+                                                {"departure", PoseTrajectory(departure.begin(), departure.begin() + long(n))}};
+        return check_arm_path(*path_check.kinematics, path_check.X_WB, path_check.q_start, parts, path_check.table_plane_W,
+                              path_check.obstacles_W, path_check.target_W, po);
+      };
+      const PathFeasibility full = check_up_to(departure.size());
+      if (!full.feasible && full.failed_part == "departure" && !full.collision) {
+        po.limit_margin_rad = std::max(po.limit_margin_rad, o.depart_trim_margin_rad);
+        size_t lo = 1, hi = departure.size();  // prefix lo passes (or is the start), prefix hi does not
+        while (hi - lo > 1) {
+          const size_t mid = (lo + hi) / 2;
+          (check_up_to(mid).feasible ? lo : hi) = mid;
+        }
+        const Eigen::Vector3d up = eif->normal_W.normalized();
+        const double lift_m = up.dot(departure[lo - 1].X_WG.translation() - departure.front().X_WG.translation());
+        char buf[240];
+        std::snprintf(buf, sizeof buf, "departure cut at %zu of %zu poses (lift %.1f mm, margin %.2f rad): %s", lo,
+                      departure.size(), 1e3 * lift_m, o.depart_trim_margin_rad,
+                      lift_m >= o.depart_min_lift_m ? "the rest would not pass" : "too low, kept whole");
+        out.notes.push_back(std::string(buf) + " (" + full.reason + ")");
+        if (lift_m >= o.depart_min_lift_m) departure.resize(lo);
+      }
+    }
     // The task at x_eff^n. "world" (NOTES.md, the paper's recursion): x'_i = g x_i,
     // g = x_eff^n x_e*, the whole path moved rigidly in W; a grasp turned or
     // tilted against the demo's turns the path with it (a grasp tilted 2 deg
@@ -697,28 +755,6 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     retreat = rebuild(concat(skill, open_segment, int(skill.segments.size())));
     return std::string();
   };
-  // The first candidate whose whole path the arm can run (path_feasibility.h).
-  PathCheckSetup path_check;
-  if (check_paths) {
-    RobotState st0;
-    const Status s0 = robot.read_state(st0);
-    if (!s0.ok()) return fail("plan", s0);
-    path_check.kinematics = o.kinematics.get();
-    path_check.X_WB = o.X_WB;
-    path_check.q_start = st0.joints.q;
-    path_check.table_plane_W = scan.table_plane_W;
-    path_check.obstacles_W = others_W;
-    path_check.target_W = obj.points_W;
-    path_check.options = o.path_check;
-    path_check.options.blend_s = o.blend_s;
-    path_check.options.joint_move_min_m = o.joint_move_min_m;
-    path_check.options.joint_move_min_deg = o.joint_move_min_deg;
-    path_check.options.joint_move_ik = o.ik;
-    if (path_check.options.q_posture.size() == 0) path_check.options.q_posture = st0.joints.q;
-    path_check.max_checked = o.path_check_max_candidates;
-    path_check.preferred_margin_rad = o.path_check_preferred_margin_rad;
-    if (path_check.q_start.size() != o.kinematics->dof()) path_check.kinematics = nullptr;
-  }
   const std::string not_planned = choose_feasible_grasp(
       candidates, more_candidates,
       [&](const GraspCandidateOption& c) {

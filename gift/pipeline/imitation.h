@@ -126,6 +126,10 @@ struct ImitationOptions {
   // x_eff^n (imitation.cc); only when the demo lifts by at least depart_min_lift_m.
   bool depart_at_grasp = true;
   double depart_min_lift_m = 0.01;
+  // With the path check: a departure the arm loses (a joint at its limit,
+  // not a collision) is cut where every joint is still this far inside its
+  // limits (rad; 0 = off; imitation.cc).
+  double depart_trim_margin_rad = 0.1;
   // EIF levelling: the contact face's normal from the object's convex hull when
   // it has a flat face this large (m^2) near the region's normal (imitation.cc); 0 = off.
   double hull_face_min_area_m2 = 1e-4;

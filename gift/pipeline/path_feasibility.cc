@@ -148,9 +148,13 @@ PathFeasibility check_arm_path(const UrdfKinematics& kin, const Eigen::Isometry3
   Eigen::VectorXd q = q_start;
   const double lambda2 = o.track_damping * o.track_damping;
   char buf[300];
+  std::string part_now;  // the part being tracked
+  bool collision_now = false;
   const auto fail = [&](const std::string& why) {
     r.feasible = false;
     r.reason = why;
+    r.failed_part = part_now;
+    r.collision = collision_now;
     r.q_end = q;
     return r;
   };
@@ -182,6 +186,7 @@ PathFeasibility check_arm_path(const UrdfKinematics& kin, const Eigen::Isometry3
 
   for (const ArmPathPart& part : parts) {
     if (part.path.empty()) continue;
+    part_now = part.name;
     for (size_t i = 0; i < part.path.size(); ++i)
       if (!part.path[i].X_WG.all_finite() || !std::isfinite(part.path[i].t_s))
         return fail(part.name + ": pose " + std::to_string(i) + " is not finite");
@@ -200,7 +205,7 @@ PathFeasibility check_arm_path(const UrdfKinematics& kin, const Eigen::Isometry3
           q = q0 + (t.start.q - q0) * (double(k) / n);
           std::snprintf(buf, sizeof buf, "%s, joint move %.0f %%", part.name.c_str(), 100.0 * k / n);
           const std::string c = collides(part, buf);
-          if (!c.empty()) return fail(c);
+          if (!c.empty()) return collision_now = true, fail(c);
         }
         const std::string m = margin_ok(part.name + ", joint move's end");
         if (!m.empty()) return fail(m);
@@ -263,7 +268,7 @@ PathFeasibility check_arm_path(const UrdfKinematics& kin, const Eigen::Isometry3
         if (++since_check >= o.collision_every || (i + 1 == path.size() && k == n)) {
           since_check = 0;
           const std::string c = collides(part, buf);
-          if (!c.empty()) return fail(c);
+          if (!c.empty()) return collision_now = true, fail(c);
         }
       }
       prev = target;

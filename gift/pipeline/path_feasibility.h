@@ -89,6 +89,8 @@ struct ArmPathPart {
 struct PathFeasibility {
   bool feasible = false;
   std::string reason;                  // the first failure (part, time, what), "" when feasible
+  std::string failed_part;             // the name of the part it failed in, "" when feasible
+  bool collision = false;              // the failure is a link too near the table or an obstacle (else lost / at a limit)
   double min_limit_margin_rad = 0.0;   // smallest distance of any joint to its limit along the parts
   double min_clearance_m = 0.0;        // smallest capsule distance to the table or an obstacle point
   int tracked_poses = 0;
