@@ -49,6 +49,24 @@ TEST(PathFeasibility, APathOutOfReachIsLost) {
                                            Eigen::Matrix3Xd(3, 0), Eigen::Matrix3Xd(3, 0));
   EXPECT_FALSE(f.feasible);
   EXPECT_NE(f.reason.find("far"), std::string::npos) << f.reason;
+  EXPECT_EQ(f.failed_part, "far");  // lost there, not a collision
+  EXPECT_FALSE(f.collision);
+}
+
+TEST(PathFeasibility, TheFailedPartIsTheOneLostNotAFeasibleOneBeforeIt) {
+  const UrdfKinematics kin = arm();
+  const DualQuaternion X0 = DualQuaternion::from_isometry(kin.forward(home()));
+  const PoseTrajectory near = line(X0, Eigen::Vector3d(0.03, 0, 0));
+  const PoseTrajectory far = line(near.back().X_WG, Eigen::Vector3d(1.0, 0, 0.3));
+  const PathFeasibility f = check_arm_path(kin, Eigen::Isometry3d::Identity(), home(), {{"near", near}, {"far", far}},
+                                           kTable, Eigen::Matrix3Xd(3, 0), Eigen::Matrix3Xd(3, 0));
+  EXPECT_FALSE(f.feasible);
+  EXPECT_EQ(f.failed_part, "far") << f.reason;
+  const PathFeasibility ok = check_arm_path(kin, Eigen::Isometry3d::Identity(), home(), {{"near", near}}, kTable,
+                                            Eigen::Matrix3Xd(3, 0), Eigen::Matrix3Xd(3, 0));
+  ASSERT_TRUE(ok.feasible) << ok.reason;
+  EXPECT_EQ(ok.failed_part, "");
+  EXPECT_FALSE(ok.collision);
 }
 
 TEST(PathFeasibility, ThePlaneRaisedUnderTheArmIsHit) {
@@ -61,6 +79,8 @@ TEST(PathFeasibility, ThePlaneRaisedUnderTheArmIsHit) {
                                            Eigen::Vector4d(0, 0, 1, -z), Eigen::Matrix3Xd(3, 0), Eigen::Matrix3Xd(3, 0));
   EXPECT_FALSE(f.feasible);
   EXPECT_NE(f.reason.find("the table"), std::string::npos) << f.reason;
+  EXPECT_EQ(f.failed_part, "down");
+  EXPECT_TRUE(f.collision);
 }
 
 TEST(PathFeasibility, APointOnTheForearmIsAnObstacleAndATargetOnlyWhileInPlace) {
