@@ -697,9 +697,9 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     // The departure only as high as the arm reaches. The demo's lift (D2:
     // 14 cm straight up, at x 0.45 m) replayed at a grasp nearer the base
     // bends the elbow (joint 4) past its limit near the top: the wrist comes
-    // within the forearm's reach of the shoulder (D2 markers_01 at x 0.36-0.40:
-    // IK lost at 2.4-2.7 s of 2.8 s, joint 4 at the 0.035 rad the tracking
-    // stops at). When the check loses the departure there (not a collision),
+    // within the forearm's reach of the shoulder (D2 camera, 4 of 20 trials:
+    // IK lost at 2.4-2.7 s of the 2.8 s lift, joint 4 at the 0.035 rad the
+    // tracking stops at, or joint 6). When the check loses the departure there (not a collision),
     // it is cut at its last pose the arm reaches with every joint
     // depart_trim_margin_rad inside its limits, if that still lifts by
     // depart_min_lift_m; the task then blends in from there (in the air, away
