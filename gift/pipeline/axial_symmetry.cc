@@ -139,8 +139,6 @@ AxialEndPose symmetric_end_pose(const Eigen::Matrix3Xd& demo_points_W, const Eig
   else
     out.note = "not a body of revolution";
   out.note += buf;
-  out.demo_axis = demo;
-  out.new_axis = obj;
   return out;
 }
 

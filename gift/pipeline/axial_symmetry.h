@@ -69,8 +69,6 @@ struct AxialEndPose {
   double azimuth_rad = 0.0;    // the chosen turn about the aligned axis
   double residual_rad = 0.0;   // angle between T X_WG_grasp and x_e after it
   std::string note;
-  // symmetric_end_pose only: the axes it found (also when used = false).
-  SymmetryAxis demo_axis, new_axis;
 };
 AxialEndPose axial_end_pose(const SymmetryAxis& demo_axis, const Eigen::Vector3d& demo_eif_centroid_W,
                             const DualQuaternion& M_e, const SymmetryAxis& new_axis,

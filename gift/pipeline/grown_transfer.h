@@ -4,7 +4,7 @@
 // The point map (dst_to_src: each new vertex -> its demo vertex) is not
 // onto: a region of a few demo vertices can be hit by no new vertex at all.
 // D2's EIF is the marker's nib, 18 vertices of the camera-scanned demo mesh;
-// on markers_04 (its tip end half seen) not one new vertex mapped into it,
+// on markers_04 seed 4 (its tip end half seen) no new vertex mapped into it,
 // so the transferred EIF was empty and the imitation stopped. Growing the
 // demo region by the smallest Euclidean neighbourhood (radius r on the demo
 // mesh's vertices) whose pull-back has min_vertices keeps the region where
