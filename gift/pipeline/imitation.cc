@@ -17,6 +17,7 @@
 #include "gift/perception/poisson_mesher.h"
 #include "gift/pipeline/axial_symmetry.h"
 #include "gift/pipeline/grasp_depth.h"
+#include "gift/pipeline/grown_transfer.h"
 #include "gift/pipeline/jaw_alignment.h"
 #include "gift/pipeline/path_feasibility.h"
 #include "gift/spectral/eigenbasis.h"
@@ -472,44 +473,90 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   const bool in_tool = o.task_rebuild == "object";
   if (!in_tool && o.task_rebuild != "world")
     throw InputError("task_rebuild '" + o.task_rebuild + "'", "is not world or object");
+  // The first candidate whose whole path the arm can run (path_feasibility.h).
+  PathCheckSetup path_check;
+  if (check_paths) {
+    RobotState st0;
+    const Status s0 = robot.read_state(st0);
+    if (!s0.ok()) return fail("plan", s0);
+    path_check.kinematics = o.kinematics.get();
+    path_check.X_WB = o.X_WB;
+    path_check.q_start = st0.joints.q;
+    path_check.table_plane_W = scan.table_plane_W;
+    path_check.obstacles_W = others_W;
+    path_check.target_W = obj.points_W;
+    path_check.options = o.path_check;
+    path_check.options.blend_s = o.blend_s;
+    path_check.options.joint_move_min_m = o.joint_move_min_m;
+    path_check.options.joint_move_min_deg = o.joint_move_min_deg;
+    path_check.options.joint_move_ik = o.ik;
+    if (path_check.options.q_posture.size() == 0) path_check.options.q_posture = st0.joints.q;
+    path_check.max_checked = o.path_check_max_candidates;
+    path_check.preferred_margin_rad = o.path_check_preferred_margin_rad;
+    if (path_check.q_start.size() != o.kinematics->dof()) path_check.kinematics = nullptr;
+  }
   const auto plan_paths = [&]() -> std::string {
     // End pose from the EIF alignment (first EIF: the table).
     const SkillFunction* eif = functions_of_kind(skill, FunctionKind::kEif).front();
     const DualQuaternion x_e = skill.segments[size_t(eif->segment)].poses[size_t(eif->pose_index)].X_WG;
     const DualQuaternion M_e = (x_e * skill.X_WG_contact.conjugate()).normalized();  // demo object: init -> end
-    const Eigen::VectorXd& g_eif = transferred_of(eif);
-    out.notes.push_back(region_note("demo EIF region", weighted_region(skill.mesh_W, eif->values, 0.5), skill.X_WO));
+    // The EIF pulled back by the point map, its demo region grown until the
+    // pull-back has eif_min_vertices (grown_transfer.h: a nib's 18 demo
+    // vertices were hit by no vertex of markers_04).
+    const GrownTransfer grown = grown_point_map_transfer(skill.mesh_W.V.transpose(), eif->values, match.dst_to_src, 0.5,
+                                                         o.eif_min_vertices, o.eif_grow_radii_m);
+    const Eigen::VectorXd& g_eif = grown.values;
+    const WeightedRegion demo_region = weighted_region(skill.mesh_W, grown.demo_values, 0.5);
+    out.notes.push_back(region_note("demo EIF region", demo_region, skill.X_WO));
     const WeightedRegion eif_region = weighted_region(obj.mesh_W, g_eif, 0.5);  // on the object, at its scan pose
-    out.notes.push_back(region_note("transferred EIF region", eif_region, obj.X_WO));
-    std::vector<int> src_idx;
-    std::vector<int> pair_src, pair_dst;
-    for (int i = 0; i < obj.mesh_W.num_vertices(); ++i) {
-      if (!(g_eif[i] >= 0.5)) continue;
-      src_idx.push_back(i);
-      const int j = match.dst_to_src[size_t(i)];
-      if (eif->values[j] >= 0.5) pair_src.push_back(i), pair_dst.push_back(j);
+    {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, " (demo region grown by %.0f mm: %d demo vertices)", 1e3 * grown.radius_m,
+                    grown.demo_vertices);
+      out.notes.push_back(region_note("transferred EIF region", eif_region, obj.X_WO) + buf);
     }
+    // The pairs: every transferred EIF vertex i with its point-map partner
+    // dst_to_src[i], in the (grown) demo EIF by construction.
+    std::vector<int> src_idx, pair_dst;
+    for (int i = 0; i < obj.mesh_W.num_vertices(); ++i)
+      if (g_eif[i] >= 0.5) src_idx.push_back(i), pair_dst.push_back(match.dst_to_src[size_t(i)]);
     std::vector<int> dst_idx;
     for (int j = 0; j < skill.mesh_W.num_vertices(); ++j)
-      if (eif->values[j] >= 0.5) dst_idx.push_back(j);
-    if (pair_src.size() < 3) return std::string("the transferred EIF and the demo EIF share fewer than 3 point-map pairs");
+      if (grown.demo_values[j] >= 0.5) dst_idx.push_back(j);
+    if (src_idx.empty())
+      return std::string("the transferred EIF has no vertex >= 0.5 (demo region grown up to ") +
+             std::to_string(int(std::lround(1e3 * grown.radius_m))) + " mm)";
     const auto pts_of = [](const TriangleMesh& m, const std::vector<int>& idx, const DualQuaternion& X) {
       Eigen::Matrix3Xd P(3, idx.size());
       for (size_t k = 0; k < idx.size(); ++k) P.col(Eigen::Index(k)) = X.transform_point(m.V.row(idx[k]).transpose());
       return P;
     };
-    const IcpResult icp = align_regions(pts_of(obj.mesh_W, pair_src, DualQuaternion()), pts_of(skill.mesh_W, pair_dst, M_e),
-                                        pts_of(obj.mesh_W, src_idx, DualQuaternion()), pts_of(skill.mesh_W, dst_idx, M_e), o.icp);
+    // A body of revolution with its EIF at an end of its axis (a marker's nib,
+    // a bottle's bottom): the end pose from the axes (axial_symmetry.h).
+    const AxialEndPose axial = o.symmetry_tolerance_m > 0.0
+        ? symmetric_end_pose(skill.mesh_W.V.transpose(), demo_region.centroid_W, M_e, obj.mesh_W.V.transpose(),
+                             eif_region.centroid_W, out.X_WG_goal, x_e, o.symmetry_tolerance_m)
+        : AxialEndPose{};
+    // The pairs needed. ICP (the general alignment) fits a rigid motion to
+    // them: 3 (not collinear) at least. The axial end pose takes nothing from
+    // ICP, only which end of the axis the transferred EIF's centroid lies at
+    // and, in the plane snap below, the region's lowest point: one vertex
+    // does; ICP is then not run.
+    const bool fit_icp = src_idx.size() >= 3;
+    if (!axial.used && !fit_icp)
+      return std::string("the transferred EIF and the demo EIF share fewer than 3 point-map pairs (") +
+             std::to_string(src_idx.size()) + ", demo region grown by " +
+             std::to_string(int(std::lround(1e3 * grown.radius_m))) + " mm)";
+    IcpResult icp;
+    if (fit_icp)
+      icp = align_regions(pts_of(obj.mesh_W, src_idx, DualQuaternion()), pts_of(skill.mesh_W, pair_dst, M_e),
+                          pts_of(obj.mesh_W, src_idx, DualQuaternion()), pts_of(skill.mesh_W, dst_idx, M_e), o.icp);
+    else
+      icp.rms_m = std::numeric_limits<double>::quiet_NaN();  // not fitted: the axial pose needs none
     // The EIF is a contact with a plane: put the aligned region at the demo's
     // height above that plane (its lowest point where the demo's was), which
     // the point-to-point fit of two differently shaped patches leaves loose.
     DualQuaternion T_fit = icp.T;
-    // A body of revolution with its EIF at an end of its axis (a marker's nib,
-    // a bottle's bottom): the end pose from the axes (axial_symmetry.h).
-    const AxialEndPose axial = o.symmetry_tolerance_m > 0.0
-        ? symmetric_end_pose(skill.mesh_W.V.transpose(), weighted_region(skill.mesh_W, eif->values, 0.5).centroid_W, M_e,
-                             obj.mesh_W.V.transpose(), eif_region.centroid_W, out.X_WG_goal, x_e, o.symmetry_tolerance_m)
-        : AxialEndPose{};
     out.notes.push_back(axial.note);
     if (axial.used) T_fit = axial.T;
     if (!axial.used) {
@@ -647,6 +694,42 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     departure =
         lift > 0 ? moved(PoseTrajectory(task_all.begin(), task_all.begin() + long(lift) + 1), out.X_WG_goal, skill.X_WG_contact)
                  : PoseTrajectory{};
+    // The departure only as high as the arm reaches. The demo's lift (D2:
+    // 14 cm straight up, at x 0.45 m) replayed at a grasp nearer the base
+    // bends the elbow (joint 4) past its limit near the top: the wrist comes
+    // within the forearm's reach of the shoulder (D2 camera, 4 of 20 trials:
+    // IK lost at 2.4-2.7 s of the 2.8 s lift, joint 4 at the 0.035 rad the
+    // tracking stops at, or joint 6). When the check loses the departure there (not a collision),
+    // it is cut at its last pose the arm reaches with every joint
+    // depart_trim_margin_rad inside its limits, if that still lifts by
+    // depart_min_lift_m; the task then blends in from there (in the air, away
+    // from the base), and the whole-path check decides as before.
+    if (o.depart_trim_margin_rad > 0 && path_check.kinematics && departure.size() >= 3) {
+      PathFeasibilityOptions po = path_check.options;
+      const auto check_up_to = [&](size_t n) {
+        const std::vector<ArmPathPart> parts = {{"approach", approach, true, true},
+                                                {"departure", PoseTrajectory(departure.begin(), departure.begin() + long(n))}};
+        return check_arm_path(*path_check.kinematics, path_check.X_WB, path_check.q_start, parts, path_check.table_plane_W,
+                              path_check.obstacles_W, path_check.target_W, po);
+      };
+      const PathFeasibility full = check_up_to(departure.size());
+      if (!full.feasible && full.failed_part == "departure" && !full.collision) {
+        po.limit_margin_rad = std::max(po.limit_margin_rad, o.depart_trim_margin_rad);
+        size_t lo = 1, hi = departure.size();  // prefix lo passes (or is the start), prefix hi does not
+        while (hi - lo > 1) {
+          const size_t mid = (lo + hi) / 2;
+          (check_up_to(mid).feasible ? lo : hi) = mid;
+        }
+        const Eigen::Vector3d up = eif->normal_W.normalized();
+        const double lift_m = up.dot(departure[lo - 1].X_WG.translation() - departure.front().X_WG.translation());
+        char buf[240];
+        std::snprintf(buf, sizeof buf, "departure cut at %zu of %zu poses (lift %.1f mm, margin %.2f rad): %s", lo,
+                      departure.size(), 1e3 * lift_m, o.depart_trim_margin_rad,
+                      lift_m >= o.depart_min_lift_m ? "the rest would not pass" : "too low, kept whole");
+        out.notes.push_back(std::string(buf) + " (" + full.reason + ")");
+        if (lift_m >= o.depart_min_lift_m) departure.resize(lo);
+      }
+    }
     // The task at x_eff^n. "world" (NOTES.md, the paper's recursion): x'_i = g x_i,
     // g = x_eff^n x_e*, the whole path moved rigidly in W; a grasp turned or
     // tilted against the demo's turns the path with it (a grasp tilted 2 deg
@@ -672,28 +755,6 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     retreat = rebuild(concat(skill, open_segment, int(skill.segments.size())));
     return std::string();
   };
-  // The first candidate whose whole path the arm can run (path_feasibility.h).
-  PathCheckSetup path_check;
-  if (check_paths) {
-    RobotState st0;
-    const Status s0 = robot.read_state(st0);
-    if (!s0.ok()) return fail("plan", s0);
-    path_check.kinematics = o.kinematics.get();
-    path_check.X_WB = o.X_WB;
-    path_check.q_start = st0.joints.q;
-    path_check.table_plane_W = scan.table_plane_W;
-    path_check.obstacles_W = others_W;
-    path_check.target_W = obj.points_W;
-    path_check.options = o.path_check;
-    path_check.options.blend_s = o.blend_s;
-    path_check.options.joint_move_min_m = o.joint_move_min_m;
-    path_check.options.joint_move_min_deg = o.joint_move_min_deg;
-    path_check.options.joint_move_ik = o.ik;
-    if (path_check.options.q_posture.size() == 0) path_check.options.q_posture = st0.joints.q;
-    path_check.max_checked = o.path_check_max_candidates;
-    path_check.preferred_margin_rad = o.path_check_preferred_margin_rad;
-    if (path_check.q_start.size() != o.kinematics->dof()) path_check.kinematics = nullptr;
-  }
   const std::string not_planned = choose_feasible_grasp(
       candidates, more_candidates,
       [&](const GraspCandidateOption& c) {

@@ -88,6 +88,12 @@ struct ImitationOptions {
   // turns first (axial_symmetry.h: the map cannot fix the azimuth). 0 = off.
   double symmetric_turn_step_deg = 30.0;
   double symmetry_tolerance_m = 0.0025;  // mean turned-cloud distance under which a turn is a symmetry
+  // The EIF's point-map pull-back: when it has fewer than eif_min_vertices,
+  // the demo EIF region is grown by the first of these radii that gives them
+  // (m, ascending; grown_transfer.h: a nib of 18 demo vertices was hit by
+  // no vertex of a marker whose tip end was half seen).
+  int eif_min_vertices = 3;
+  std::vector<double> eif_grow_radii_m = {0.002, 0.004, 0.008, 0.016};
   // Planner grasps are moved back along their approach to the demonstrated
   // depth of the pads on the object, at most this far (m; 0 = off;
   // grasp_depth.h: D1's blocks otherwise pressed the finger tips onto the table).
@@ -120,6 +126,10 @@ struct ImitationOptions {
   // x_eff^n (imitation.cc); only when the demo lifts by at least depart_min_lift_m.
   bool depart_at_grasp = true;
   double depart_min_lift_m = 0.01;
+  // With the path check: a departure the arm loses (a joint at its limit,
+  // not a collision) is cut where every joint is still this far inside its
+  // limits (rad; 0 = off; imitation.cc).
+  double depart_trim_margin_rad = 0.1;
   // EIF levelling: the contact face's normal from the object's convex hull when
   // it has a flat face this large (m^2) near the region's normal (imitation.cc); 0 = off.
   double hull_face_min_area_m2 = 1e-4;
