@@ -72,6 +72,7 @@ add_library(gift STATIC
   perception/cloud_steps.cc
   perception/poisson_mesher.cc
   perception/cluster_mesher.cc
+  perception/far_side_check.cc
   perception/mirror_completion.cc
   perception/revolution_completion.cc
   perception/scene_scan.cc

@@ -166,6 +166,7 @@ MirrorCompletion mirror_completion(const Eigen::Matrix3Xd& points_W, const Eigen
     new_back = std::max(new_back, d.dot(q));
   }
   if (new_back - back > o.max_depth_gain_m) {
+    out.far_side_open = true;
     out.note = format_numbers("mirror completion: not applied, the plane %.1f mm behind the front would add %.1f mm of depth "
                    "(more than %.1f mm: not a hidden far side)",
                    1e3 * (best_s - front), 1e3 * (new_back - back), 1e3 * o.max_depth_gain_m);

@@ -76,6 +76,11 @@ struct MirrorCompletion {
   Eigen::Vector3d d_W = Eigen::Vector3d::Zero();  // the plane's normal (horizontal, away from the cameras)
   double offset_m = 0.0;         // the plane d . p = offset_m
   double depth_gain_m = 0.0;     // how far the farthest point along d moved back (m)
+  // Not applied because the farthest plane the views do not refute lies
+  // more than max_depth_gain_m back: no view saw the free space behind the
+  // object (its far side and the table behind it lie outside every view or
+  // in its shadow). A view from beyond d (scan_scene's far-side look) can.
+  bool far_side_open = false;
   std::string note;              // what was done or why not
 };
 

@@ -14,6 +14,7 @@
 #include "gift/perception/cloud_steps.h"
 #include "gift/perception/cluster_mesher.h"
 #include "gift/perception/dbscan.h"
+#include "gift/perception/far_side_check.h"
 #include "gift/perception/object_frame.h"
 #include "gift/perception/point_tree.h"
 #include "gift/mesh/mesh_geometry.h"
@@ -361,6 +362,7 @@ SceneScan mesh_clusters(ClusteredViews in, const std::vector<DepthImage>& views,
   mo.trim_distance_m = o.trim_distance_m;
   std::vector<ClusterMesh> meshes(kept.size());
   std::vector<std::string> mirror_notes(kept.size());
+  std::vector<Eigen::Vector3d> far_side_open(kept.size(), Eigen::Vector3d::Zero());
   const Eigen::Vector3d up_W =
       plane_found ? Eigen::Vector3d(scan.table_plane_W.head<3>()) : o.table_normal_hint_W.normalized();
   std::atomic<size_t> next{0};
@@ -381,6 +383,13 @@ SceneScan mesh_clusters(ClusteredViews in, const std::vector<DepthImage>& views,
         mirror_notes[i] = mc.note;
         if (mc.applied) append(mc.points_W, mc.normals_W);
         mirrored = mc.applied;
+        if (mc.far_side_open) far_side_open[i] = mc.d_W;
+      }
+      if (o.check_far_side && !mirrored && far_side_open[i].squaredNorm() == 0.0) {
+        const FarSideCheck fc = check_far_side(select(object_points, kept[i].index),
+                                               select(object_viewpoints, kept[i].index), up_W, views, o.far_side);
+        mirror_notes[i] += (mirror_notes[i].empty() ? "" : "; ") + fc.note;
+        if (fc.open) far_side_open[i] = fc.d_W;
       }
       if (o.revolution_complete && !mirrored && plane_found) {
         const RevolutionCompletion rc = revolution_completion(P, N, scan.table_plane_W, views, o.revolution);
@@ -458,6 +467,7 @@ SceneScan mesh_clusters(ClusteredViews in, const std::vector<DepthImage>& views,
     count_views(in, c, views.size(), &views_seeing, &views_cut);
     obj.views_seeing = views_seeing;
     obj.views_cut = views_cut;
+    obj.far_side_open_W = far_side_open[i];
     if (views_seeing > 0 && views_cut == views_seeing) {
       obj.cut_by_border = true;
       obj.warnings.push_back("cut by the image border in every view that sees it (" +
@@ -493,6 +503,13 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   check_options(options.perception);
   const std::vector<DualQuaternion> targets = plan_views(options.views);
   if (!(options.views.move_duration_s > 0)) throw InputError("view move duration", "must be positive");
+  if (options.far_look_azimuths_deg.size() != options.far_look_elevations_deg.size())
+    throw InputError("scan far-look candidates", std::to_string(options.far_look_azimuths_deg.size()) +
+                                                     " azimuths for " +
+                                                     std::to_string(options.far_look_elevations_deg.size()) +
+                                                     " elevations", "give one elevation per azimuth");
+  if (!(options.far_look_radius_m > 0.05) || !std::isfinite(options.far_look_radius_m))
+    throw InputError("scan far_look_radius_m", "must be > 0.05 m and finite");
   const auto t0 = Clock::now();
   std::vector<std::string> warnings;
   std::vector<DepthImage> images;
@@ -519,9 +536,9 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   if (options.roll_steps < 1) throw InputError("scan roll_steps", "must be >= 1");
   const Eigen::Isometry3d X_BW = options.X_WB.inverse();
   Eigen::VectorXd q_now = start.joints.q;  // joints at the last reached view (IK seed)
-  // Moves to each target and captures; skipped views say why (named "<what> k").
-  auto visit = [&](const std::vector<DualQuaternion>& targets, const std::string& what) {
-  for (size_t k = 0; k < targets.size(); ++k) {
+  // Moves to one target and captures: true with the image appended, else
+  // false and why ("skipped: ..." or "capture failed: ...").
+  auto reach_and_capture = [&](const DualQuaternion& target, std::string* why) -> bool {
     Status s_move;
     TrackingReport report;
     if (options.kinematics) {
@@ -535,7 +552,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
       for (int r = 0; r < options.roll_steps; ++r) {
         const DualQuaternion roll = DualQuaternion::from_rotation(Eigen::Quaterniond(
             Eigen::AngleAxisd(2.0 * M_PI * r / options.roll_steps, Eigen::Vector3d::UnitZ())));
-        const Eigen::Isometry3d X_BG = X_BW * (targets[k] * roll * X_CG).normalized().isometry();
+        const Eigen::Isometry3d X_BG = X_BW * (target * roll * X_CG).normalized().isometry();
         const IkResult sol = solve_ik(*options.kinematics, X_BG, q_now, ik);
         if (!sol.success) continue;
         const double cost = (sol.q - q_now).cwiseAbs().maxCoeff();
@@ -545,9 +562,9 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
         }
       }
       if (q_goal.size() == 0) {
-        warnings.push_back(what + " " + std::to_string(k) + " skipped: no camera roll (of " +
-                           std::to_string(options.roll_steps) + ") is reachable inside the joint limits");
-        continue;
+        *why = "skipped: no camera roll (of " + std::to_string(options.roll_steps) +
+               ") is reachable inside the joint limits";
+        return false;
       }
       // Joint-space move, slower for a long swing (<= 1 rad per move_duration_s).
       const double duration = options.views.move_duration_s * std::max(1.0, best_cost);
@@ -555,8 +572,8 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
       s_move = robot.read_state(now);
       if (s_move.ok()) s_move = robot.follow_joint_trajectory({{0.0, now.joints.q}, {duration, q_goal}});
       if (!s_move.ok()) {
-        warnings.push_back(what + " " + std::to_string(k) + " skipped: " + s_move.message());
-        continue;
+        *why = "skipped: " + s_move.message();
+        return false;
       }
       q_now = q_goal;
     } else {
@@ -567,7 +584,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
       for (int r = 0; r < 36; ++r) {
         const DualQuaternion roll = DualQuaternion::from_rotation(
             Eigen::Quaterniond(Eigen::AngleAxisd(r * M_PI / 18.0, Eigen::Vector3d::UnitZ())));
-        const DualQuaternion candidate = (targets[k] * roll * X_CG).normalized();
+        const DualQuaternion candidate = (target * roll * X_CG).normalized();
         const double angle = rotation_angle_between(candidate, start.X_WG);
         if (angle < best_angle) {
           best_angle = angle;
@@ -579,7 +596,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
           s_move.code == StatusCode::kTimeout && report.final_position_error_m <= options.views.accept_position_m &&
           report.final_rotation_error_rad <= options.views.accept_rotation_deg * M_PI / 180.0;
       if (!s_move.ok() && !close_enough) {
-        warnings.push_back(what + " " + std::to_string(k) + " skipped: " + s_move.message());
+        *why = "skipped: " + s_move.message();
         // Back to the start joints (a joint-space move cannot get stuck at a
         // task-space singularity or limit) before the next view.
         RobotState now;
@@ -588,18 +605,41 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
               {{0.0, now.joints.q}, {options.views.move_duration_s, start.joints.q}});
           if (!back.ok()) warnings.push_back("could not return to the start joints: " + back.message());
         }
-        continue;
+        return false;
       }
     }
     if (options.views.settle_s > 0) robot.wait(options.views.settle_s);
     DepthImage image;
     s = robot.capture_depth(image);
     if (!s.ok()) {
-      warnings.push_back(what + " " + std::to_string(k) + " capture failed: " + s.message());
-      continue;
+      *why = "capture failed: " + s.message();
+      return false;
     }
     images.push_back(std::move(image));
-  }
+    return true;
+  };
+  // Each target in turn; skipped views say why (named "<what> k").
+  auto visit = [&](const std::vector<DualQuaternion>& targets, const std::string& what) {
+    for (size_t k = 0; k < targets.size(); ++k) {
+      std::string why;
+      if (!reach_and_capture(targets[k], &why)) warnings.push_back(what + " " + std::to_string(k) + " " + why);
+    }
+  };
+  // One view per group: its first candidate reached and captured. Returns
+  // the candidate's index per group (-1: none, and then a warning saying why
+  // the last one failed).
+  auto visit_first_reachable = [&](const std::vector<std::vector<DualQuaternion>>& groups, const std::string& what) {
+    std::vector<int> reached(groups.size(), -1);
+    for (size_t g = 0; g < groups.size(); ++g) {
+      std::string why;
+      for (size_t j = 0; j < groups[g].size() && reached[g] < 0; ++j)
+        if (reach_and_capture(groups[g][j], &why)) reached[g] = int(j);
+      if (reached[g] < 0)
+        warnings.push_back(what + " " + std::to_string(g) + ": none of its " + std::to_string(groups[g].size()) +
+                           " candidate views was captured (the last: " +
+                           (why.rfind("skipped: ", 0) == 0 ? why.substr(9) : why) + ")");
+    }
+    return reached;
   };
   visit(targets, "view");
   if (options.return_to_start) {
@@ -622,23 +662,31 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   ClusteredViews look = cluster_views(images, po);
   struct CutObject {
     Eigen::Vector3d lo, hi, mean;  // box and mean of its points, W
+    Eigen::Vector3d open_W = Eigen::Vector3d::Zero();  // far_side_open_W (far-side looks only)
   };
   std::vector<CutObject> cut_objects;  // in the objects' order (x, then y)
+  std::vector<CutObject> open_objects; // far side unseen (PerceivedObject::far_side_open_W), same order
   SceneScan first_scan;
   const bool have_first = options.mesh_first_look;
   if (have_first) {
     first_scan = mesh_clusters(std::move(look), images, po);
-    for (const PerceivedObject& o : first_scan.objects)
-      if (mostly_cut(o.views_cut, o.views_seeing))
-        cut_objects.push_back({o.points_W.rowwise().minCoeff(), o.points_W.rowwise().maxCoeff(), o.X_WO.translation()});
+    for (const PerceivedObject& o : first_scan.objects) {
+      const CutObject box{o.points_W.rowwise().minCoeff(), o.points_W.rowwise().maxCoeff(), o.X_WO.translation(),
+                          o.far_side_open_W};
+      if (mostly_cut(o.views_cut, o.views_seeing)) cut_objects.push_back(box);
+      if (o.far_side_open_W.squaredNorm() > 0.5) open_objects.push_back(box);
+    }
   } else {
     const Eigen::Vector3d up_W = look.plane_found ? Eigen::Vector3d(look.scan.table_plane_W.head<3>())
                                                   : po.table_normal_hint_W.normalized();
+    const bool find_open = (po.mirror_complete || po.check_far_side) && options.rescan_far_sides > 0;
     for (size_t i = 0; !look.done && i < look.kept.size(); ++i) {
       int seeing = 0, cut = 0;
       count_views(look, look.kept[i], images.size(), &seeing, &cut);
-      if (!mostly_cut(cut, seeing)) continue;
+      const bool is_cut = mostly_cut(cut, seeing);
+      if (!is_cut && !find_open) continue;
       Eigen::Matrix3Xd P = select(look.object_points, look.kept[i].index);
+      Eigen::Vector3d open_W = Eigen::Vector3d::Zero();
       if (po.mirror_complete) {
         const MirrorCompletion mc = mirror_completion(P, select(look.object_normals, look.kept[i].index),
                                                       select(look.object_viewpoints, look.kept[i].index), up_W,
@@ -648,42 +696,76 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
           P.conservativeResize(3, n0 + mc.points_W.cols());
           P.rightCols(mc.points_W.cols()) = mc.points_W;
         }
+        if (mc.far_side_open) open_W = mc.d_W;
       }
-      cut_objects.push_back({P.rowwise().minCoeff(), P.rowwise().maxCoeff(), P.rowwise().mean()});
+      if (po.check_far_side && open_W.squaredNorm() == 0.0 && options.rescan_far_sides > 0) {
+        const FarSideCheck fc = check_far_side(select(look.object_points, look.kept[i].index),
+                                               select(look.object_viewpoints, look.kept[i].index), up_W, images,
+                                               po.far_side);
+        if (fc.open) open_W = fc.d_W;
+      }
+      const CutObject box{P.rowwise().minCoeff(), P.rowwise().maxCoeff(), P.rowwise().mean(), open_W};
+      if (is_cut) cut_objects.push_back(box);
+      if (open_W.squaredNorm() > 0.5) open_objects.push_back(box);
     }
-    std::sort(cut_objects.begin(), cut_objects.end(),
-              [](const CutObject& a, const CutObject& b) { return before_in_scan_order(a.mean, b.mean); });
+    const auto in_order = [](const CutObject& a, const CutObject& b) { return before_in_scan_order(a.mean, b.mean); };
+    std::sort(cut_objects.begin(), cut_objects.end(), in_order);
+    std::sort(open_objects.begin(), open_objects.end(), in_order);
   }
   const Eigen::Vector4d table_plane_W = have_first ? first_scan.table_plane_W : look.scan.table_plane_W;
+  const CameraIntrinsics& intrinsics = first.intrinsics;
+  const double half_fov =
+      std::min(std::atan(0.5 * intrinsics.height / intrinsics.fy), std::atan(0.5 * intrinsics.width / intrinsics.fx));
+  // Look-at point (the box's middle, from the table up) and the distance at
+  // which its bounding sphere (+ rescan_margin_m) fits the narrower field of view.
+  const auto aim = [&](const CutObject& o, double* table_z, double* fit_radius_m) {
+    const Eigen::Vector3d lo = o.lo, hi = o.hi;
+    *table_z = table_plane_W.head<3>().norm() > 0.5 ? -table_plane_W[3] : lo.z();
+    const double sphere_m = 0.5 * (hi - Eigen::Vector3d(lo.x(), lo.y(), *table_z)).norm() + options.rescan_margin_m;
+    *fit_radius_m = sphere_m / std::sin(half_fov);
+    return Eigen::Vector3d(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.5 * (*table_z + hi.z()));
+  };
   std::vector<DualQuaternion> more;
   std::string rescanned;
   int cut_seen = 0;
   for (const CutObject& o : cut_objects) {
     if (cut_seen >= options.rescan_cut_objects) continue;
     ++cut_seen;
-    const Eigen::Vector3d lo = o.lo, hi = o.hi;
-    const double table_z = table_plane_W.head<3>().norm() > 0.5 ? -table_plane_W[3] : lo.z();
-    const Eigen::Vector3d centre(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.5 * (table_z + hi.z()));
-    const double sphere_m = 0.5 * (hi - Eigen::Vector3d(lo.x(), lo.y(), table_z)).norm() + options.rescan_margin_m;
-    const CameraIntrinsics& in = first.intrinsics;
-    const double half_fov = std::min(std::atan(0.5 * in.height / in.fy), std::atan(0.5 * in.width / in.fx));
+    double table_z = 0.0, fit_radius_m = 0.0;
     ViewPlanOptions again = options.views;
-    again.look_at_W = centre;
-    again.radius_m = std::max(options.views.radius_m, sphere_m / std::sin(half_fov));
+    again.look_at_W = aim(o, &table_z, &fit_radius_m);
+    again.radius_m = std::max(options.views.radius_m, fit_radius_m);
     const std::vector<DualQuaternion> t = plan_views(again);
     more.insert(more.end(), t.begin(), t.end());
     char buf[160];
     std::snprintf(buf, sizeof buf, "%sthe object at (%.3f, %.3f) m (%.0f mm tall; %zu views at %.2f m)",
-                  rescanned.empty() ? "" : ", ", o.mean.x(), o.mean.y(), 1000 * (hi.z() - table_z), t.size(),
+                  rescanned.empty() ? "" : ", ", o.mean.x(), o.mean.y(), 1000 * (o.hi.z() - table_z), t.size(),
                   again.radius_m);
     rescanned += buf;
+  }
+  // Far-side looks: per object, the candidate views from beyond the open
+  // side (azimuth of d plus the offsets) to above it.
+  std::vector<std::vector<DualQuaternion>> far_looks;
+  std::vector<CutObject> far_looked;
+  for (const CutObject& o : open_objects) {
+    if (int(far_looks.size()) >= options.rescan_far_sides || options.far_look_azimuths_deg.empty()) break;
+    double table_z = 0.0, fit_radius_m = 0.0;
+    ViewPlanOptions beyond = options.views;
+    beyond.look_at_W = aim(o, &table_z, &fit_radius_m);
+    beyond.radius_m = std::max(options.far_look_radius_m, fit_radius_m);
+    beyond.azimuths_deg.clear();
+    const double az_open_deg = std::atan2(o.open_W.y(), o.open_W.x()) * 180.0 / M_PI;
+    for (const double offset_deg : options.far_look_azimuths_deg) beyond.azimuths_deg.push_back(az_open_deg + offset_deg);
+    beyond.elevations_deg = options.far_look_elevations_deg;
+    far_looks.push_back(plan_views(beyond));
+    far_looked.push_back(o);
   }
   // The first views' objects, when there is no second look to mesh with them.
   const auto first_views_objects = [&]() {
     return have_first ? std::move(first_scan) : mesh_clusters(std::move(look), images, po);
   };
   SceneScan scan;
-  if (more.empty()) {
+  if (more.empty() && far_looks.empty()) {
     scan = first_views_objects();
   } else {
     const double first_process_s = have_first ? first_scan.process_s : seconds_since(look.t0);
@@ -694,6 +776,8 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
     RobotState now;
     if (robot.read_state(now).ok()) q_now = now.joints.q;
     visit(more, "rescan view");
+    const size_t cut_views = images.size() - before;
+    const std::vector<int> reached = visit_first_reachable(far_looks, "far-side look");
     if (options.return_to_start) {
       RobotState at;
       s = robot.read_state(at);
@@ -702,8 +786,24 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
       if (!s.ok()) warnings.push_back("could not return to the start pose: " + s.message());
     }
     render_s += seconds_since(t1);
-    warnings.push_back("cut by the image border in most views, looked at again: " + rescanned + "; " +
-                       std::to_string(images.size() - before) + " views captured");
+    if (!more.empty())
+      warnings.push_back("cut by the image border in most views, looked at again: " + rescanned + "; " +
+                         std::to_string(cut_views) + " views captured");
+    for (size_t g = 0; g < far_looked.size(); ++g) {
+      const CutObject& o = far_looked[g];
+      const int j = reached[g];
+      char buf[240];
+      if (j >= 0)
+        std::snprintf(buf, sizeof buf,
+                      "far side of the object at (%.3f, %.3f) m unseen, looked at from beyond it: candidate %d "
+                      "(azimuth %+.0f deg from the open side, elevation %.0f deg)",
+                      o.mean.x(), o.mean.y(), j, options.far_look_azimuths_deg[size_t(j)],
+                      options.far_look_elevations_deg[size_t(j)]);
+      else
+        std::snprintf(buf, sizeof buf, "far side of the object at (%.3f, %.3f) m unseen: no far-side view reachable",
+                      o.mean.x(), o.mean.y());
+      warnings.push_back(buf);
+    }
     if (images.size() > before) {
       scan = process_views(images, po);
       scan.process_s += first_process_s;  // both passes are the pipeline's time

@@ -36,7 +36,8 @@
 //      misses a thin object is first redone one octree depth finer);
 //   7. each object's cloud completed with the mesh vertices no view came
 //      near (complete_cloud), for planners that sample the cloud.
-// scan_scene adds a second look at objects cut by the image border.
+// scan_scene adds a second look at objects cut by the image border, and a
+// far-side look at objects whose far side and the table behind it no view saw.
 // Nothing here knows MuJoCo: the same code runs on a real camera's frames.
 //
 // Frames: W world (z up, the table roughly horizontal), C a camera's optical
@@ -53,6 +54,7 @@
 
 #include "gift/core/dual_quaternion.h"
 #include "gift/mesh/triangle_mesh.h"
+#include "gift/perception/far_side_check.h"
 #include "gift/perception/mirror_completion.h"
 #include "gift/perception/revolution_completion.h"
 #include "gift/robot/depth_image.h"
@@ -86,6 +88,11 @@ struct PerceivedObject {
   bool cut_by_border = false;        // touches the image border in every view that sees it
   int views_seeing = 0;              // views with >= 2 % of its points (and >= 10)
   int views_cut = 0;                 // ... of which its points touch the image border (>= 3 points)
+  // The horizontal direction (unit, away from the cameras) in which no view
+  // saw the free space behind the object: mirror completion refused a plane
+  // that far back (MirrorCompletion::far_side_open), or the probes behind it
+  // were not seen empty (far_side_check.h). Zero otherwise.
+  Eigen::Vector3d far_side_open_W = Eigen::Vector3d::Zero();
   std::vector<std::string> notes;    // how the mesh was made (steps, sizes, seconds)
 };
 
@@ -178,6 +185,13 @@ struct PerceptionOptions {
   // (they flattened the bottom into a loaf as wide as the shadow).
   bool revolution_complete = true;
   RevolutionCompletionOptions revolution;
+  // Whether the space behind each object was seen (far_side_check.h), when
+  // the mirror did not already say it was not: sets
+  // PerceivedObject::far_side_open_W (the mesh is not changed; scan_scene's
+  // far-side look reads it). Covers objects too low for the mirror (a 30 mm
+  // block: 27 mm of measured points).
+  bool check_far_side = true;
+  FarSideCheckOptions far_side;
   // Octree depth of the Poisson solve: cells of 1.1 x the object's largest
   // extent / 2^depth (~2.6 mm for a 15 cm bottle). 6 against 7: 40 % less
   // CPU (Poisson and remeshing a 4x smaller surface), the same chamfer on
@@ -267,6 +281,21 @@ struct ScanOptions {
   // keeps the first views' meshes until that is understood.
   bool mesh_first_look = true;
   double rescan_margin_m = 0.02;
+  // Objects whose far side no view saw, nor the table behind it
+  // (PerceivedObject::far_side_open_W: at the edge of the views, a block's
+  // far half was Poisson's guess, 34.5 instead of 45 mm deep) get a
+  // far-side look: one view aimed at the object's middle from the first
+  // reachable of these candidates, in order: azimuth offsets (deg, from the
+  // open direction d: 0 = the camera beyond the far side, looking back) and
+  // elevations, at far_look_radius_m (or farther, for the bounding sphere to
+  // fit the field of view). A view from beyond sees the far face; the last,
+  // from above, at least the table right behind it, so that the mirror
+  // completion finds its plane. At most this many objects (0 = off); then
+  // all views are processed together, as with the second look above.
+  int rescan_far_sides = 2;
+  std::vector<double> far_look_azimuths_deg{0.0, -45.0, 45.0, 0.0, 0.0};
+  std::vector<double> far_look_elevations_deg{45.0, 45.0, 45.0, 65.0, 89.0};
+  double far_look_radius_m = 0.30;
   bool keep_views = false;              // return the captured images in SceneScan::views
 };
 

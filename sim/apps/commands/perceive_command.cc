@@ -62,6 +62,7 @@ struct PerceiveArgs {
   std::string view_ik = "on";
   int repeat = 1;
   int rescan_cut = gift::ScanOptions{}.rescan_cut_objects;
+  int rescan_far = gift::ScanOptions{}.rescan_far_sides;
   bool views_given = false;
   bool noise_given = false, seed_given = false;
   sim::BackendArgs backend;
@@ -126,6 +127,8 @@ void run_perceive(const PerceiveArgs& args) {
   gift::plan_views(scan_options.views);  // checks the view options before any work
   if (args.rescan_cut < 0) throw gift::InputError("--rescan-cut " + std::to_string(args.rescan_cut), "must be >= 0");
   scan_options.rescan_cut_objects = args.rescan_cut;
+  if (args.rescan_far < 0) throw gift::InputError("--rescan-far " + std::to_string(args.rescan_far), "must be >= 0");
+  scan_options.rescan_far_sides = args.rescan_far;
   if (args.view_ik != "on" && args.view_ik != "off")
     throw gift::InputError("--view-ik '" + args.view_ik + "'", "must be on or off");
   if (args.view_ik == "on") {
@@ -434,6 +437,9 @@ void add_perceive_command(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--rescan-cut", args->rescan_cut,
                   "objects cut by the image border in most views looked at again from farther away (at most N; 0 = off)")
+      ->capture_default_str();
+  cmd->add_option("--rescan-far", args->rescan_far,
+                  "objects whose far side and the table behind it no view saw looked at from beyond it (at most N; 0 = off)")
       ->capture_default_str();
   cmd->add_option("--repeat", args->repeat,
                   "benchmark: run the processing N times on the captured frames, print medians (stderr)")

@@ -170,6 +170,46 @@ TEST(MirrorCompletion, LeavesAlonePointsSeenFromAllAroundAndFlatObjects) {
                gift::InputError);
 }
 
+// Nothing behind the box is ever seen (the table ends at its far face, no
+// return beyond): no plane is refuted, the far side is "open" (a far-side
+// look is worth it), with d away from the cameras; a view from beyond the
+// box, added, sees the far face and closes it.
+TEST(MirrorCompletion, SaysTheFarSideIsOpenWhenNothingBehindWasSeen) {
+  test_views::World w;
+  w.X_WT = Eigen::Isometry3d(Eigen::Translation3d(0.30, 0.0, 0.0));
+  w.table_half_m = Eigen::Vector2d(0.28, 0.5);  // x_W in [0.02, 0.58]
+  const test_views::Box box = test_views::box_on_table(w, 0.25, 0.0, 0.0, {0.03, 0.03, 0.05});  // x_W 0.52..0.58
+  w.boxes.push_back(box);
+  const std::vector<gift::DepthImage> front = views_from(w, {150.0, 180.0, 210.0});
+  const Seen s = seen_points(front);
+  ASSERT_GT(s.points_W.cols(), 200);
+  const gift::MirrorCompletion open =
+      gift::mirror_completion(s.points_W, s.normals_W, s.viewpoints_W, Eigen::Vector3d::UnitZ(), front);
+  EXPECT_FALSE(open.applied) << open.note;
+  EXPECT_TRUE(open.far_side_open) << open.note;
+  EXPECT_GT(open.d_W.x(), 0.9) << "open away from the cameras";
+
+  gift::ViewPlanOptions beyond;
+  beyond.azimuths_deg = {0.0};  // +x of the box, looking back at it
+  beyond.radius_m = 0.3;
+  beyond.look_at_W = Eigen::Vector3d(0.55, 0.0, 0.05);
+  std::vector<gift::DepthImage> all = front;
+  for (const gift::DepthImage& im : test_views::render_views(w, beyond, test_views::intrinsics(240, 180)))
+    all.push_back(im);
+  const Seen t = seen_points(all);
+  const gift::MirrorCompletion closed =
+      gift::mirror_completion(t.points_W, t.normals_W, t.viewpoints_W, Eigen::Vector3d::UnitZ(), all);
+  EXPECT_FALSE(closed.far_side_open) << closed.note;
+  // A surrounded object or one whose far side was refuted is never "open".
+  test_views::World big = bench();
+  big.boxes.push_back(box);
+  const std::vector<gift::DepthImage> seen_behind = views_from(big, {150.0, 180.0, 210.0});
+  const Seen b = seen_points(seen_behind);
+  const gift::MirrorCompletion refuted =
+      gift::mirror_completion(b.points_W, b.normals_W, b.viewpoints_W, Eigen::Vector3d::UnitZ(), seen_behind);
+  EXPECT_FALSE(refuted.far_side_open) << refuted.note;
+}
+
 TEST(SeenEmpty, InFrontOfASeenSurfaceButNotBehindIt) {
   test_views::World w = bench();
   w.boxes.push_back(test_views::box_on_table(w, 0.55, 0.0, 0.0, {0.03, 0.03, 0.05}));

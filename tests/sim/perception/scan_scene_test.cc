@@ -172,4 +172,55 @@ TEST(ReconstructFromRenders, ATallBottleCutByTheImageIsLookedAtAgainWhole) {
   EXPECT_LT(gift::symmetric_surface_distances(c.mesh_O, wine->mesh, 3000).mean(), 0.002);
 }
 
+// A block at the far edge of the D1 placement area, scanned with the views
+// around the workspace centre: the first views see its front and top but
+// neither its far side nor the table behind it. The far-side look (a view
+// from beyond that side, the first reachable candidate) brings its depth
+// back; without it the mesh closes tightly behind the seen points.
+TEST(ScanSceneFarSide, ABlockAtTheEdgeOfTheViewsIsLookedAtFromBeyondIt) {
+  const std::vector<gift::GeneratedObject> blocks = gift::generate_category(gift::ObjectCategory::kBlocks);
+  const gift::GeneratedObject* block = nullptr;
+  for (const auto& o : blocks)
+    if (o.name == "blocks_04") block = &o;  // 70 x 45 x 45 mm
+  ASSERT_NE(block, nullptr);
+  const sim::ModelPtr model =
+      sim::single_object_scene(*block, Eigen::Vector2d(0.595, 0.306), 0.205, "", "far_side_blocks_04");
+  const auto scan_with = [&](int far_looks, sim::ScanEvaluation* ev) {
+    sim::MujocoRobotOptions robot_options;
+    robot_options.camera_options.width = 320;
+    robot_options.camera_options.height = 240;
+    sim::MujocoRobot robot(model, robot_options);
+    EXPECT_TRUE(robot.start().ok());
+    gift::ScanOptions options;
+    options.kinematics = sim::bench_arm_kinematics(source("scenes/table.xml"));
+    options.rescan_far_sides = far_looks;
+    const gift::SceneScan scan = gift::scan_scene(robot, options);
+    mj_forward(model.get(), robot.data());
+    *ev = sim::evaluate_scan(scan, sim::oracle_scan(model.get(), robot.data()));
+    return scan;
+  };
+  sim::ScanEvaluation once, looked;
+  const gift::SceneScan first = scan_with(0, &once);
+  const gift::SceneScan again = scan_with(2, &looked);
+  ASSERT_EQ(once.objects_matched, 1);
+  ASSERT_EQ(looked.objects_matched, 1);
+  int far_look = 0;
+  for (const std::string& w : again.warnings) far_look += w.find("looked at from beyond it") != std::string::npos;
+  EXPECT_EQ(far_look, 1);
+  EXPECT_EQ(again.views_used, first.views_used + 1);
+  ASSERT_EQ(first.objects.size(), 1u);
+  EXPECT_GT(first.objects[0].far_side_open_W.norm(), 0.5) << "the first views should not see behind the block";
+  // Measured (320 x 240): without the look 75.5 x 34.5 x 42.7 mm, chamfer
+  // mean / p95 6.4 / 26.2 mm; with it 75.4 x 52.2 x 41.5 mm, 1.9 / 5.0 mm
+  // (the far face seen obliquely: its narrow side now too wide, not too thin).
+  const double narrow_once = once.matches[0].size_detected_m.head<2>().minCoeff();
+  const double narrow_looked = looked.matches[0].size_detected_m.head<2>().minCoeff();
+  EXPECT_LT(narrow_once, 0.045 - 0.008) << "the tight far side this look is for";
+  EXPECT_NEAR(narrow_looked, 0.045, 0.009);
+  EXPECT_LT(looked.chamfer_mean_m, 0.003);
+  EXPECT_LT(looked.chamfer_p95_m, 0.008);
+  EXPECT_LT(looked.chamfer_p95_m, 0.5 * once.chamfer_p95_m);
+  EXPECT_FALSE(again.objects.empty() || again.objects[0].far_side_open_W.norm() > 0.5) << "seen after the look";
+}
+
 }  // namespace
