@@ -20,7 +20,9 @@
 //      (mirror_completion.h, mirror_complete), or, for a low elongated
 //      body of revolution lying on the table, its underside reflected about
 //      the fitted axis (revolution_completion.h, revolution_complete: no
-//      table points are then added under it); otherwise points on the table plane under its footprint (its
+//      table points are then added under it); when neither the mirror nor
+//      the views saw the space behind it, PerceivedObject::far_side_open_W
+//      says so (far_side_check.h); otherwise points on the table plane under its footprint (its
 //      whole shadow on the table by default, footprint_band_m) are
 //      added (normal pointing down: the data never see the bottom; this
 //      closes the surface the way the paper's Dirichlet boundary does, and
