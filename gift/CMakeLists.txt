@@ -48,6 +48,7 @@ add_library(gift STATIC
   pipeline/goal_pose.cc
   pipeline/contact_task.cc
   pipeline/aligned_map.cc
+  pipeline/profile_warp.cc
   pipeline/axial_symmetry.cc
   pipeline/imitation.cc
   pipeline/planner_grasps.cc

@@ -10,6 +10,7 @@
 #include "gift/core/error.h"
 #include "gift/fmap/point_map.h"
 #include "gift/mesh/mesh_geometry.h"
+#include "gift/pipeline/profile_warp.h"
 
 namespace gift {
 namespace {
@@ -95,22 +96,51 @@ AlignedMapResult aligned_point_map(const TriangleMesh& src, const LaplaceBasis& 
   const Eigen::Vector3d signs[4] = {{1, 1, 1}, {-1, -1, 1}, {-1, 1, -1}, {1, -1, -1}};
   const int candidates = upright ? 2 : 4;
   AlignedMapResult r;
-  std::vector<Eigen::MatrixXd> moved(static_cast<size_t>(candidates));
-  std::vector<double> angle(static_cast<size_t>(candidates));
+  std::vector<Eigen::MatrixXd> moved;
+  std::vector<double> angle;
+  auto add = [&](Eigen::MatrixXd P, double a, bool warped) {
+    r.chamfer_m.push_back(0.5 * (mean_nn(dst_V, P) + mean_nn(P, dst_V)));
+    moved.push_back(std::move(P));
+    angle.push_back(a);
+    r.warped.push_back(warped);
+  };
   for (int k = 0; k < candidates; ++k) {
     const Eigen::Matrix3d S = signs[k].asDiagonal();
     const Eigen::Matrix3d A = fd.R * S * fd.sigma.cwiseQuotient(fs.sigma).asDiagonal() * fs.R.transpose();
-    moved[size_t(k)] = ((src.V.rowwise() - fs.c.transpose()) * A.transpose()).rowwise() + fd.c.transpose();
-    r.chamfer_m.push_back(0.5 * (mean_nn(dst_V, moved[size_t(k)]) + mean_nn(moved[size_t(k)], dst_V)));
-    angle[size_t(k)] = Eigen::AngleAxisd(Eigen::Matrix3d(fd.R * S * fs.R.transpose())).angle();
+    add(((src.V.rowwise() - fs.c.transpose()) * A.transpose()).rowwise() + fd.c.transpose(),
+        Eigen::AngleAxisd(Eigen::Matrix3d(fd.R * S * fs.R.transpose())).angle(), false);
   }
+  if (o.profile) {
+    // The same sign choices, the long axis through the profile warp
+    // (profile_warp.h): coordinates in DST's frame, SRC's axes flipped by S.
+    const Eigen::MatrixX3d U_d = (dst.V.rowwise() - fd.c.transpose()) * fd.R;
+    const Eigen::MatrixX3d U_s0 = (src.V.rowwise() - fs.c.transpose()) * fs.R;
+    const Eigen::Vector3d extent = (U_d.colwise().maxCoeff() - U_d.colwise().minCoeff() +
+                                    U_s0.colwise().maxCoeff() - U_s0.colwise().minCoeff()).transpose();
+    int axis = 0;
+    extent.maxCoeff(&axis);
+    const AxisProfile pd = axis_profile(U_d, lumped_vertex_areas(dst), axis, o.profile_warp.bins);
+    const Eigen::VectorXd a_s = lumped_vertex_areas(src);
+    for (int k = 0; k < candidates; ++k) {
+      const Eigen::MatrixX3d U_s = U_s0 * signs[k].asDiagonal();
+      const AxisProfile ps = axis_profile(U_s, a_s, axis, o.profile_warp.bins);
+      const Eigen::VectorXd warp = profile_warp(ps, pd, o.profile_warp);
+      const Eigen::MatrixX3d U = map_along_profile(U_s, ps, pd, warp, fd.sigma.cwiseQuotient(fs.sigma));
+      add((U * fd.R.transpose()).rowwise() + fd.c.transpose(), angle[size_t(k)], true);
+    }
+  }
+  // Within tie_fraction of the best: the smallest rotation, then (the same
+  // rotation, affine vs warped) the lower chamfer.
   const double best = *std::min_element(r.chamfer_m.begin(), r.chamfer_m.end());
-  for (int k = 0; k < candidates; ++k)
-    if (r.chamfer_m[size_t(k)] <= best * (1.0 + o.tie_fraction) &&
-        (r.chosen < 0 || angle[size_t(k)] < angle[size_t(r.chosen)]))
-      r.chosen = k;
+  for (size_t k = 0; k < moved.size(); ++k) {
+    if (r.chamfer_m[k] > best * (1.0 + o.tie_fraction)) continue;
+    if (r.chosen < 0) { r.chosen = int(k); continue; }
+    const double da = angle[k] - angle[size_t(r.chosen)];
+    if (da < -1e-6 || (std::abs(da) <= 1e-6 && r.chamfer_m[k] < r.chamfer_m[size_t(r.chosen)])) r.chosen = int(k);
+  }
   r.rotation_rad = angle[size_t(r.chosen)];
-  const std::vector<int> init = nearest_rows(moved[size_t(r.chosen)], dst_V, 1);
+  r.init_dst_to_src = nearest_rows(moved[size_t(r.chosen)], dst_V, 1);
+  const std::vector<int>& init = r.init_dst_to_src;
   const int k0 = std::min({o.k_init, src_basis.size(), dst_basis.size()});
   const Eigen::MatrixXd C0 = functional_map_from_point_map(init, src_basis, dst_basis, k0, k0);
   ZoomOutResult z = zoomout(C0, src_basis, dst_basis, src, dst, o.zoomout);

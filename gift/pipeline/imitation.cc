@@ -195,6 +195,7 @@ std::vector<ObjectMatch> match_objects(const Skill& skill, const SceneObjects& s
         AlignedMapResult a = aligned_point_map(skill.mesh_W, r.src_basis, mesh, r.dst_basis, ao);
         m.dst_to_src = std::move(a.dst_to_src);
         m.chamfer_m = a.chamfer_m[size_t(a.chosen)];
+        m.warped = a.warped[size_t(a.chosen)];
         // R(C) of the aligned map's own functional map at k0.
         m.aligned_score = selection_score(
             functional_map_from_point_map(m.dst_to_src, r.src_basis, r.dst_basis, options.k0, options.k0), options.score);

@@ -153,6 +153,7 @@ struct ObjectMatch {
   double aligned_s = 0.0, aligned_cpu_s = 0.0;  // "aligned": wall / process CPU s of the aligned map (ZoomOut to k_final)
   std::string error;                // non-empty: no map (e.g. mesh too small)
   double chamfer_m = 0.0;           // "aligned": chamfer of the chosen initial alignment
+  bool warped = false;              // "aligned": the chosen initial alignment follows the long-axis profile
   double aligned_score = 0.0;       // "aligned": R(C) of the aligned point map's functional map at k0
 };
 

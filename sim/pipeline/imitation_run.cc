@@ -154,7 +154,7 @@ ImitationResult run_imitation_in(TrialWorld& world, const ImitationRequest& req,
     for (const gift::ObjectMatch& m : out.matches) {
       nlohmann::json j = {{"label", scan.objects[size_t(m.object)].label},
                           {"placed", placed_name[size_t(m.object)]},
-                          {"map_s", m.timings.total_s}, {"chamfer_m", m.chamfer_m},
+                          {"map_s", m.timings.total_s}, {"chamfer_m", m.chamfer_m}, {"warped", m.warped},
                           {"aligned_score", m.aligned_score}};
       // process CPU s (all threads) of this object's map: basis, descriptor fit
       // (+ its point map or ZoomOut), aligned map; total
