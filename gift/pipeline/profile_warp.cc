@@ -96,6 +96,7 @@ AxisProfile axis_profile(const Eigen::MatrixX3d& U, const Eigen::VectorXd& a, in
 Eigen::VectorXd profile_warp(const AxisProfile& src, const AxisProfile& dst, const ProfileWarpOptions& o) {
   if (src.axis != dst.axis || src.bins() != dst.bins() || src.bins() < 4)
     throw InputError("profile warp", "needs two profiles along the same axis with the same number (>= 4) of slices");
+  if (!(o.max_stretch >= 1.0)) throw InputError("profile warp max_stretch", "must be >= 1 (1: the affine map)");
   const int n = src.bins();
   const Eigen::VectorXd ps = normalised_profile(src), pd = normalised_profile(dst);
   // 1. DTW: D(i,j) = |ps_i - pd_j| + min(D(i-1,j-1), D(i-1,j) + c, D(i,j-1) + c).
@@ -144,8 +145,22 @@ Eigen::VectorXd profile_warp(const AxisProfile& src, const AxisProfile& dst, con
     A(e, e) = 1.0;
     rhs[e] = e;
   }
-  Eigen::VectorXd w = A.partialPivLu().solve(rhs);
-  for (int i = 0; i < n; ++i) w[i] = std::clamp(i > 0 ? std::max(w[i], w[i - 1]) : w[i], 0.0, double(n - 1));
+  const Eigen::VectorXd w0 = A.partialPivLu().solve(rhs);
+  // 3. Bounded stretch: each step of the warp within [1/max_stretch,
+  // max_stretch] slices per slice (the identity is 1), rescaled to keep the
+  // ends pinned. A demo's 8 mm nib warped onto a 60 mm screwdriver shaft
+  // (markers_05, 7x) gave a map ZoomOut could not follow (the shaft's end
+  // came back to the demo's body).
+  Eigen::VectorXd d = w0.tail(n - 1) - w0.head(n - 1);
+  const double lo = 1.0 / o.max_stretch, hi = o.max_stretch;
+  for (int it = 0; it < 20; ++it) {
+    d = d.cwiseMax(lo).cwiseMin(hi);
+    d *= double(n - 1) / d.sum();
+  }
+  Eigen::VectorXd w(n);
+  w[0] = 0.0;
+  for (int i = 1; i < n; ++i) w[i] = w[i - 1] + d[i - 1];
+  w[n - 1] = double(n - 1);
   return w;
 }
 

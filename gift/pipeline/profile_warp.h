@@ -15,9 +15,10 @@
 //     are aligned by dynamic time warping with a penalty on off-diagonal
 //     steps; the warp is then refitted with weights = the profiles' slope
 //     (where the profile changes the DTW match is reliable, on constant
-//     stretches it is arbitrary) and a second-difference penalty, so
-//     constant stretches map linearly between the features; monotone, ends
-//     pinned (first slice to first slice, last to last);
+//     stretches it is arbitrary) and a first-difference penalty, so
+//     constant stretches map linearly between the features; its local
+//     slope is bounded (max_stretch); monotone, ends pinned (first slice to
+//     first slice, last to last);
 //  3. map_along_profile: the long coordinate through the warp, the other
 //     coordinates about the slice centre scaled by the LOCAL half-width
 //     ratio (clamped to [1/3, 3] x the global ratio).
@@ -38,7 +39,8 @@ struct AxisProfile {
 struct ProfileWarpOptions {
   int bins = 48;                  // slices along the long axis
   double off_diagonal_cost = 0.03;  // DTW penalty per non-diagonal step (profile units: max half-width 1)
-  double smoothness = 1e-3;       // weight of the second difference against the slope-weighted fit
+  double smoothness = 1e-3;       // weight of the first difference against the slope-weighted fit
+  double max_stretch = 2.0;       // local slope of the warp within [1/max_stretch, max_stretch] x the identity's
 };
 
 // U: vertex coordinates in the common frame (n x 3), a: vertex areas (n).

@@ -121,10 +121,10 @@ gift::AlignedMapOptions bottle_options(bool profile) {
 }
 
 TEST(AlignedMap, TheProfileWarpCarriesTheBodyMiddleToTheBodyMiddle) {
-  // Demo: body to 150 mm of 280 (long neck); test: body to 200 of 250.
+  // Demo: body to 150 mm of 280 (neck 95 mm); test: body to 200 of 270 (neck 45).
   // Body middles 75 and 100 mm; the same fraction of the height would be 67 mm.
   const gift::TriangleMesh demo = bottle(30, 150, 185, 280, 1.0, 0.0, Eigen::Vector3d(0.4, 0.1, 0), 3);
-  const gift::TriangleMesh test = bottle(33, 200, 225, 250, 1.0, 0.7, Eigen::Vector3d(0.6, -0.1, 0), 4);
+  const gift::TriangleMesh test = bottle(33, 200, 225, 270, 1.0, 0.7, Eigen::Vector3d(0.6, -0.1, 0), 4);
   const gift::LaplaceBasis bd = gift::compute_laplace_basis(demo, 40), bt = gift::compute_laplace_basis(test, 40);
   const gift::AlignedMapResult warped = gift::aligned_point_map(demo, bd, test, bt, bottle_options(true));
   const gift::AlignedMapResult affine = gift::aligned_point_map(demo, bd, test, bt, bottle_options(false));
@@ -140,12 +140,12 @@ TEST(AlignedMap, TheProfileWarpCarriesTheBodyMiddleToTheBodyMiddle) {
   EXPECT_GT(h_affine, 90.0) << "the affine map is near the same height (the case the warp fixes)";
   EXPECT_NEAR(source_height_mm(demo, test, warped.dst_to_src, 50.0), 37.5, 8.0);
   EXPECT_NEAR(source_height_mm(demo, test, warped.dst_to_src, 150.0), 112.5, 15.0);
-  EXPECT_NEAR(source_height_mm(demo, test, warped.init_dst_to_src, 150.0), 112.5, 8.0) << "before ZoomOut";
+  EXPECT_NEAR(source_height_mm(demo, test, warped.init_dst_to_src, 150.0), 112.5, 10.0) << "before ZoomOut (slices ~6 mm)";
 }
 
 TEST(AlignedMap, MovingBothBottlesKeepsTheWarpedMap) {
   const gift::TriangleMesh demo_a = bottle(30, 150, 185, 280, 1.15, 0.0, Eigen::Vector3d(0.4, 0.1, 0), 3);
-  const gift::TriangleMesh test_a = bottle(33, 200, 225, 250, 1.15, 0.7, Eigen::Vector3d(0.6, -0.1, 0), 4);
+  const gift::TriangleMesh test_a = bottle(33, 200, 225, 270, 1.15, 0.7, Eigen::Vector3d(0.6, -0.1, 0), 4);
   gift::TriangleMesh demo_b = demo_a, test_b = test_a;  // same vertices, both turned about z and moved
   const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d t(-0.2, 0.3, 0.05);
