@@ -24,13 +24,14 @@
 //     rest on the table, so up maps to up. (The 3-D principal axes of a block
 //     as high as it is wide are near-degenerate and came out tilted, which
 //     carried the demo's bottom, the wiping EIF, onto a side face.)
-//  5. with profile (default): the same sign choices once more, but the
+//  4. with profile (default): the same sign choices once more, but the
 //     long axis (largest extent) through the profile warp of
 //     profile_warp.h, which follows the parts (a bottle's body to its body)
 //     instead of the fraction of the extent; these candidates join the
 //     chamfer choice of 3 (same rotation as their affine twin: the lower
-//     chamfer of the two).
-//  4. C0 = the functional map of that point map at k_init, ZoomOut to
+//     chamfer of the two). Table I (session 9): D2 total MAE 0.049 ->
+//     0.040, D3 0.034 -> 0.035, D1 and D4 unchanged;
+//  5. C0 = the functional map of that point map at k_init, ZoomOut to
 //     k_final; the point map of the final C.
 #pragma once
 
@@ -50,7 +51,7 @@ struct AlignedMapOptions {
   ZoomOutOptions zoomout;     // k_final 200
   double tie_fraction = 0.15; // chamfer within this fraction of the best counts as a tie
   Eigen::Vector3d up_W{0.0, 0.0, 1.0};  // world up (both meshes in W); zero: plain principal frames, 4 candidates
-  bool profile = true;                  // add the profile-warped candidates (step 5)
+  bool profile = true;                  // add the profile-warped candidates (step 4)
   ProfileWarpOptions profile_warp;
 };
 
@@ -58,7 +59,7 @@ struct AlignedMapResult {
   std::vector<int> dst_to_src;       // n_dst, matched SRC vertex
   std::vector<int> init_dst_to_src;  // n_dst, the chosen candidate's nearest SRC vertex (before ZoomOut)
   std::vector<double> chamfer_m;     // per candidate: the affine ones (4, or 2 upright), then as many warped
-  std::vector<bool> warped;          // per candidate: follows the profile (step 5)
+  std::vector<bool> warped;          // per candidate: follows the profile (step 4)
   int chosen = -1;
   double rotation_rad = 0.0;         // of the chosen candidate
 };

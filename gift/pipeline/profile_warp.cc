@@ -126,8 +126,9 @@ Eigen::VectorXd profile_warp(const AxisProfile& src, const AxisProfile& dst, con
   // pinned. g_i = the smaller of the two profiles' slopes at the matched
   // slices, above 20 % of the largest (features only: on constant stretches
   // DTW's match is arbitrary, and it parks its off-diagonal steps next to a
-  // feature, where one profile is flat and the other steep). The first-difference term alone is minimised by the
-  // identity (the affine map), and between features by a linear map.
+  // feature, where one profile is flat and the other steep). The
+  // first-difference term alone is minimised by the identity (the affine
+  // map), and between features by a linear map.
   Eigen::VectorXd g(n);
   for (int i = 0; i < n; ++i) g[i] = std::min(slope_at(ps, i), slope_at(pd, f[i]));
   const double g_max = g.maxCoeff();

@@ -1,12 +1,20 @@
 // A map of one elongated body onto another that follows their PARTS along
 // the long axis instead of the fraction of the extent.
 //
-// Why (session 8, `gift imitate` on D3): the affine init of aligned_map puts
-// a function at the demo's fraction of the height; the demo wine bottle's
-// grasp (z ~58 mm of 300 mm, on the body) landed at 33 mm on a bottle whose
-// body is a larger share of its height (ground truth 65 mm), and ZoomOut
-// kept it. The parts show in the cross-section profile (radius per slice):
-// the body is wide, the shoulder falls, the neck is thin.
+// Why: the affine init of aligned_map puts a function at the demo's
+// fraction of each axis' extent; where two bodies split their length
+// differently among their parts (a long body and a short neck against the
+// reverse) that fraction lands on another part. The parts show in the
+// cross-section profile (radius per slice): the body is wide, the shoulder
+// falls, the neck is thin.
+// Measured (session 9): on a generated pair with body/neck 150/95 mm against
+// 200/45 mm the test body's middle comes from the demo's body middle within
+// 8 mm (affine: 25 mm off, aligned_map_test). On the catalog's bottles the
+// warp moves the init little (their parts take similar shares of the
+// height; bottles_06, oracle seed 0: transferred RIF pads at z 33/35 mm,
+// affine 29/34 mm, the ground-truth pads at z ~54-65 mm):
+// the gap to the ground truth there is in the canonical s, not in the
+// geometry (see the session-9 report of branch axis).
 //  1. axis_profile: both meshes in a common frame (axes paired, signs
 //     chosen), slices along the long axis; per slice the area-weighted
 //     centre and RMS half-width along each other axis (empty slices are

@@ -5,8 +5,8 @@
 // motion about the vertical carries the map along (same correspondence).
 // Bodies of revolution with differently long parts: the profile-warped
 // candidate carries the demo's body middle to the test body's middle (the
-// affine one to the same fraction of the height, ~20 mm lower); moving both
-// meshes keeps the map; a scaled copy keeps the affine map.
+// affine map takes the test's body middle from ~25 mm higher on the demo);
+// moving both meshes keeps the map; a scaled copy keeps the affine map.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -112,6 +112,7 @@ double source_height_mm(const gift::TriangleMesh& src, const gift::TriangleMesh&
     if (std::abs(dst.V(i, 2) * 1e3 - dst_z_mm) < 3) s += src.V(dst_to_src[size_t(i)], 2) * 1e3, ++n;
   return n ? s / n : -1.0;
 }
+
 gift::AlignedMapOptions bottle_options(bool profile) {
   gift::AlignedMapOptions o;
   o.k_init = 20;
@@ -122,7 +123,7 @@ gift::AlignedMapOptions bottle_options(bool profile) {
 
 TEST(AlignedMap, TheProfileWarpCarriesTheBodyMiddleToTheBodyMiddle) {
   // Demo: body to 150 mm of 280 (neck 95 mm); test: body to 200 of 270 (neck 45).
-  // Body middles 75 and 100 mm; the same fraction of the height would be 67 mm.
+  // Body middles 75 and 100 mm (the same fraction of the height: 72 mm).
   const gift::TriangleMesh demo = bottle(30, 150, 185, 280, 1.0, 0.0, Eigen::Vector3d(0.4, 0.1, 0), 3);
   const gift::TriangleMesh test = bottle(33, 200, 225, 270, 1.0, 0.7, Eigen::Vector3d(0.6, -0.1, 0), 4);
   const gift::LaplaceBasis bd = gift::compute_laplace_basis(demo, 40), bt = gift::compute_laplace_basis(test, 40);
