@@ -24,13 +24,16 @@
 //     rest on the table, so up maps to up. (The 3-D principal axes of a block
 //     as high as it is wide are near-degenerate and came out tilted, which
 //     carried the demo's bottom, the wiping EIF, onto a side face.)
-//  4. with profile (default): the same sign choices once more, but the
+//  4. with profile (off by default): the same sign choices once more, but the
 //     long axis (largest extent) through the profile warp of
 //     profile_warp.h, which follows the parts (a bottle's body to its body)
 //     instead of the fraction of the extent; these candidates join the
 //     chamfer choice of 3 (same rotation as their affine twin: the lower
 //     chamfer of the two). Table I (session 9): D2 total MAE 0.049 ->
-//     0.040, D3 0.034 -> 0.035, D1 and D4 unchanged;
+//     0.040, D3 0.034 -> 0.035, D1 and D4 unchanged; but D2 with the
+//     camera (d2_draw, 5 trials) 4/20 against 11/20 without it (5 "EIF"
+//     and 4 "off the region" failures the affine map did not have), D3
+//     unchanged (oracle 4/8, camera 5/20): off until that is understood;
 //  5. C0 = the functional map of that point map at k_init, ZoomOut to
 //     k_final; the point map of the final C.
 #pragma once
@@ -51,7 +54,7 @@ struct AlignedMapOptions {
   ZoomOutOptions zoomout;     // k_final 200
   double tie_fraction = 0.15; // chamfer within this fraction of the best counts as a tie
   Eigen::Vector3d up_W{0.0, 0.0, 1.0};  // world up (both meshes in W); zero: plain principal frames, 4 candidates
-  bool profile = true;                  // add the profile-warped candidates (step 4)
+  bool profile = false;                 // add the profile-warped candidates (step 4; D2 camera regressed with them)
   ProfileWarpOptions profile_warp;
 };
 

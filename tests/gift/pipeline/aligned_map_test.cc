@@ -56,7 +56,7 @@ TEST(AlignedMap, BottomGoesToBottomForFlatAndSquareSectionBlocks) {
     const gift::LaplaceBasis bt = gift::compute_laplace_basis(test, 30);
     const gift::AlignedMapResult r = gift::aligned_point_map(demo, bd, test, bt, small());
     ASSERT_EQ(r.dst_to_src.size(), size_t(test.num_vertices()));
-    EXPECT_EQ(r.chamfer_m.size(), 4u) << "upright: two affine, two warped candidates";
+    EXPECT_EQ(r.chamfer_m.size(), 2u) << "upright, no profile (default): two candidates";
     EXPECT_GT(bottom_to_bottom(demo, test, r.dst_to_src), 0.9) << size.transpose();
   }
 }
