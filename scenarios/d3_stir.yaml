@@ -89,12 +89,14 @@ demo:
 #   feasible, joint margin > 0.3 rad (tests/sim/scenario/d3_reach_test.cc);
 #   test placements in x 0.45-0.64, y -0.06-0.16 are reachable for grasps at
 #   z 0.035.
-# - test objects (and distractors) are placed with yaw 90 +- 30 deg, the demo
-#   bottle's yaw +- 30: the judge wants the pads on the ground-truth RIF, at
-#   the canonical azimuths phi = pi/2, 3 pi/2 (+-y_O) of each bottle, and the
-#   grasp must stay within theta = 30 deg of the demonstrated approach; with
-#   any yaw, +-y_O faced the approach cone only by chance (a RIF turned about
-#   the axis, axial_symmetry.h, is reachable but off that region).
+# - test objects (and distractors) are placed at any yaw (session 9). Sessions
+#   5-8 kept them at 90 +- 30 deg because the judge wanted the pads at the
+#   canonical azimuths phi = pi/2, 3 pi/2 (+-y_O), which faced the approach
+#   cone (theta = 30 deg) only by chance at other yaws; the judge's region is
+#   now the ground truth up to the category's symmetries (the band all round
+#   the axis: sim/scenario/skill_judge.h), as the imitation turns a
+#   transferred RIF about the axis (axial_symmetry.h). Paper seeds, camera:
+#   9/20 at any yaw, 11/20 at 90 +- 30.
 hand_path:
   - {t: 1.50, pose: "0.5800 0.5100 0.3000  0.0000000 0.0000000 1.0000000 0.0000000"}
   - {t: 3.00, pose: "0.5800 0.4660 0.2000  -0.4055798 0.5792280 0.5792280 0.4055798"}
@@ -141,7 +143,7 @@ hand_path:
   - {t: 24.80, pose: "0.5800 0.4848 0.2200  -0.4055798 0.5792280 0.5792280 0.4055798"}
 test_objects: [bottles_01, bottles_04, bottles_05, bottles_06]
 distractors: [cups_02, boxes_01]
-placement: {x: [0.45, 0.64], y: [-0.06, 0.16], yaw_deg: [60, 120]}
+placement: {x: [0.45, 0.64], y: [-0.06, 0.16], yaw_deg: [-180, 180]}
 sensor_noise: true
 trials: 5
 seed: 3
