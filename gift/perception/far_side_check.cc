@@ -28,21 +28,13 @@ FarSideCheck check_far_side(const Eigen::Matrix3Xd& points_W, const Eigen::Matri
     out.note = "far side: not checked (" + std::to_string(n) + " points, " + std::to_string(views.size()) + " views)";
     return out;
   }
-  const Eigen::Vector3d z = up_W.normalized();
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  int counted = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    Eigen::Vector3d h = points_W.col(i) - viewpoints_W.col(i);
-    h -= h.dot(z) * z;
-    if (h.norm() > 1e-6) sum += h.normalized(), ++counted;
-  }
-  const double agreement = counted > 0 ? sum.norm() / counted : 0.0;
-  if (agreement < o.min_view_agreement) {
-    out.note = format_numbers("far side: seen, the views surround the object (agreement %.2f < %.2f)", agreement,
+  const ViewDirection view = mean_view_direction(points_W, viewpoints_W, up_W);
+  if (view.agreement < o.min_view_agreement) {
+    out.note = format_numbers("far side: seen, the views surround the object (agreement %.2f < %.2f)", view.agreement,
                               o.min_view_agreement);
     return out;
   }
-  const Eigen::Vector3d d = sum.normalized();
+  const Eigen::Vector3d d = view.d_W;
   out.d_W = d;
   double back = -std::numeric_limits<double>::infinity();
   for (Eigen::Index i = 0; i < n; ++i) back = std::max(back, d.dot(points_W.col(i)));

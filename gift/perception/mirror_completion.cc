@@ -61,6 +61,23 @@ bool seen_empty_any(const Eigen::Vector3d& p_W, const std::vector<ViewProjector>
 
 }  // namespace
 
+ViewDirection mean_view_direction(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3Xd& viewpoints_W,
+                                  const Eigen::Vector3d& up_W) {
+  const Eigen::Vector3d z = up_W.normalized();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int counted = 0;
+  for (Eigen::Index i = 0; i < points_W.cols(); ++i) {
+    Eigen::Vector3d h = points_W.col(i) - viewpoints_W.col(i);
+    h -= h.dot(z) * z;
+    if (h.norm() > 1e-6) sum += h.normalized(), ++counted;
+  }
+  ViewDirection out;
+  if (counted == 0) return out;
+  out.agreement = sum.norm() / counted;
+  if (sum.norm() > 0) out.d_W = sum.normalized();
+  return out;
+}
+
 bool seen_empty(const Eigen::Vector3d& p_W, const std::vector<DepthImage>& views, double margin_m) {
   return seen_empty_any(p_W, projectors(views), margin_m);
 }
@@ -95,20 +112,13 @@ MirrorCompletion mirror_completion(const Eigen::Matrix3Xd& points_W, const Eigen
                    1e3 * (height.maxCoeff() - height.minCoeff()), 1e3 * o.min_height_m);
     return out;
   }
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  int counted = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    Eigen::Vector3d h = points_W.col(i) - viewpoints_W.col(i);
-    h -= h.dot(z) * z;
-    if (h.norm() > 1e-6) sum += h.normalized(), ++counted;
-  }
-  const double agreement = counted > 0 ? sum.norm() / counted : 0.0;
-  if (agreement < o.min_view_agreement) {
+  const ViewDirection view = mean_view_direction(points_W, viewpoints_W, z);
+  if (view.agreement < o.min_view_agreement) {
     out.note = format_numbers("mirror completion: not applied, the views surround the object (agreement %.2f < %.2f)",
-                   agreement, o.min_view_agreement);
+                   view.agreement, o.min_view_agreement);
     return out;
   }
-  const Eigen::Vector3d d = sum.normalized();
+  const Eigen::Vector3d d = view.d_W;
   out.d_W = d;
   // Extent along d and across it (horizontal).
   const Eigen::Vector3d e = z.cross(d);

@@ -93,6 +93,19 @@ MirrorCompletion mirror_completion(const Eigen::Matrix3Xd& points_W, const Eigen
                                    const std::vector<DepthImage>& views,
                                    const MirrorCompletionOptions& options = {});
 
+// The side the views saw the points from: d_W, the normalised sum of the
+// horizontal (normal to up_W) unit directions from each point's viewpoint to
+// the point, and agreement = |sum| / count in [0, 1] (1: every view from one
+// side; near 0: the views surround the points). d_W is zero when no
+// direction has a horizontal part. points_W, viewpoints_W: 3 x n; up_W
+// non-zero (not checked here).
+struct ViewDirection {
+  Eigen::Vector3d d_W = Eigen::Vector3d::Zero();
+  double agreement = 0.0;
+};
+ViewDirection mean_view_direction(const Eigen::Matrix3Xd& points_W, const Eigen::Matrix3Xd& viewpoints_W,
+                                  const Eigen::Vector3d& up_W);
+
 // True when some view saw farther than p_W + margin_m along its ray (the
 // nearest depth of the 3 x 3 pixels around p_W's projection): p_W lies in
 // space the views saw empty.
