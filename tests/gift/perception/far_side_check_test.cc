@@ -12,21 +12,9 @@ namespace {
 
 // The box's pixels of every view (points above the table) and the camera that saw each.
 void seen_points(const std::vector<gift::DepthImage>& views, Eigen::Matrix3Xd* points_W, Eigen::Matrix3Xd* viewpoints_W) {
-  std::vector<Eigen::Vector3d> p, c;
-  for (const gift::DepthImage& im : views) {
-    const Eigen::Isometry3d T = im.X_WC.isometry();
-    const gift::CameraIntrinsics& K = im.intrinsics;
-    for (int v = 0; v < K.height; v += 2)
-      for (int u = 0; u < K.width; u += 2) {
-        const float z = im.at(u, v);
-        if (!(z > 0)) continue;
-        const Eigen::Vector3d q = T * Eigen::Vector3d(z * (u - K.cx) / K.fx, z * (v - K.cy) / K.fy, z);
-        if (q.z() > 0.004) p.push_back(q), c.push_back(T.translation());
-      }
-  }
-  points_W->resize(3, Eigen::Index(p.size()));
-  viewpoints_W->resize(3, Eigen::Index(p.size()));
-  for (size_t i = 0; i < p.size(); ++i) points_W->col(Eigen::Index(i)) = p[i], viewpoints_W->col(Eigen::Index(i)) = c[i];
+  test_views::SeenPoints s = test_views::seen_above_table(views, 0.004);
+  *points_W = std::move(s.points_W);
+  *viewpoints_W = std::move(s.viewpoints_W);
 }
 
 std::vector<gift::DepthImage> views_from(const test_views::World& w, std::vector<double> azimuths_deg,

@@ -20,27 +20,11 @@ struct Seen {
 // The box's pixels of every view back-projected (points above the table),
 // normals towards the camera (rough, as a PCA normal flipped to the view).
 Seen seen_points(const std::vector<gift::DepthImage>& views, double min_height_m = 0.002) {
-  std::vector<Eigen::Vector3d> p, c;
-  for (const gift::DepthImage& im : views) {
-    const Eigen::Isometry3d T = im.X_WC.isometry();
-    const gift::CameraIntrinsics& K = im.intrinsics;
-    for (int v = 0; v < K.height; v += 2)
-      for (int u = 0; u < K.width; u += 2) {
-        const float z = im.at(u, v);
-        if (!(z > 0)) continue;
-        const Eigen::Vector3d q = T * Eigen::Vector3d(z * (u - K.cx) / K.fx, z * (v - K.cy) / K.fy, z);
-        if (q.z() > min_height_m) p.push_back(q), c.push_back(T.translation());
-      }
-  }
+  test_views::SeenPoints seen = test_views::seen_above_table(views, min_height_m);
   Seen s;
-  s.points_W.resize(3, Eigen::Index(p.size()));
-  s.normals_W.resize(3, Eigen::Index(p.size()));
-  s.viewpoints_W.resize(3, Eigen::Index(p.size()));
-  for (size_t i = 0; i < p.size(); ++i) {
-    s.points_W.col(Eigen::Index(i)) = p[i];
-    s.viewpoints_W.col(Eigen::Index(i)) = c[i];
-    s.normals_W.col(Eigen::Index(i)) = (c[i] - p[i]).normalized();
-  }
+  s.points_W = std::move(seen.points_W);
+  s.viewpoints_W = std::move(seen.viewpoints_W);
+  s.normals_W = (s.viewpoints_W - s.points_W).colwise().normalized();
   return s;
 }
 

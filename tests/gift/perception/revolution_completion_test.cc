@@ -280,20 +280,9 @@ TEST(RevolutionCompletion, LeavesAloneTallShortAndNonRoundObjects) {
     plan.azimuths_deg = kRobotSide;
     plan.look_at_W = Eigen::Vector3d(0.55, 0.0, 0.02);
     const std::vector<gift::DepthImage> views = test_views::render_views(w, plan, test_views::intrinsics(320, 240));
-    std::vector<Eigen::Vector3d> p;
-    for (const gift::DepthImage& im : views) {
-      const Eigen::Isometry3d T = im.X_WC.isometry();
-      const gift::CameraIntrinsics& K = im.intrinsics;
-      for (int v = 0; v < K.height; v += 2)
-        for (int u = 0; u < K.width; u += 2) {
-          const float z = im.at(u, v);
-          if (!(z > 0)) continue;
-          const Eigen::Vector3d q = T * Eigen::Vector3d(z * (u - K.cx) / K.fx, z * (v - K.cy) / K.fy, z);
-          if (q.z() > 0.004) p.push_back(q);
-        }
-    }
-    Eigen::Matrix3Xd P(3, Eigen::Index(p.size())), N(3, Eigen::Index(p.size()));
-    for (size_t i = 0; i < p.size(); ++i) P.col(Eigen::Index(i)) = p[i], N.col(Eigen::Index(i)) = Eigen::Vector3d::UnitZ();
+    const Eigen::Matrix3Xd P = test_views::seen_above_table(views, 0.004).points_W;
+    Eigen::Matrix3Xd N(3, P.cols());
+    N.colwise() = Eigen::Vector3d::UnitZ();
     const gift::RevolutionCompletion rc = gift::revolution_completion(P, N, kTable, views);
     EXPECT_FALSE(rc.applied) << half.transpose() << ": " << rc.note;
     EXPECT_EQ(rc.points_W.cols(), 0);

@@ -106,6 +106,31 @@ inline std::vector<gift::DepthImage> render_views(const World& world, const gift
   return out;
 }
 
+// Every 2nd pixel of every view back-projected to W, kept when higher than
+// min_height_m above the table (z_W = 0), with the camera that saw it.
+struct SeenPoints {
+  Eigen::Matrix3Xd points_W, viewpoints_W;  // 3 x n each
+};
+inline SeenPoints seen_above_table(const std::vector<gift::DepthImage>& views, double min_height_m) {
+  std::vector<Eigen::Vector3d> p, c;
+  for (const gift::DepthImage& im : views) {
+    const Eigen::Isometry3d T = im.X_WC.isometry();
+    const gift::CameraIntrinsics& K = im.intrinsics;
+    for (int v = 0; v < K.height; v += 2)
+      for (int u = 0; u < K.width; u += 2) {
+        const float z = im.at(u, v);
+        if (!(z > 0)) continue;
+        const Eigen::Vector3d q = T * Eigen::Vector3d(z * (u - K.cx) / K.fx, z * (v - K.cy) / K.fy, z);
+        if (q.z() > min_height_m) p.push_back(q), c.push_back(T.translation());
+      }
+  }
+  SeenPoints s;
+  s.points_W.resize(3, Eigen::Index(p.size()));
+  s.viewpoints_W.resize(3, Eigen::Index(p.size()));
+  for (size_t i = 0; i < p.size(); ++i) s.points_W.col(Eigen::Index(i)) = p[i], s.viewpoints_W.col(Eigen::Index(i)) = c[i];
+  return s;
+}
+
 // The box's true surface (world frame).
 inline gift::TriangleMesh box_mesh(const Box& b, int n = 12) {
   gift::TriangleMesh m = gift::make_box(2 * b.half_m.x(), 2 * b.half_m.y(), 2 * b.half_m.z(), n);
