@@ -168,23 +168,17 @@ class JudgeBase : public SkillJudge {
   virtual void record(const mjModel* m, const mjData* d, const Sample& s) = 0;
 
   // Fraction of recorded touches whose nearest object vertex carries the
-  // region function >= region_min.
+  // region function >= region_min; the same touches against the plain
+  // carried function (the canonical pads only), reported beside it.
   void region_figures(Verdict& v) const {
-    int hits = 0;
+    int hits = 0, hits_plain = 0;
     for (const Eigen::Vector3d& p : touches_O_) {
       Eigen::Index best = 0;
       (object_.mesh.V.rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&best);
       if (region_(best) >= j_.region_min) ++hits;
-    }
-    const double frac = touches_O_.empty() ? 0.0 : double(hits) / double(touches_O_.size());
-    // The same touches against the plain carried function (the canonical
-    // pads only), reported beside the verdict's region.
-    int hits_plain = 0;
-    for (const Eigen::Vector3d& p : touches_O_) {
-      Eigen::Index best = 0;
-      (object_.mesh.V.rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&best);
       if (region_plain_(best) >= j_.region_min) ++hits_plain;
     }
+    const double frac = touches_O_.empty() ? 0.0 : double(hits) / double(touches_O_.size());
     v.figures["region_hit_fraction_plain"] = touches_O_.empty() ? 0.0 : double(hits_plain) / double(touches_O_.size());
     v.figures["region_symmetric"] = j_.region_up_to_symmetry;
     v.figures["region_touches"] = touches_O_.size();
