@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -83,15 +84,35 @@ DenseProfile densify_profile(const RevolutionProfile& profile,
     if (i > 0) d.arc[i] = d.arc[i - 1] + std::hypot(pts[i].r - pts[i - 1].r, pts[i].z - pts[i - 1].z);
   }
   // s: each part's fixed s-interval, proportional to arc length inside it.
-  std::size_t e = 0;
-  while (e < part.size()) {
-    std::size_t end = e;
-    while (end < part.size() && part[end] == part[e]) ++end;  // edges [e, end)
-    const ProfilePart& p = parts[std::size_t(part[e])];
-    const double a0 = d.arc[e], a1 = d.arc[end];
-    for (std::size_t i = e; i <= end; ++i)
-      d.s[i] = p.s_begin + (p.s_end - p.s_begin) * (a1 > a0 ? (d.arc[i] - a0) / (a1 - a0) : 0.0);
-    e = end;
+  // A part ends where the smoothed profile passes closest to the knot
+  // between two parts, not where the corner cutting's edge tags change:
+  // every pass tags the cut across a knot with the NEXT edge's part, which
+  // moved the boundary back by 1/4 of the preceding edge per pass (the wine
+  // bottle's body, knots at z 4 and 185 mm, ended at z 100 mm after 4
+  // passes, so "the middle of the body" was at z 50 mm).
+  std::vector<double> bound{0.0};  // arc length at the start of each part run
+  for (std::size_t k = 1; k < profile.edge_part.size(); ++k) {
+    if (profile.edge_part[k] == profile.edge_part[k - 1]) continue;
+    const ProfileKnot& K = profile.knots[k];
+    double best = std::numeric_limits<double>::infinity(), at = bound.back();
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      if (d.arc[i + 1] < bound.back()) continue;  // boundaries in profile order
+      const double dr = d.r[i + 1] - d.r[i], dz = d.z[i + 1] - d.z[i], l2 = dr * dr + dz * dz;
+      const double t = l2 > 0 ? std::clamp(((K.r - d.r[i]) * dr + (K.z - d.z[i]) * dz) / l2, 0.0, 1.0) : 0.0;
+      const double dist = std::hypot(d.r[i] + t * dr - K.r, d.z[i] + t * dz - K.z);
+      if (dist < best) best = dist, at = d.arc[i] + t * (d.arc[i + 1] - d.arc[i]);
+    }
+    bound.push_back(std::max(at, bound.back()));
+  }
+  bound.push_back(d.arc.back());
+  // Part runs in order: run j is part edge_part.front() + j (check_profile:
+  // non-decreasing without gaps).
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t j = 0;
+    while (j + 2 < bound.size() && d.arc[i] > bound[j + 1]) ++j;
+    const ProfilePart& p = parts[std::size_t(profile.edge_part.front()) + j];
+    const double a0 = bound[j], a1 = bound[j + 1];
+    d.s[i] = p.s_begin + (p.s_end - p.s_begin) * (a1 > a0 ? std::clamp((d.arc[i] - a0) / (a1 - a0), 0.0, 1.0) : 0.0);
   }
   d.s.front() = 0.0;
   d.s.back() = 1.0;
