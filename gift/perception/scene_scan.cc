@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Geometry>
 #include <cstdio>
@@ -336,7 +337,10 @@ ClusteredViews cluster_views(const std::vector<DepthImage>& views, const Percept
   return out;
 }
 
-SceneScan mesh_clusters(ClusteredViews in, const std::vector<DepthImage>& views, const PerceptionOptions& o) {
+// reuse: empty, or per kept cluster the object it is given as instead of
+// being meshed (nullptr: meshed), see ScanOptions::remesh_looked_at_only.
+SceneScan mesh_clusters(ClusteredViews in, const std::vector<DepthImage>& views, const PerceptionOptions& o,
+                        const std::vector<const PerceivedObject*>& reuse = {}) {
   if (in.done) {
     finish_scan(in);
     return std::move(in.scan);
@@ -368,6 +372,7 @@ SceneScan mesh_clusters(ClusteredViews in, const std::vector<DepthImage>& views,
   std::atomic<size_t> next{0};
   auto worker = [&]() {
     for (size_t i = next++; i < kept.size(); i = next++) {
+      if (!reuse.empty() && reuse[i]) continue;
       Eigen::Matrix3Xd P = select(object_points, kept[i].index), N = select(object_normals, kept[i].index);
       const auto append = [&P, &N](const Eigen::Matrix3Xd& p, const Eigen::Matrix3Xd& nr) {
         const Eigen::Index n0 = P.cols();
@@ -422,6 +427,12 @@ SceneScan mesh_clusters(ClusteredViews in, const std::vector<DepthImage>& views,
   const Eigen::Vector3d up = up_W;
   for (size_t i = 0; i < kept.size(); ++i) {
     const Cluster& c = kept[i];
+    if (!reuse.empty() && reuse[i]) {
+      PerceivedObject obj = *reuse[i];
+      obj.notes.push_back("kept from the first look: no second-look view was aimed at it");
+      scan.objects.push_back(std::move(obj));
+      continue;
+    }
     const Eigen::Vector3d centre = select(object_points, c.index).rowwise().mean();
     if (!meshes[i].ok()) {
       std::string why;
@@ -491,6 +502,50 @@ SceneScan mesh_clusters(ClusteredViews in, const std::vector<DepthImage>& views,
   if (scan.objects.empty()) scan.warnings.push_back("no objects detected");
   finish_scan(in);
   return std::move(in.scan);
+}
+
+// An object of the first look, as the second look sees it.
+struct CutObject {
+  Eigen::Vector3d lo, hi, mean;  // box and mean of its points, W
+  Eigen::Vector3d open_W = Eigen::Vector3d::Zero();  // far_side_open_W (far-side looks only)
+};
+
+// ScanOptions::remesh_looked_at_only: per cluster of all the views, the
+// first-look object it stays (nullptr: meshed again). A cluster whose mean
+// lies in an aimed-at object's box (xy, grown by 10 mm) is meshed again; the
+// others take the first-look object whose box (its completed cloud, xy,
+// grown by 20 mm) holds the cluster's whole box, the nearest by mean when
+// several, each object once. Two objects that merged in the new views, or
+// one that fell apart, do not fit one box once: meshed again.
+std::vector<const PerceivedObject*> first_look_reuse(const ClusteredViews& all, const SceneScan& first,
+                                                     const std::vector<CutObject>& aimed_at) {
+  std::vector<const PerceivedObject*> reuse(all.kept.size(), nullptr);
+  if (all.done) return reuse;
+  const auto inside_xy = [](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Vector3d& p,
+                            double grow_m) {
+    return p.x() >= lo.x() - grow_m && p.x() <= hi.x() + grow_m && p.y() >= lo.y() - grow_m &&
+           p.y() <= hi.y() + grow_m;
+  };
+  std::vector<bool> used(first.objects.size(), false);
+  for (size_t i = 0; i < all.kept.size(); ++i) {
+    const Eigen::Matrix3Xd P = select(all.object_points, all.kept[i].index);
+    const Eigen::Vector3d lo = P.rowwise().minCoeff(), hi = P.rowwise().maxCoeff(), mean = P.rowwise().mean();
+    if (std::any_of(aimed_at.begin(), aimed_at.end(),
+                    [&](const CutObject& a) { return inside_xy(a.lo, a.hi, mean, 0.010); }))
+      continue;
+    int best = -1;
+    double best_m = std::numeric_limits<double>::infinity();
+    for (size_t j = 0; j < first.objects.size(); ++j) {
+      const Eigen::Matrix3Xd& F = first.objects[j].points_W;
+      if (used[j] || F.cols() == 0) continue;
+      const Eigen::Vector3d flo = F.rowwise().minCoeff(), fhi = F.rowwise().maxCoeff();
+      if (!inside_xy(flo, fhi, lo, 0.020) || !inside_xy(flo, fhi, hi, 0.020)) continue;
+      const double d_m = (mean - first.objects[j].X_WO.translation()).head<2>().norm();
+      if (d_m < best_m) best_m = d_m, best = int(j);
+    }
+    if (best >= 0) used[size_t(best)] = true, reuse[i] = &first.objects[size_t(best)];
+  }
+  return reuse;
 }
 
 }  // namespace
@@ -667,10 +722,6 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   // with the second look.
   const PerceptionOptions& po = options.perception;
   ClusteredViews look = cluster_views(images, po);
-  struct CutObject {
-    Eigen::Vector3d lo, hi, mean;  // box and mean of its points, W
-    Eigen::Vector3d open_W = Eigen::Vector3d::Zero();  // far_side_open_W (far-side looks only)
-  };
   std::vector<CutObject> cut_objects;  // in the objects' order (x, then y)
   std::vector<CutObject> open_objects; // far side unseen (PerceivedObject::far_side_open_W), same order
   SceneScan first_scan;
@@ -735,9 +786,11 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   std::vector<DualQuaternion> more;
   std::string rescanned;
   int cut_seen = 0;
+  std::vector<CutObject> aimed_at;  // objects second-look views were aimed at (far-side looks: reached)
   for (const CutObject& o : cut_objects) {
     if (cut_seen >= options.rescan_cut_objects) continue;
     ++cut_seen;
+    aimed_at.push_back(o);
     double table_z = 0.0, fit_radius_m = 0.0;
     ViewPlanOptions again = options.views;
     again.look_at_W = aim(o, &table_z, &fit_radius_m);
@@ -799,6 +852,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
     for (size_t g = 0; g < far_looked.size(); ++g) {
       const CutObject& o = far_looked[g];
       const int j = reached[g];
+      if (j >= 0) aimed_at.push_back(o);
       char buf[240];
       if (j >= 0)
         std::snprintf(buf, sizeof buf,
@@ -812,7 +866,13 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
       warnings.push_back(buf);
     }
     if (images.size() > before) {
-      scan = process_views(images, po);
+      if (have_first && options.remesh_looked_at_only) {
+        ClusteredViews all = cluster_views(images, po);
+        const std::vector<const PerceivedObject*> reuse = first_look_reuse(all, first_scan, aimed_at);
+        scan = mesh_clusters(std::move(all), images, po, reuse);
+      } else {
+        scan = process_views(images, po);
+      }
       scan.process_s += first_process_s;  // both passes are the pipeline's time
       scan.process_cpu_s += first_cpu_s;
     } else {

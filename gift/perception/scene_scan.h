@@ -267,8 +267,9 @@ struct ScanOptions {
   // only the view from above sees all of it) are looked at again: the same azimuths and
   // elevations, aimed at the object's middle, from the distance at which its
   // bounding sphere (+ rescan_margin_m) fits the narrower field of view;
-  // then all views are processed together (process_s counts both passes).
-  // At most this many objects (0 = off).
+  // then all views are processed together (process_s counts both passes;
+  // which objects are meshed again: remesh_looked_at_only). At most this
+  // many objects (0 = off).
   int rescan_cut_objects = 2;
   // How the second look is decided. true: from the objects of the first
   // views, meshed (the box of an object: its cloud completed with the mesh,
@@ -282,6 +283,14 @@ struct ScanOptions {
   // changed (6 to failure, 2 to success; D4 19 -> 17 of 20), so the default
   // keeps the first views' meshes until that is understood.
   bool mesh_first_look = true;
+  // With mesh_first_look, after a second look (either kind) only the objects
+  // a second-look view was aimed at are meshed again from all the views; the
+  // others keep their first-look object (cluster matched by its box). Why:
+  // a far-side look for one object changed its neighbour's mesh (D4
+  // button_boxes_01 s2004: 148 x 104 mm scanned for a 90 x 90 mm box, the
+  // button pressed 9.6 mm off centre), and meshing them again costs CPU
+  // for nothing aimed at them. false: every object meshed again.
+  bool remesh_looked_at_only = true;
   double rescan_margin_m = 0.02;
   // Objects whose far side no view saw, nor the table behind it
   // (PerceivedObject::far_side_open_W: at the edge of the views, a block's
@@ -293,7 +302,8 @@ struct ScanOptions {
   // fit the field of view). A view from beyond sees the far face; the last,
   // from above, at least the table right behind it, so that the mirror
   // completion finds its plane. At most this many objects (0 = off); then
-  // all views are processed together, as with the second look above.
+  // all views are processed together, as with the second look above (and
+  // remesh_looked_at_only).
   int rescan_far_sides = 2;
   std::vector<double> far_look_azimuths_deg{0.0, -45.0, 45.0, 0.0, 0.0};
   std::vector<double> far_look_elevations_deg{45.0, 45.0, 45.0, 65.0, 89.0};

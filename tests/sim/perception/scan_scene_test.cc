@@ -1,7 +1,9 @@
 // scan_scene through the MuJoCo robot (OSMesa renders: not `fast`): the block of
 // scenes/table.xml is found and meshed close to its true surface; views the
 // arm cannot reach are skipped with a warning, not a crash.
+#include <algorithm>
 #include <memory>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -13,7 +15,10 @@
 #include "sim/perception/object_reconstruction.h"
 #include "sim/perception/oracle_scan.h"
 #include "sim/perception/scan_evaluation.h"
+#include "sim/perception/hold_free_bodies.h"
 #include "sim/perception/scene_loader.h"
+#include "sim/scenario/scenario_spec.h"
+#include "sim/scenario/scene_builder.h"
 #include "sim/world/mjcf_model.h"
 
 namespace {
@@ -221,6 +226,56 @@ TEST(ScanSceneFarSide, ABlockAtTheEdgeOfTheViewsIsLookedAtFromBeyondIt) {
   EXPECT_LT(looked.chamfer_p95_m, 0.008);
   EXPECT_LT(looked.chamfer_p95_m, 0.5 * once.chamfer_p95_m);
   EXPECT_FALSE(again.objects.empty() || again.objects[0].far_side_open_W.norm() > 0.5) << "seen after the look";
+}
+
+// D4 button_boxes_01 seed 2004 (the paper sweep's test scene): the far-side
+// look is for the distractor box beyond the target; the objects no
+// second-look view was aimed at keep their first-look objects exactly
+// (ScanOptions::remesh_looked_at_only), the looked-at one is meshed again.
+// In the paper sweep of session 9 all objects meshed again gave the target
+// 148 x 104 mm for its 90 x 90 mm and the press landed 9.6 mm off centre.
+TEST(ScanSceneFarSide, ObjectsNoSecondLookWasAimedAtKeepTheirFirstLook) {
+  const sim::ScenarioSpec spec = sim::load_scenario(source("scenarios/d4_button.yaml"));
+  const sim::BuiltScene scene = sim::build_test_scene(spec, "button_boxes_01", 2004, sim::default_objects_dir());
+  const auto scan_with = [&](int far_looks) {
+    sim::MujocoRobotOptions robot_options;
+    robot_options.depth_noise.seed = 2004;
+    sim::MujocoRobot robot(scene.model, robot_options);
+    EXPECT_TRUE(robot.start().ok());
+    sim::hold_free_bodies(robot);
+    gift::ScanOptions options;
+    options.kinematics = sim::bench_arm_kinematics(source("scenes/table.xml"));
+    options.rescan_far_sides = far_looks;
+    return gift::scan_scene(robot, options);
+  };
+  const gift::SceneScan first = scan_with(0), again = scan_with(2);
+  int far_looks = 0;
+  for (const std::string& w : again.warnings) far_looks += w.find("looked at from beyond it") != std::string::npos;
+  ASSERT_GE(far_looks, 1) << "the scene no longer triggers a far-side look";
+  ASSERT_EQ(again.objects.size(), first.objects.size());
+  int kept = 0, meshed_again = 0;
+  for (const gift::PerceivedObject& o : again.objects) {
+    const bool is_kept = std::any_of(o.notes.begin(), o.notes.end(), [](const std::string& n) {
+      return n.find("kept from the first look") != std::string::npos;
+    });
+    // The first-look object at the same place.
+    const gift::PerceivedObject* f = nullptr;
+    for (const gift::PerceivedObject& c : first.objects)
+      if (!f || (c.X_WO.translation() - o.X_WO.translation()).norm() <
+                    (f->X_WO.translation() - o.X_WO.translation()).norm())
+        f = &c;
+    ASSERT_NE(f, nullptr);
+    if (is_kept) {
+      ++kept;
+      EXPECT_TRUE(o.mesh_W.V == f->mesh_W.V) << o.label << ": kept, so the first look's mesh exactly";
+      EXPECT_TRUE(o.points_W == f->points_W) << o.label;
+    } else {
+      ++meshed_again;
+      EXPECT_GT(o.views_seeing, f->views_seeing) << o.label << ": meshed again, with the far-side view";
+    }
+  }
+  EXPECT_EQ(meshed_again, far_looks);
+  EXPECT_EQ(kept, int(again.objects.size()) - far_looks);
 }
 
 }  // namespace
