@@ -63,6 +63,7 @@ struct PerceiveArgs {
   int repeat = 1;
   int rescan_cut = gift::ScanOptions{}.rescan_cut_objects;
   int rescan_far = gift::ScanOptions{}.rescan_far_sides;
+  bool remesh_all = false;
   bool views_given = false;
   bool noise_given = false, seed_given = false;
   sim::BackendArgs backend;
@@ -129,6 +130,7 @@ void run_perceive(const PerceiveArgs& args) {
   scan_options.rescan_cut_objects = args.rescan_cut;
   if (args.rescan_far < 0) throw gift::InputError("--rescan-far " + std::to_string(args.rescan_far), "must be >= 0");
   scan_options.rescan_far_sides = args.rescan_far;
+  scan_options.remesh_looked_at_only = !args.remesh_all;
   if (args.view_ik != "on" && args.view_ik != "off")
     throw gift::InputError("--view-ik '" + args.view_ik + "'", "must be on or off");
   if (args.view_ik == "on") {
@@ -441,6 +443,9 @@ void add_perceive_command(CLI::App& root) {
   cmd->add_option("--rescan-far", args->rescan_far,
                   "objects whose far side and the table behind it no view saw looked at from beyond it (at most N; 0 = off)")
       ->capture_default_str();
+  cmd->add_flag("--remesh-all", args->remesh_all,
+               "after a second look mesh every object again from all views (default: only the objects a view was "
+               "aimed at; the others keep their first-look mesh)");
   cmd->add_option("--repeat", args->repeat,
                   "benchmark: run the processing N times on the captured frames, print medians (stderr)")
       ->capture_default_str();
