@@ -71,8 +71,10 @@ TEST(D3Reach, TheDemonstratedGraspIsReachableOverThePlacementArea) {
 // Points of the palm and camera-housing boxes (gripper_model.h) that lie in
 // a vertical cylinder of radius r_m about the TCP's vertical line, from the
 // table up to 0.185 m (the demo bottle's body), the hand at the demonstrated
-// grasp orientation: the side grasp's body parts must stay out of the bottle.
-int hand_points_in_bottle(const gift::GripperModel& g, const Eigen::Matrix3d& R_WG, double r_m) {
+// grasp (orientation R_WG, TCP height z_grasp_m): the side grasp's body parts
+// must stay out of the bottle.
+int hand_points_in_bottle(const gift::GripperModel& g, const Eigen::Matrix3d& R_WG, double z_grasp_m,
+                          double r_m) {
   const std::vector<gift::GripperBox> boxes = gift::gripper_boxes(g, g.max_opening_m, 0.0);
   int inside = 0;
   for (int b = 0; b < 2; ++b)  // palm, camera housing
@@ -82,7 +84,7 @@ int hand_points_in_bottle(const gift::GripperModel& g, const Eigen::Matrix3d& R_
           const Eigen::Vector3d d = boxes[b].max_G - boxes[b].min_G;
           const Eigen::Vector3d p_G = boxes[b].min_G + Eigen::Vector3d(u * d.x(), v * d.y(), w * d.z());
           const Eigen::Vector3d p = R_WG * p_G;  // relative to the TCP, W axes
-          const double z = 0.058 + p.z();         // the demo's grasp height
+          const double z = z_grasp_m + p.z();
           if (std::hypot(p.x(), p.y()) < r_m && z > 0.0 && z < 0.185) ++inside;
         }
   return inside;
@@ -90,18 +92,23 @@ int hand_points_in_bottle(const gift::GripperModel& g, const Eigen::Matrix3d& R_
 
 TEST(D3Reach, TheSideGraspsPalmAndCameraStayOutOfTheBottle) {
   Eigen::Matrix3d R_WG = Eigen::Matrix3d::Identity();
+  double z_grasp_m = -1;
   for (const Waypoint& w : d3().hand_path)
-    if (w.gripper == GripperAction::kClose) R_WG = w.X_WG.isometry().linear();
+    if (w.gripper == GripperAction::kClose) R_WG = w.X_WG.isometry().linear(), z_grasp_m = w.X_WG.translation().z();
+  // The pads at the ground truth's body middle (demo_regions.h: the wine
+  // bottle's body, z 4-185 mm, its middle at ~91 mm since the part
+  // boundaries' fix).
+  EXPECT_NEAR(z_grasp_m, 0.091, 0.003);
   // Tilted down about the jaw axis (x_W) by 20 deg, camera (x_G) up.
   EXPECT_NEAR(std::asin(-R_WG(2, 2)) * 180.0 / M_PI, 20.0, 0.5);
   EXPECT_GT(R_WG(2, 0), 0.9);
   const gift::GripperModel g;  // 100 mm jaws
-  EXPECT_EQ(hand_points_in_bottle(g, R_WG, 0.0325 + 0.010), 0);  // the demo bottle, 10 mm to spare
+  EXPECT_EQ(hand_points_in_bottle(g, R_WG, z_grasp_m, 0.0325 + 0.010), 0);  // the demo bottle, 10 mm to spare
   // The 60 mm fingers of sessions 1-7 put the housing into the bottle at this tilt.
   gift::GripperModel short_jaws;
   short_jaws.finger_length_m = 0.06;
   short_jaws.tcp_offset_m = 0.13;
-  EXPECT_GT(hand_points_in_bottle(short_jaws, R_WG, 0.0325), 0);
+  EXPECT_GT(hand_points_in_bottle(short_jaws, R_WG, z_grasp_m, 0.0325), 0);
 }
 
 TEST(D3Reach, TheFirstDesignsPreGraspHadNoIkSolution) {
