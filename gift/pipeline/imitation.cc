@@ -343,10 +343,11 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     Eigen::VectorXd rif(Eigen::Index(nn.size()));
     for (size_t i = 0; i < nn.size(); ++i) rif[Eigen::Index(i)] = rif_V[nn[i]];
     const auto tg = Clock::now();
-    const auto propose = [&](const Eigen::VectorXd& f) {
-      return o.grasp_proposer(obj.points_W, obj.normals_W, f, delta, others_W, skill.approach_W, skill.parameters.theta_rad);
+    const auto propose = [&](const Eigen::VectorXd& f, double theta_rad) {
+      return o.grasp_proposer(obj.points_W, obj.normals_W, f, delta, others_W, skill.approach_W, theta_rad);
     };
-    GraspProposals proposals = propose(rif);
+    const double theta = skill.parameters.theta_rad;
+    GraspProposals proposals = propose(rif, theta);
     out.notes.push_back("grasp filters: " + proposals.filter_counts);
     out.stage_s.push_back({"grasp", since(tg)});
     // A parallel gripper grasps the same way turned by π about its approach:
@@ -430,16 +431,33 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     for (int k = 1; step > 0 && k * step <= M_PI + 1e-9; ++k)
       for (const double a : {k * step, -k * step})
         if (a >= -M_PI + 1e-9) turns.push_back(a);  // +pi only once
-    auto next_turn = std::make_shared<size_t>(0);
-    more_candidates = [&, turns, next_turn, propose, rif, axis_W, centre_W, add_candidates]() {
-      while (*next_turn < turns.size()) {
-        const double a = turns[(*next_turn)++];
-        const double asym = axial_asymmetry_m(obj.points_W, centre_W, axis_W, a);
+    // Then the same with the approach cone widened (ImitationOptions::
+    // approach_cone_fallback_rad): the unturned RIF and its turns again.
+    struct Attempt {
+      double turn_rad, theta_rad;
+    };
+    std::vector<Attempt> attempts;
+    for (const double a : turns) attempts.push_back({a, theta});
+    if (o.approach_cone_fallback_rad > theta) {
+      attempts.push_back({0.0, o.approach_cone_fallback_rad});
+      for (const double a : turns) attempts.push_back({a, o.approach_cone_fallback_rad});
+    }
+    auto next_attempt = std::make_shared<size_t>(0);
+    more_candidates = [&, attempts, next_attempt, propose, theta, rif, axis_W, centre_W, add_candidates]() {
+      while (*next_attempt < attempts.size()) {
+        const Attempt at = attempts[(*next_attempt)++];
+        const double a = at.turn_rad;
+        const double asym = a == 0.0 ? 0.0 : axial_asymmetry_m(obj.points_W, centre_W, axis_W, a);
         if (asym > o.symmetry_tolerance_m) continue;
-        const GraspProposals turned = propose(turned_about_axis(obj.points_W, rif, centre_W, axis_W, a));
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "RIF turned %.0f deg about z_O (turned cloud %.2f mm off): ", a * 180 / M_PI,
-                      1e3 * asym);
+        const GraspProposals turned =
+            propose(a == 0.0 ? rif : turned_about_axis(obj.points_W, rif, centre_W, axis_W, a), at.theta_rad);
+        char buf[200];
+        if (at.theta_rad != theta)
+          std::snprintf(buf, sizeof buf, "approach cone widened from %.0f to %.0f deg, RIF turned %.0f deg about z_O: ",
+                        theta * 180 / M_PI, at.theta_rad * 180 / M_PI, a * 180 / M_PI);
+        else
+          std::snprintf(buf, sizeof buf, "RIF turned %.0f deg about z_O (turned cloud %.2f mm off): ", a * 180 / M_PI,
+                        1e3 * asym);
         out.notes.push_back(buf + turned.filter_counts);
         if (turned.grasps.empty()) continue;
         add_candidates(turned, a);

@@ -88,6 +88,19 @@ struct ImitationOptions {
   // turns first (axial_symmetry.h: the map cannot fix the azimuth). 0 = off.
   double symmetric_turn_step_deg = 30.0;
   double symmetry_tolerance_m = 0.0025;  // mean turned-cloud distance under which a turn is a symmetry
+  // Grasp skills, last resort: when no grasp within the skill's approach
+  // cone (SkillParameters::theta_rad) passes the filters or the path check,
+  // turned RIFs included, plan again on the transferred RIF and its turns
+  // with the cone widened to this half-angle (rad; <= theta_rad: off). A
+  // distractor behind a D3 bottle along the demonstrated approach put the
+  // palm into it for every grasp within 30 deg (bottles_01 seed 3: 18 of 18
+  // unturned, all of every turn); at 60 deg the RIF turned 30 deg has
+  // grasps that clear it. Only as a fallback: with 60 deg from the start the
+  // planner's order changed the grasps of unobstructed trials (paper seeds,
+  // camera: 14/20 against 15/20 at 30 deg); as the fallback 17/20 (bottles_01
+  // seeds 3 and 2003, the latter after every 30 deg grasp failed the arm
+  // check).
+  double approach_cone_fallback_rad = 1.0471975511965976;  // 60 deg
   // The EIF's point-map pull-back: when it has fewer than eif_min_vertices,
   // the demo EIF region is grown by the first of these radii that gives them
   // (m, ascending; grown_transfer.h: a nib of 18 demo vertices was hit by
