@@ -103,7 +103,10 @@ demo:
 #   now the ground truth up to the category's symmetries (the band all round
 #   the axis: sim/scenario/skill_judge.h), as the imitation turns a
 #   transferred RIF about the axis (axial_symmetry.h). Paper seeds, camera:
-#   9/20 at any yaw, 11/20 at 90 +- 30.
+#   9/20 at any yaw, 11/20 at 90 +- 30 (session 9, the old part boundaries);
+#   session 10, the grasp at the corrected body middle: 15/20, 17/20 with
+#   the imitation's widened-cone fallback (gift/pipeline/imitation.h
+#   approach_cone_fallback_rad); oracle --trials 2: 5/8.
 hand_path:
   - {t: 1.50, pose: "0.5800 0.5100 0.3000  0.0000000 0.0000000 1.0000000 0.0000000"}
   - {t: 3.00, pose: "0.5800 0.4660 0.2000  -0.4055798 0.5792280 0.5792280 0.4055798"}
