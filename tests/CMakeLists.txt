@@ -114,6 +114,7 @@ gift_test(gift/pipeline/planner_grasps_test.cc LABELS fast)
 gift_test(gift/pipeline/grasp_depth_test.cc LABELS fast)
 gift_test(gift/pipeline/jaw_alignment_test.cc LABELS fast)
 gift_test(sim/pipeline/d4_smoke_test.cc LIBS sim nlohmann_json::nlohmann_json)
+gift_test(sim/pipeline/d3_widened_cone_test.cc LIBS sim nlohmann_json::nlohmann_json)
 # Scenario layer (sim/scenario): spec, scene builder, judges; the demo tests
 # teach each shipped demonstration and judge it (seconds of physics: not fast).
 gift_test(sim/scenario/scenario_spec_test.cc LABELS fast LIBS sim)
