@@ -591,14 +591,6 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   if (options.roll_steps < 1) throw InputError("scan roll_steps", "must be >= 1");
   const Eigen::Isometry3d X_BW = options.X_WB.inverse();
   Eigen::VectorXd q_now = start.joints.q;  // joints at the last reached view (IK seed)
-  // Joint-space moves (to a view, back to the start): slower for a long
-  // swing, <= 1 rad per move_duration_s (a fixed duration took joint 1 back
-  // from a far-side look at 1.57 rad/s, over its 1.34 rad/s limit: refused,
-  // the arm left where it was).
-  const auto joint_move_s = [&](const Eigen::VectorXd& q_from, const Eigen::VectorXd& q_to) {
-    const double swing_rad = q_from.size() == q_to.size() ? (q_to - q_from).cwiseAbs().maxCoeff() : 0.0;
-    return options.views.move_duration_s * std::max(1.0, swing_rad);
-  };
   // Moves to one target and captures: true with the image appended, else
   // false and why ("skipped: ..." or "capture failed: ...").
   auto reach_and_capture = [&](const DualQuaternion& target, std::string* why) -> bool {
@@ -629,7 +621,8 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
                ") is reachable inside the joint limits";
         return false;
       }
-      const double duration = joint_move_s(q_now, q_goal);
+      // Joint-space move, slower for a long swing (<= 1 rad per move_duration_s).
+      const double duration = options.views.move_duration_s * std::max(1.0, best_cost);
       RobotState now;
       s_move = robot.read_state(now);
       if (s_move.ok()) s_move = robot.follow_joint_trajectory({{0.0, now.joints.q}, {duration, q_goal}});
@@ -664,7 +657,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
         RobotState now;
         if (robot.read_state(now).ok() && now.joints.q.size() == start.joints.q.size()) {
           const Status back = robot.follow_joint_trajectory(
-              {{0.0, now.joints.q}, {joint_move_s(now.joints.q, start.joints.q), start.joints.q}});
+              {{0.0, now.joints.q}, {options.views.move_duration_s, start.joints.q}});
           if (!back.ok()) warnings.push_back("could not return to the start joints: " + back.message());
         }
         return false;
@@ -708,7 +701,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
     RobotState now;
     s = robot.read_state(now);
     if (s.ok() && now.joints.q.size() == start.joints.q.size())
-      s = robot.follow_joint_trajectory({{0.0, now.joints.q}, {joint_move_s(now.joints.q, start.joints.q), start.joints.q}});
+      s = robot.follow_joint_trajectory({{0.0, now.joints.q}, {options.views.move_duration_s, start.joints.q}});
     if (!s.ok()) warnings.push_back("could not return to the start pose: " + s.message());
   }
   double render_s = seconds_since(t0);
@@ -842,7 +835,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
       RobotState at;
       s = robot.read_state(at);
       if (s.ok() && at.joints.q.size() == start.joints.q.size())
-        s = robot.follow_joint_trajectory({{0.0, at.joints.q}, {joint_move_s(at.joints.q, start.joints.q), start.joints.q}});
+        s = robot.follow_joint_trajectory({{0.0, at.joints.q}, {options.views.move_duration_s, start.joints.q}});
       if (!s.ok()) warnings.push_back("could not return to the start pose: " + s.message());
     }
     render_s += seconds_since(t1);
