@@ -725,15 +725,24 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     // from the base), and the whole-path check decides as before.
     if (o.depart_trim_margin_rad > 0 && path_check.kinematics && departure.size() >= 3) {
       PathFeasibilityOptions po = path_check.options;
-      const auto check_up_to = [&](size_t n) {
-        const std::vector<ArmPathPart> parts = {{"approach", approach, true, true},
-                                                {"departure", PoseTrajectory(departure.begin(), departure.begin() + long(n))}};
-        return check_arm_path(*path_check.kinematics, path_check.X_WB, path_check.q_start, parts, path_check.table_plane_W,
+      const auto check = [&](const std::vector<ArmPathPart>& parts, const Eigen::VectorXd& q0) {
+        return check_arm_path(*path_check.kinematics, path_check.X_WB, q0, parts, path_check.table_plane_W,
                               path_check.obstacles_W, path_check.target_W, po);
       };
-      const PathFeasibility full = check_up_to(departure.size());
+      const PathFeasibility full = check({{"approach", approach, true, true}, {"departure", departure}}, path_check.q_start);
       if (!full.feasible && full.failed_part == "departure" && !full.collision) {
+        // The margin holds along the departure only, from the joints the
+        // approach ends at: with the approach in the check as well, a joint
+        // that came within the margin on the way down (markers_01 seed 1002:
+        // joint 4) failed every prefix, and the lift was kept whole.
+        const Eigen::VectorXd q_grasp =
+            check({{"approach", approach, true, true}, {"departure", PoseTrajectory(departure.begin(), departure.begin() + 1)}},
+                  path_check.q_start)
+                .q_end;
         po.limit_margin_rad = std::max(po.limit_margin_rad, o.depart_trim_margin_rad);
+        const auto check_up_to = [&](size_t n) {
+          return check({{"departure", PoseTrajectory(departure.begin(), departure.begin() + long(n))}}, q_grasp);
+        };
         size_t lo = 1, hi = departure.size();  // prefix lo passes (or is the start), prefix hi does not
         while (hi - lo > 1) {
           const size_t mid = (lo + hi) / 2;
