@@ -720,34 +720,23 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     // IK lost at 2.4-2.7 s of the 2.8 s lift, joint 4 at the 0.035 rad the
     // tracking stops at, or joint 6). When the check loses the departure there (not a collision),
     // it is cut at its last pose the arm reaches with every joint
-    // depart_trim_margin_rad inside its limits, if that still lifts by
+    // depart_trim_margin_rad inside its limits along the departure
+    // (feasible_prefix, from the joints at the grasp), if that still lifts by
     // depart_min_lift_m; the task then blends in from there (in the air, away
     // from the base), and the whole-path check decides as before.
     if (o.depart_trim_margin_rad > 0 && path_check.kinematics && departure.size() >= 3) {
-      PathFeasibilityOptions po = path_check.options;
-      const auto check = [&](const std::vector<ArmPathPart>& parts, const Eigen::VectorXd& q0) {
-        return check_arm_path(*path_check.kinematics, path_check.X_WB, q0, parts, path_check.table_plane_W,
-                              path_check.obstacles_W, path_check.target_W, po);
+      const auto check = [&](const std::vector<ArmPathPart>& parts) {
+        return check_arm_path(*path_check.kinematics, path_check.X_WB, path_check.q_start, parts, path_check.table_plane_W,
+                              path_check.obstacles_W, path_check.target_W, path_check.options);
       };
-      const PathFeasibility full = check({{"approach", approach, true, true}, {"departure", departure}}, path_check.q_start);
+      const PathFeasibility full = check({{"approach", approach, true, true}, {"departure", departure}});
       if (!full.feasible && full.failed_part == "departure" && !full.collision) {
-        // The margin holds along the departure only, from the joints the
-        // approach ends at: with the approach in the check as well, a joint
-        // that came within the margin on the way down (markers_01 seed 1002:
-        // joint 4) failed every prefix, and the lift was kept whole.
         const Eigen::VectorXd q_grasp =
-            check({{"approach", approach, true, true}, {"departure", PoseTrajectory(departure.begin(), departure.begin() + 1)}},
-                  path_check.q_start)
+            check({{"approach", approach, true, true}, {"departure", PoseTrajectory(departure.begin(), departure.begin() + 1)}})
                 .q_end;
-        po.limit_margin_rad = std::max(po.limit_margin_rad, o.depart_trim_margin_rad);
-        const auto check_up_to = [&](size_t n) {
-          return check({{"departure", PoseTrajectory(departure.begin(), departure.begin() + long(n))}}, q_grasp);
-        };
-        size_t lo = 1, hi = departure.size();  // prefix lo passes (or is the start), prefix hi does not
-        while (hi - lo > 1) {
-          const size_t mid = (lo + hi) / 2;
-          (check_up_to(mid).feasible ? lo : hi) = mid;
-        }
+        const size_t lo = feasible_prefix(*path_check.kinematics, path_check.X_WB, q_grasp, {"departure", departure},
+                                          path_check.table_plane_W, path_check.obstacles_W, path_check.target_W,
+                                          path_check.options, o.depart_trim_margin_rad);
         const Eigen::Vector3d up = eif->normal_W.normalized();
         const double lift_m = up.dot(departure[lo - 1].X_WG.translation() - departure.front().X_WG.translation());
         char buf[240];

@@ -280,6 +280,29 @@ PathFeasibility check_arm_path(const UrdfKinematics& kin, const Eigen::Isometry3
   return r;
 }
 
+size_t feasible_prefix(const UrdfKinematics& kin, const Eigen::Isometry3d& X_WB, const Eigen::VectorXd& q_from,
+                       const ArmPathPart& part, const Eigen::Vector4d& table_plane_W,
+                       const Eigen::Matrix3Xd& obstacles_W, const Eigen::Matrix3Xd& target_W,
+                       const PathFeasibilityOptions& options, double margin_rad) {
+  if (!(margin_rad >= 0)) throw InputError("margin_rad", "must be >= 0 (rad)");
+  PathFeasibilityOptions po = options;
+  po.limit_margin_rad = std::max(po.limit_margin_rad, margin_rad);
+  const auto passes = [&](size_t n) {
+    ArmPathPart p = part;
+    p.path.assign(part.path.begin(), part.path.begin() + long(n));
+    return check_arm_path(kin, X_WB, q_from, {p}, table_plane_W, obstacles_W, target_W, po).feasible;
+  };
+  const size_t N = part.path.size();
+  if (N <= 1) return N;
+  if (passes(N)) return N;
+  size_t lo = 1, hi = N;  // prefix lo passes (or is the start), prefix hi does not
+  while (hi - lo > 1) {
+    const size_t mid = (lo + hi) / 2;
+    (passes(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 }  // namespace gift
 
 namespace gift {

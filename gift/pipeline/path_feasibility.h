@@ -126,6 +126,18 @@ PathFeasibility check_arm_path(const UrdfKinematics& kinematics, const Eigen::Is
                                const Eigen::Vector4d& table_plane_W, const Eigen::Matrix3Xd& obstacles_W,
                                const Eigen::Matrix3Xd& target_W, const PathFeasibilityOptions& options = {});
 
+// The longest prefix of `part` the arm tracks from q_from with every joint
+// at least margin_rad inside its limits (options.limit_margin_rad when that
+// is larger): n in [1, part.path.size()], n = 1 the part's start alone (not
+// checked). The margin holds along the part only, not on the way to
+// q_from (imitation.cc cuts the departure so; with the approach in the
+// checked prefix, a joint within the margin on the way down failed every
+// prefix). Bisection: the prefixes are assumed to fail from some n on.
+size_t feasible_prefix(const UrdfKinematics& kinematics, const Eigen::Isometry3d& X_WB, const Eigen::VectorXd& q_from,
+                       const ArmPathPart& part, const Eigen::Vector4d& table_plane_W,
+                       const Eigen::Matrix3Xd& obstacles_W, const Eigen::Matrix3Xd& target_W,
+                       const PathFeasibilityOptions& options, double margin_rad);
+
 }  // namespace gift
 
 namespace gift {

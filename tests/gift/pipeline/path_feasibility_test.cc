@@ -249,6 +249,42 @@ TEST(PathFeasibility, ChoiceFailsWhenNoCandidatesPathPasses) {
   EXPECT_LT(translation_distance(chosen, cands.back().X_WG), 1e-12);
 }
 
+// The departure cut (imitation.cc): the longest prefix tracked with the
+// margin. Properties: it passes with the margin and one pose more does not
+// (maximal), a larger margin never gives a longer prefix, a reachable part
+// is kept whole, and the start alone is the floor.
+TEST(PathFeasibility, FeasiblePrefixIsTheLongestPassingOneAndShrinksWithTheMargin) {
+  const UrdfKinematics kin = arm();
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  const Eigen::Matrix3Xd none(3, 0);
+  const DualQuaternion X0 = DualQuaternion::from_isometry(kin.forward(home()));
+  const ArmPathPart far{"far", line(X0, Eigen::Vector3d(1.0, 0, 0.3), 4.0, 41)};
+  PathFeasibilityOptions with_margin;
+  with_margin.limit_margin_rad = 0.1;
+  const auto passes = [&](size_t n, const PathFeasibilityOptions& o) {
+    ArmPathPart p = far;
+    p.path.assign(far.path.begin(), far.path.begin() + long(n));
+    return check_arm_path(kin, I, home(), {p}, kTable, none, none, o).feasible;
+  };
+  const size_t n = feasible_prefix(kin, I, home(), far, kTable, none, none, {}, 0.1);
+  ASSERT_GT(n, 1u);
+  ASSERT_LT(n, far.path.size());
+  EXPECT_TRUE(passes(n, with_margin));
+  EXPECT_FALSE(passes(n + 1, with_margin));
+  size_t previous = far.path.size();
+  for (const double m : {0.0, 0.05, 0.1, 0.3}) {
+    const size_t k = feasible_prefix(kin, I, home(), far, kTable, none, none, {}, m);
+    EXPECT_LE(k, previous) << "margin " << m;
+    EXPECT_GE(k, 1u);
+    previous = k;
+  }
+  // options.limit_margin_rad counts when it is the larger one.
+  EXPECT_EQ(feasible_prefix(kin, I, home(), far, kTable, none, none, with_margin, 0.0), n);
+  const ArmPathPart near{"near", line(X0, Eigen::Vector3d(0.05, 0.05, -0.05))};
+  EXPECT_EQ(feasible_prefix(kin, I, home(), near, kTable, none, none, {}, 0.05), near.path.size());
+  EXPECT_THROW(feasible_prefix(kin, I, home(), near, kTable, none, none, {}, -0.1), InputError);
+}
+
 TEST(PathFeasibility, BadInputsThrow) {
   const UrdfKinematics kin = arm();
   EXPECT_THROW(check_arm_path(kin, Eigen::Isometry3d::Identity(), Eigen::VectorXd(3), {}, kTable,
