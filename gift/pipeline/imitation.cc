@@ -70,36 +70,49 @@ PoseTrajectory moved_in_tool(const PoseTrajectory& path, const DualQuaternion& g
   return out;
 }
 
-// Blended in from the robot's actual pose, within the speed limits, then followed.
-// joint_move: the part may start with a joint-space move (ImitationOptions::
-// kinematics); never while holding the object (it would be dragged along).
-Status follow_from_here(RobotInterface& robot, PoseTrajectory path, const ImitationOptions& o,
-                        double* robot_s, std::vector<std::string>* notes, bool joint_move,
-                        bool in_contact_ok = false, const ContactForceSpec* contact = nullptr) {
+// A joint-space move to the path's start when it starts farther than
+// joint_move_min_m / joint_move_min_deg from the TCP: the same targets as the
+// whole-path check's (path_feasibility.h joint_move_target); no move without
+// an IK solution at the start (the caller blends in from where the arm is).
+Status joint_move_to_start(RobotInterface& robot, const PoseTrajectory& path, const ImitationOptions& o,
+                           double* robot_s, std::vector<std::string>* notes) {
   RobotState st;
   Status s = robot.read_state(st);
   if (!s.ok()) return s;
-  if (joint_move && o.kinematics && st.joints.q.size() == o.kinematics->dof()) {
-    // The same targets as the whole-path check's (path_feasibility.h).
-    const JointMoveTarget jm = joint_move_target(*o.kinematics, o.X_WB, st.joints.q, st.X_WG, path, o.joint_move_min_m,
-                                                 o.joint_move_min_deg, o.ik);
-    const IkResult& hard = jm.lowest;
-    const IkResult& start = jm.start;
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "joint move to the part's start: IK at its lowest pose %s (%.1f mm), at the start %s (%.1f mm)",
-                  hard.success ? "solved" : "failed", 1e3 * hard.position_error_m, start.success ? "solved" : "failed",
-                  1e3 * start.position_error_m);
-    if (jm.needed) notes->push_back(buf);
-    if (jm.needed && start.success) {
-      const double dq = (start.q - st.joints.q).cwiseAbs().maxCoeff();
-      const double T = std::max(1.0, dq / o.joint_speed_rad_s);
-      s = robot.follow_joint_trajectory({{0.0, st.joints.q}, {T, start.q}});
-      *robot_s += T;
-      if (!s.ok()) return s;
-      s = robot.read_state(st);
-      if (!s.ok()) return s;
-    }
+  if (!o.kinematics || st.joints.q.size() != o.kinematics->dof()) return s;
+  const JointMoveTarget jm = joint_move_target(*o.kinematics, o.X_WB, st.joints.q, st.X_WG, path, o.joint_move_min_m,
+                                               o.joint_move_min_deg, o.ik);
+  const IkResult& hard = jm.lowest;
+  const IkResult& start = jm.start;
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "joint move to the part's start: IK at its lowest pose %s (%.1f mm), at the start %s (%.1f mm)",
+                hard.success ? "solved" : "failed", 1e3 * hard.position_error_m, start.success ? "solved" : "failed",
+                1e3 * start.position_error_m);
+  if (jm.needed) notes->push_back(buf);
+  if (jm.needed && start.success) {
+    const double dq = (start.q - st.joints.q).cwiseAbs().maxCoeff();
+    const double T = std::max(1.0, dq / o.joint_speed_rad_s);
+    s = robot.follow_joint_trajectory({{0.0, st.joints.q}, {T, start.q}});
+    *robot_s += T;
   }
+  return s;
+}
+
+// Blended in from the robot's actual pose, within the speed limits, then followed.
+// joint_move: the part may start with a joint-space move (ImitationOptions::
+// kinematics); never while holding the object on the table (it would be
+// dragged along).
+Status follow_from_here(RobotInterface& robot, PoseTrajectory path, const ImitationOptions& o,
+                        double* robot_s, std::vector<std::string>* notes, bool joint_move,
+                        bool in_contact_ok = false, const ContactForceSpec* contact = nullptr) {
+  Status s;
+  if (joint_move) {
+    s = joint_move_to_start(robot, path, o, robot_s, notes);
+    if (!s.ok()) return s;
+  }
+  RobotState st;
+  s = robot.read_state(st);
+  if (!s.ok()) return s;
   if (path.size() < 2) {
     const double t0 = path.empty() ? 0.0 : path.front().t_s;
     const DualQuaternion goal = path.empty() ? st.X_WG : path.front().X_WG;
@@ -486,6 +499,9 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
   // The end pose and the rebuilt paths for the grasp out.X_WG_goal; "" or
   // why it cannot be planned.
   PoseTrajectory approach, departure, task, retreat;
+  // The departure was cut short of the demo's lift: the task starts with a
+  // joint move, not a blend (below).
+  bool task_joint_move = false;
   std::vector<Eigen::Vector3d> task_forces;  // the demo's contact force at each task pose, or empty
   PoseTrajectory task_demo;                  // the demo's poses of the task
   const int task_from = close_segment == skill.contact_segment ? skill.contact_index : 0;
@@ -515,6 +531,7 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     if (path_check.q_start.size() != o.kinematics->dof()) path_check.kinematics = nullptr;
   }
   const auto plan_paths = [&]() -> std::string {
+    task_joint_move = false;
     // End pose from the EIF alignment (first EIF: the table).
     const SkillFunction* eif = functions_of_kind(skill, FunctionKind::kEif).front();
     const DualQuaternion x_e = skill.segments[size_t(eif->segment)].poses[size_t(eif->pose_index)].X_WG;
@@ -744,7 +761,11 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
                       departure.size(), 1e3 * lift_m, o.depart_trim_margin_rad,
                       lift_m >= o.depart_min_lift_m ? "the rest would not pass" : "too low, kept whole");
         out.notes.push_back(std::string(buf) + " (" + full.reason + ")");
-        if (lift_m >= o.depart_min_lift_m) departure.resize(lo);
+        // The arm ends the cut departure near a joint limit (the margin), and
+        // the task starts at x_eff^n, where the demo's lift ended (up to
+        // 20 cm away: markers_03 seed 2003, IK lost joint 4 0.16 s into the
+        // 1.5 s blend for every candidate): a joint move there, in the air.
+        if (lift_m >= o.depart_min_lift_m) departure.resize(lo), task_joint_move = true;
       }
     }
     // The task at x_eff^n. "world" (NOTES.md, the paper's recursion): x'_i = g x_i,
@@ -780,7 +801,7 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
       },
       plan_paths,
       [&]() {
-        std::vector<ArmPathPart> parts = {{"approach", approach, true, true}, {"departure", departure}, {"task", task}};
+        std::vector<ArmPathPart> parts = {{"approach", approach, true, true}, {"departure", departure}, {"task", task, task_joint_move}};
         if (open_segment < int(skill.segments.size())) parts.push_back({"retreat", retreat});
         return parts;
       },
@@ -811,6 +832,7 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     // The press replayed as a force where the demo measured one (contact_task.h).
     const ContactTaskPlan press = plan_contact_task(task, task_demo, task_forces, skill.table_plane_W.head<3>().normalized(), o.contact);
     out.notes.push_back(press.note);
+    if (task_joint_move) s = joint_move_to_start(robot, task, o, &out.execute_robot_s, &out.notes);
     for (const ContactPart& part : press.parts) {
       if (!s.ok()) break;
       s = follow_from_here(robot, part.poses, o, &out.execute_robot_s, &out.notes, false, true,
