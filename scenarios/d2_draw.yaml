@@ -10,11 +10,14 @@ demo:
   xy: [0.45, 0.25]
   yaw_deg: -90                 # lying, tip towards -y_W (the board)
 rest: lying
-# Top grasp across the body where the ground-truth RIF puts the pads (31 mm from
-# the cap end: demo_regions.h, canonical mid-body s = 0.375), jaws along x_W
+# Top grasp across the body where the ground-truth RIF puts the pads (49.6 mm from
+# the cap end, y 0.200: demo_regions.h, canonical mid-body s = 0.375; 31 mm, y 0.219,
+# before the part boundaries of 053ca1d: the demo then hit its own region at 73 %), jaws along x_W
 # (quaternion 0 0.7071068 0.7071068 0, x_G = +y_W: the camera away from the tip);
 # then rotated 90 deg about x_W (0.5 -0.5 -0.5 -0.5: approach +y_W, tip down).
-# Measured in the demo: tip = TCP + 16.5 mm y_W - 90.5 mm z_W (the hand 3 mm lower presses); the square's corners (0.52..0.58, -0.13..-0.07).
+# Measured in the demo: tip = TCP + 8..13 mm y_W - 74.7 mm z_W (the drawing poses 18.6 mm lower than with
+# the grasp at 31 mm; the marker pivots ~4.6 deg in the pads about the jaw axis over the y strokes, MuJoCo's
+# soft friction creeping under the board's drag); the square's corners (0.52..0.58, -0.13..-0.07).
 # The demonstrator records the board's push on the tool per pose (66 N at the touchdown, ~5 N median while
 # drawing); the imitation replays the press as that force, capped at 1.5 N (gift/pipeline/contact_task.h:
 # force-limited tracking along the table normal, searching up to 12 mm for the board), not as the
