@@ -739,8 +739,8 @@ ImitationOutcome imitate(RobotInterface& robot, const Skill& skill, const SceneO
     // it is cut at its last pose the arm reaches with every joint
     // depart_trim_margin_rad inside its limits along the departure
     // (feasible_prefix, from the joints at the grasp), if that still lifts by
-    // depart_min_lift_m; the task then blends in from there (in the air, away
-    // from the base), and the whole-path check decides as before.
+    // depart_min_lift_m; the task then starts from there with a joint move (in
+    // the air, away from the base), and the whole-path check decides as before.
     if (o.depart_trim_margin_rad > 0 && path_check.kinematics && departure.size() >= 3) {
       const auto check = [&](const std::vector<ArmPathPart>& parts) {
         return check_arm_path(*path_check.kinematics, path_check.X_WB, path_check.q_start, parts, path_check.table_plane_W,
