@@ -779,11 +779,9 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   std::vector<DualQuaternion> more;
   std::string rescanned;
   int cut_seen = 0;
-  std::vector<CutObject> aimed_at;  // objects second-look views were aimed at (far-side looks: reached)
   for (const CutObject& o : cut_objects) {
     if (cut_seen >= options.rescan_cut_objects) continue;
     ++cut_seen;
-    aimed_at.push_back(o);
     double table_z = 0.0, fit_radius_m = 0.0;
     ViewPlanOptions again = options.views;
     again.look_at_W = aim(o, &table_z, &fit_radius_m);
@@ -800,6 +798,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   // side (azimuth of d plus the offsets) to above it.
   std::vector<std::vector<DualQuaternion>> far_looks;
   std::vector<CutObject> far_looked;
+  std::vector<CutObject> aimed_at;  // far-looked objects whose view was reached
   for (const CutObject& o : open_objects) {
     if (int(far_looks.size()) >= options.rescan_far_sides || options.far_look_azimuths_deg.empty()) break;
     double table_z = 0.0, fit_radius_m = 0.0;
@@ -859,7 +858,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
       warnings.push_back(buf);
     }
     if (images.size() > before) {
-      if (have_first && options.remesh_looked_at_only) {
+      if (have_first && options.remesh_looked_at_only && cut_views == 0) {
         ClusteredViews all = cluster_views(images, po);
         const std::vector<const PerceivedObject*> reuse = first_look_reuse(all, first_scan, aimed_at);
         scan = mesh_clusters(std::move(all), images, po, reuse);

@@ -283,13 +283,17 @@ struct ScanOptions {
   // changed (6 to failure, 2 to success; D4 19 -> 17 of 20), so the default
   // keeps the first views' meshes until that is understood.
   bool mesh_first_look = true;
-  // With mesh_first_look, after a second look (either kind) only the objects
-  // a second-look view was aimed at are meshed again from all the views; the
-  // others keep their first-look object (cluster matched by its box). Why:
-  // a far-side look for one object changed its neighbour's mesh (D4
-  // button_boxes_01 s2004: 148 x 104 mm scanned for a 90 x 90 mm box, the
-  // button pressed 9.6 mm off centre), and meshing them again costs CPU
-  // for nothing aimed at them. false: every object meshed again.
+  // With mesh_first_look, after far-side looks alone (below) only the
+  // objects a far-side view was aimed at are meshed again from all the
+  // views; the others keep their first-look object (cluster matched by its
+  // box). Why: a far-side look for one object changed its neighbour's mesh
+  // (D4 button_boxes_01 s2004: 148 x 104 mm scanned for a 90 x 90 mm box,
+  // the button pressed 9.6 mm off centre), and meshing them again costs CPU
+  // for nothing aimed at them. After a border-cut second look (views of the
+  // whole arc from farther away, which see the neighbours too) every object
+  // is meshed again: keeping the D3 distractors' first-look meshes there
+  // lost 2 of 20 paper-seed trials (bottles_01 s2003, bottles_06 s6).
+  // false: every object meshed again after any second look.
   bool remesh_looked_at_only = true;
   double rescan_margin_m = 0.02;
   // Objects whose far side no view saw, nor the table behind it

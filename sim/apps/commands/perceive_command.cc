@@ -444,8 +444,9 @@ void add_perceive_command(CLI::App& root) {
                   "objects whose far side and the table behind it no view saw looked at from beyond it (at most N; 0 = off)")
       ->capture_default_str();
   cmd->add_flag("--remesh-all", args->remesh_all,
-               "after a second look mesh every object again from all views (default: only the objects a view was "
-               "aimed at; the others keep their first-look mesh)");
+               "after far-side looks mesh every object again from all views (default: only the objects a far-side "
+               "view was aimed at; the others keep their first-look mesh; after a border-cut look all are meshed "
+               "again either way)");
   cmd->add_option("--repeat", args->repeat,
                   "benchmark: run the processing N times on the captured frames, print medians (stderr)")
       ->capture_default_str();
