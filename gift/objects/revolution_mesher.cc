@@ -46,28 +46,24 @@ DenseProfile densify_profile(const RevolutionProfile& profile,
     const ProfileKnot& k = profile.knots[i];
     pts.push_back({k.r, k.z, k.sharp || i == 0 || i + 1 == profile.knots.size()});
   }
-  std::vector<int> part = profile.edge_part;  // part of edge (pts[i], pts[i+1])
 
   // Chaikin corner cutting: every edge keeps its 1/4 .. 3/4 middle; sharp
   // knots stay where they are.
   for (int it = 0; it < profile.smoothing_iterations; ++it) {
     std::vector<Pt> np{pts.front()};
-    std::vector<int> npart;
-    const auto push = [&](const Pt& q, int t) {
+    const auto push = [&](const Pt& q) {
       if (q.r == np.back().r && q.z == np.back().z) return;
       np.push_back(q);
-      npart.push_back(t);
     };
     for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
       const Pt& a = pts[i];
       const Pt& b = pts[i + 1];
       const Pt q = a.sharp ? a : Pt{0.75 * a.r + 0.25 * b.r, 0.75 * a.z + 0.25 * b.z, false};
       const Pt r = b.sharp ? b : Pt{0.25 * a.r + 0.75 * b.r, 0.25 * a.z + 0.75 * b.z, false};
-      push(q, part[i]);
-      push(r, part[i]);
+      push(q);
+      push(r);
     }
     pts = std::move(np);
-    part = std::move(npart);
   }
 
   DenseProfile d;
@@ -85,9 +81,9 @@ DenseProfile densify_profile(const RevolutionProfile& profile,
   }
   // s: each part's fixed s-interval, proportional to arc length inside it.
   // A part ends where the smoothed profile passes closest to the knot
-  // between two parts, not where the corner cutting's edge tags change:
-  // every pass tags the cut across a knot with the NEXT edge's part, which
-  // moved the boundary back by 1/4 of the preceding edge per pass (the wine
+  // between two parts. (Tagging the smoothed edges with their parts put
+  // the cut across a knot in the NEXT part, which moved the boundary back
+  // by 1/4 of the preceding edge per pass: the wine
   // bottle's body, knots at z 4 and 185 mm, ended at z 100 mm after 4
   // passes, so "the middle of the body" was at z 50 mm).
   std::vector<double> bound{0.0};  // arc length at the start of each part run
