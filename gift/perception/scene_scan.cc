@@ -429,7 +429,7 @@ SceneScan mesh_clusters(ClusteredViews in, const std::vector<DepthImage>& views,
     const Cluster& c = kept[i];
     if (!reuse.empty() && reuse[i]) {
       PerceivedObject obj = *reuse[i];
-      obj.notes.push_back("kept from the first look: no second-look view was aimed at it");
+      obj.notes.push_back("kept from the first look: no far-side view was aimed at it");
       scan.objects.push_back(std::move(obj));
       continue;
     }
@@ -798,7 +798,6 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
   // side (azimuth of d plus the offsets) to above it.
   std::vector<std::vector<DualQuaternion>> far_looks;
   std::vector<CutObject> far_looked;
-  std::vector<CutObject> aimed_at;  // far-looked objects whose view was reached
   for (const CutObject& o : open_objects) {
     if (int(far_looks.size()) >= options.rescan_far_sides || options.far_look_azimuths_deg.empty()) break;
     double table_z = 0.0, fit_radius_m = 0.0;
@@ -841,6 +840,7 @@ SceneScan scan_scene(RobotInterface& robot, const ScanOptions& options) {
     if (!more.empty())
       warnings.push_back("cut by the image border in most views, looked at again: " + rescanned + "; " +
                          std::to_string(cut_views) + " views captured");
+    std::vector<CutObject> aimed_at;  // far-looked objects whose view was reached
     for (size_t g = 0; g < far_looked.size(); ++g) {
       const CutObject& o = far_looked[g];
       const int j = reached[g];

@@ -268,7 +268,7 @@ struct ScanOptions {
   // elevations, aimed at the object's middle, from the distance at which its
   // bounding sphere (+ rescan_margin_m) fits the narrower field of view;
   // then all views are processed together (process_s counts both passes;
-  // which objects are meshed again: remesh_looked_at_only). At most this
+  // every object is meshed again, see remesh_looked_at_only). At most this
   // many objects (0 = off).
   int rescan_cut_objects = 2;
   // How the second look is decided. true: from the objects of the first
